@@ -1,0 +1,36 @@
+# SPDX-License-Identifier: MIT
+cmake_minimum_required(VERSION 3.20)
+project(Tessera VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Direct volume rendering of CT scans with a bricked CPU raycaster")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# RelWithDebInfo defaults to -O2; the raycaster wants -O3 (vectorisation of the per-ray loops).
+string(REPLACE "-O2" "-O3" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
+
+option(TESSERA_BUILD_TESTS "Build the test programs" ON)
+option(TESSERA_BUILD_BENCH "Build the benchmark programs" ON)
+option(TESSERA_WERROR "Treat warnings as errors" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(TESSERA_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+find_package(Threads REQUIRED)
+find_package(glm REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(app)
+
+if(TESSERA_BUILD_TESTS)
+  enable_testing()
+endif()
+if(TESSERA_BUILD_TESTS OR TESSERA_BUILD_BENCH)
+  add_subdirectory(tests)
+endif()

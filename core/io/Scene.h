@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// tessera::io::Scene - the JSON scene file (docs/scene-format.md): what to render and how.
+//
+// Used by tessera-render, the tests, the benchmarks and (later) the GUI's sessions. Parsing is strict:
+// unknown keys, wrong types, out-of-range values and missing files are util::Error with the file name
+// and the JSON path of the offending value (e.g. "scene.json: camera.viewAngle: must lie in (0, 180)").
+// Relative volume paths are resolved against the scene file's folder.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "core/render/RenderSettings.h"
+#include "core/transfer/TransferFunction.h"
+#include "core/volume/Fixtures.h"
+#include "core/volume/Volume.h"
+
+namespace tessera::io {
+
+// Where the volume comes from: a file (format "nrrd" or "raw") or a procedural fixture.
+struct VolumeSource {
+  std::filesystem::path path;  // absolute after parsing
+  std::string format;          // "nrrd", "raw" or "fixture"
+  // raw files only
+  glm::ivec3 dims{0};
+  volume::VoxelType type = volume::VoxelType::Int16;
+  bool bigEndian = false;
+  std::uint64_t headerOffset = 0;
+  glm::dvec3 spacing{1.0};
+  glm::dvec3 origin{0.0};
+  // fixtures only
+  volume::FixtureSpec fixture;
+};
+
+// A camera fitted to the volume at load time instead of explicit coordinates.
+struct CameraFit {
+  std::string view = "anterior";  // anterior, posterior, left, right, superior, inferior
+  double zoom = 1.0;
+  double azimuth = 0.0;    // degrees about the view-up axis, after the standard view
+  double elevation = 0.0;  // degrees about the right axis
+  bool parallel = false;
+  double viewAngle = 30.0;
+};
+
+struct Scene {
+  VolumeSource volume;
+  transfer::TransferFunction transfer;
+  render::Appearance appearance;
+  render::View view;
+  std::optional<CameraFit> cameraFit;  // set when the file asked for "camera": {"fit": ...}
+  render::EngineOptions engine;
+};
+
+// Parses scene text; sourceName names it in errors, baseDir resolves relative paths.
+Scene parseScene(std::string_view text, const std::string& sourceName, const std::filesystem::path& baseDir);
+// Reads and parses a scene file.
+Scene loadScene(const std::filesystem::path& file);
+// Serialises a scene (explicit camera; a fitted camera is written as the fit). parseScene(writeScene(s))
+// gives back s.
+std::string writeScene(const Scene& scene);
+
+// Loads the scene's volume (NRRD, raw or fixture) and, if the scene asked for a fitted camera, sets
+// view.camera from the volume's geometry.
+volume::Volume loadSceneVolume(Scene& scene);
+
+}  // namespace tessera::io

@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: MIT
+#include "core/render/FrameStats.h"
+
+#include <sstream>
+
+namespace tessera::render {
+
+FrameCounters& FrameCounters::operator+=(const FrameCounters& o) {
+  rays += o.rays;
+  samples += o.samples;
+  samplesShaded += o.samplesShaded;
+  skippedByEntryPoint += o.skippedByEntryPoint;
+  skippedByBrick += o.skippedByBrick;
+  skippedByCellCache += o.skippedByCellCache;
+  cellsMarkedInvisible += o.cellsMarkedInvisible;
+  raysTerminatedEarly += o.raysTerminatedEarly;
+  brickVisits += o.brickVisits;
+  bricksSkipped += o.bricksSkipped;
+  gradientsComputed += o.gradientsComputed;
+  gradientCacheHits += o.gradientCacheHits;
+  return *this;
+}
+
+std::string FrameStats::toString() const {
+  std::ostringstream s;
+  const auto& t = timings;
+  const auto& c = counters;
+  s << "time ms: total " << t.totalMs << " (setup " << t.setupMs << ", entry points " << t.entryPointsMs
+    << ", traversal " << t.traversalMs << ", finish " << t.finishMs << ")\n"
+    << "threads " << threads << ", subsample " << subsample << "\n"
+    << "rays " << c.rays << ", samples " << c.samples << " (shaded " << c.samplesShaded << ")\n"
+    << "skipped samples: entry point " << c.skippedByEntryPoint << ", bricks " << c.skippedByBrick
+    << ", cell cache " << c.skippedByCellCache << "\n"
+    << "cells marked invisible " << c.cellsMarkedInvisible << ", rays terminated early "
+    << c.raysTerminatedEarly << "\n"
+    << "brick visits " << c.brickVisits << ", brick passages skipped " << c.bricksSkipped << "\n"
+    << "gradients computed " << c.gradientsComputed << ", gradient cache hits " << c.gradientCacheHits
+    << "\n";
+  return s.str();
+}
+
+}  // namespace tessera::render

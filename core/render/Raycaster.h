@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// tessera::render::Raycaster - the engine's front door (seed 000's bricked raycaster).
+//
+// Resources are rebuilt only when what they depend on changes (Inviwo's initializeResources /
+// process split):
+//   setVolume()            bricking + min-max octrees (once per volume or brick size);
+//   setTransferFunction()  classification tables, octree node classification, cell-cache reset;
+//   render()               one frame: ray setup, entry-point buffer, block-wise traversal on the
+//                          persistent worker threads, premultiplied RGBA + depth.
+// Settings are validated where they are committed (util::Error); the kernels assume valid input.
+// Not thread-safe: one thread drives a Raycaster; it uses its own workers inside render().
+#include <atomic>
+#include <functional>
+#include <memory>
+
+#include "core/render/FrameStats.h"
+#include "core/render/Image.h"
+#include "core/render/RenderSettings.h"
+#include "core/transfer/TransferFunction.h"
+#include "core/volume/Volume.h"
+
+namespace tessera::render {
+
+// Progress in [0, 1] for long work (bricking); return false to cancel (setVolume then throws
+// util::Error("cancelled") and keeps the previous volume).
+using ProgressCallback = std::function<bool(double)>;
+
+struct MemoryStats {
+  std::size_t volumeBytes = 0;       // the linear source volume
+  std::size_t brickBytes = 0;        // bricked copy including padding
+  std::size_t octreeBytes = 0;       // min-max octrees + node classification
+  std::size_t cellCacheBytes = 0;    // cell invisibility bits
+  std::size_t gradientCacheBytes = 0;  // per-worker gradient caches
+  std::size_t frameBytes = 0;        // ray states, queues, entry-point buffer
+  // Acceleration structures (padding + octrees + cell cache + gradient caches) over the volume's bytes.
+  double accelerationFraction() const;
+};
+
+class Raycaster {
+ public:
+  explicit Raycaster(const EngineOptions& options = {});
+  ~Raycaster();
+  Raycaster(const Raycaster&) = delete;
+  Raycaster& operator=(const Raycaster&) = delete;
+
+  // A brick-size change rebricks on the next render; other options take effect immediately.
+  void setOptions(const EngineOptions& options);
+  const EngineOptions& options() const;
+
+  void setVolume(std::shared_ptr<const volume::Volume> volume, const ProgressCallback& progress = {});
+  void setTransferFunction(const transfer::TransferFunction& tf);
+
+  Image render(const Appearance& appearance, const View& view);
+
+  const FrameStats& lastStats() const;
+  MemoryStats memory() const;
+  // Milliseconds spent in the last setVolume (bricking + octrees) and setTransferFunction.
+  double lastBrickingMs() const;
+  double lastClassificationMs() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace tessera::render

@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The rendering contract (shared/DESIGN.md, "What the renderer computes"), written once.
+//
+// Every renderer - the engine's kernels in float, the reference renderer in double - calls these, so
+// that they differ only by precision and by the engine's table lookups. Summary:
+//  * The rendered box spans voxel centres: index space [0, dims-1] (intersected with the crop box).
+//  * Sample n of a ray sits at t_n = n * dt from the ray origin; a ray takes the samples with
+//    t_n in [tEnter, tExit] (sampleRange). Skipping never changes which n are taken.
+//  * Reconstruction: trilinear over the cell whose base is clamp(floor(p), 0, dims-2) (so positions on
+//    the last voxel plane interpolate inside the volume); nearest rounds to the closest voxel.
+//  * Gradient at a grid point: central differences in index space with clamped (replicated) borders;
+//    at a sample: the trilinear blend of its cell's 8 grid-point gradients; to world space through the
+//    inverse transpose of the index-to-world matrix.
+//  * Opacity: a' = 1 - (1 - a)^(dt / unitDistance), a = opacity(s) * gradientOpacity(|g|).
+//  * Shading: Blinn-Phong, headlight along the ray (light and viewer at the eye, so H = L = -dir),
+//    two-sided: c = rgb * (ka + kd |n.l|) + ks |n.l|^p, clamped to [0, 1]. Samples whose world gradient
+//    magnitude is below unshadedGradient() keep rgb unlit.
+//  * Compositing front to back in premultiplied colour; stop once alpha >= terminationThreshold.
+//  * Non-finite voxels (NaN, +-Inf in float data) are read as the volume's finite minimum / maximum:
+//    NaN and -Inf as the minimum, +Inf as the maximum (sanitizeScalar), once, when bricking.
+//  * Maximum / minimum / average blend: the extreme (or mean) scalar along the ray is classified once,
+//    without opacity correction; the pixel is (rgb * a, a).
+//  * A ray takes at most kMaxSamplesPerRay samples (the first ones); a finer sample distance is clamped
+//    to that budget per ray rather than hanging the program.
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace tessera::render {
+
+inline constexpr std::int64_t kMaxSamplesPerRay = 1 << 20;
+
+template <typename Real>
+inline Real correctOpacity(Real a, Real stepOverUnit) {
+  if (a <= Real(0)) return Real(0);
+  if (a >= Real(1)) return Real(1);
+  return Real(1) - std::pow(Real(1) - a, stepOverUnit);
+}
+
+// Unlit below this world-space gradient magnitude: a millionth of the scalar range per smallest
+// voxel spacing - a gradient that would not change the volume's values visibly over a voxel.
+inline double unshadedGradient(double scalarRange, double minSpacing) {
+  return 1e-6 * std::max(scalarRange, 1e-30) / minSpacing;
+}
+
+// Blinn-Phong with a headlight, two-sided. n_dot_l is |n . l| of the unit normal; pow via a caller
+// callback so the engine can use its table and the reference std::pow.
+template <typename Real, typename Pow>
+inline void shadeColor(Real rgb[3], Real nDotL, Real ka, Real kd, Real ks, Pow powFn) {
+  const Real diffuse = ka + kd * nDotL;
+  const Real spec = ks * powFn(nDotL);
+  for (int c = 0; c < 3; ++c) rgb[c] = std::clamp(rgb[c] * diffuse + spec, Real(0), Real(1));
+}
+
+template <typename T>
+inline double sanitizeScalar(T v, double finiteMin, double finiteMax) {
+  if constexpr (std::is_floating_point_v<T>) {
+    if (std::isnan(v) || v == -std::numeric_limits<T>::infinity()) return finiteMin;
+    if (v == std::numeric_limits<T>::infinity()) return finiteMax;
+  } else {
+    (void)finiteMin;
+    (void)finiteMax;
+  }
+  return double(v);
+}
+
+// Slab intersection of a ray (index space) with the box [lo, hi]; returns false if it misses.
+// Zero direction components are handled exactly (inside the slab or not), so axis-aligned rays work.
+inline bool clipToBox(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& lo, const glm::dvec3& hi,
+                      double& tEnter, double& tExit) {
+  double t0 = -std::numeric_limits<double>::infinity(), t1 = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a) {
+    if (d[a] == 0.0) {
+      if (o[a] < lo[a] || o[a] > hi[a]) return false;
+      continue;
+    }
+    double ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  tEnter = t0;
+  tExit = t1;
+  return t0 <= t1;
+}
+
+// The lattice samples a ray takes inside [tEnter, tExit] (tEnter clamped to 0: nothing behind the
+// origin): n in [first, last], at most kMaxSamplesPerRay of them. Returns false if there are none.
+inline bool sampleRange(double tEnter, double tExit, double dt, std::int64_t& first, std::int64_t& last) {
+  tEnter = std::max(tEnter, 0.0);
+  if (!(tExit >= tEnter)) return false;
+  const double f = std::ceil(tEnter / dt), l = std::floor(tExit / dt);
+  if (!(l >= f) || f > 9.0e15) return false;
+  first = std::int64_t(f);
+  last = std::min(std::int64_t(l), first + kMaxSamplesPerRay - 1);
+  return true;
+}
+
+// The box a renderer samples, in index space: the voxel-centre box, intersected with the crop box.
+inline bool samplingBox(const glm::ivec3& dims, bool crop, const glm::dvec3& cropMin, const glm::dvec3& cropMax,
+                        glm::dvec3& lo, glm::dvec3& hi) {
+  lo = glm::dvec3(0.0);
+  hi = glm::dvec3(dims - 1);
+  if (crop) {
+    lo = glm::max(lo, cropMin);
+    hi = glm::min(hi, cropMax);
+  }
+  return lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z;
+}
+
+}  // namespace tessera::render

@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: MIT
+#include "core/render/RenderSettings.h"
+
+#include <cmath>
+#include <string>
+
+#include "core/util/Error.h"
+
+namespace tessera::render {
+namespace {
+void require(bool ok, const char* where, const std::string& reason) {
+  if (!ok) throw util::Error("<settings>", where, reason);
+}
+bool finite(double v) { return std::isfinite(v); }
+}  // namespace
+
+void Appearance::validate() const {
+  require(finite(shading.ambient) && shading.ambient >= 0.0 && shading.ambient <= 1.0, "shading.ambient",
+          "must lie in [0, 1]");
+  require(finite(shading.diffuse) && shading.diffuse >= 0.0 && shading.diffuse <= 1.0, "shading.diffuse",
+          "must lie in [0, 1]");
+  require(finite(shading.specular) && shading.specular >= 0.0 && shading.specular <= 1.0,
+          "shading.specular", "must lie in [0, 1]");
+  require(finite(shading.specularPower) && shading.specularPower >= 1.0 && shading.specularPower <= 128.0,
+          "shading.specularPower", "must lie in [1, 128]");
+  require(finite(sampleDistance) && sampleDistance > 0.0, "sampleDistance", "must be positive");
+  require(finite(opacityUnitDistance) && opacityUnitDistance > 0.0, "opacityUnitDistance",
+          "must be positive");
+  require(terminationThreshold > 0.0 && terminationThreshold <= 1.0, "terminationThreshold",
+          "must lie in (0, 1]");
+}
+
+void View::validate() const {
+  require(width >= 1 && width <= 16384, "width", "must lie in [1, 16384]");
+  require(height >= 1 && height <= 16384, "height", "must lie in [1, 16384]");
+  camera.validate();
+  if (crop.enabled)
+    for (int a = 0; a < 3; ++a)
+      require(finite(crop.min[a]) && finite(crop.max[a]) && crop.min[a] <= crop.max[a], "crop",
+              "min must not exceed max on any axis");
+}
+
+void EngineOptions::validate() const {
+  require(brickSize >= 2 && brickSize <= 256 && (brickSize & (brickSize - 1)) == 0, "brickSize",
+          "must be a power of two in [2, 256], got " + std::to_string(brickSize));
+  require(threads >= 0 && threads <= 256, "threads", "must lie in [0, 256] (0: all hardware threads)");
+  require(subsample >= 1 && subsample <= 16, "subsample", "must lie in [1, 16]");
+}
+
+}  // namespace tessera::render

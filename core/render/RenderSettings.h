@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// What a frame asks for, apart from the volume and the transfer function: the appearance settings
+// (shading, interpolation, blend mode, sampling), the camera and image, the crop box, and the engine's
+// own options (which accelerations are on, brick size, threads). Plain structs; validate() throws
+// util::Error naming the offending field. These are shared by the engine, the reference renderer,
+// the scene file and the benchmarks.
+#include <glm/glm.hpp>
+
+#include "core/render/Camera.h"
+
+namespace tessera::render {
+
+enum class Interpolation { Nearest, Linear };
+enum class BlendMode { Composite, Maximum, Minimum, Average };
+
+struct Shading {
+  bool enabled = false;
+  double ambient = 0.1;
+  double diffuse = 0.7;
+  double specular = 0.2;
+  double specularPower = 10.0;
+};
+
+// Cropping in voxel index coordinates (a sub-box of [0, dims-1]); samples outside are not taken.
+struct CropBox {
+  bool enabled = false;
+  glm::dvec3 min{0.0};
+  glm::dvec3 max{0.0};
+};
+
+struct Appearance {
+  Shading shading;
+  Interpolation interpolation = Interpolation::Linear;
+  BlendMode blend = BlendMode::Composite;
+  double sampleDistance = 1.0;       // world units between samples along a ray
+  double opacityUnitDistance = 1.0;  // the distance the transfer function's opacities refer to
+  // Compositing stops once accumulated opacity reaches this value (1.0: only when saturated, which
+  // keeps the image exact). The reference renderer honours the same threshold.
+  double terminationThreshold = 0.99;
+
+  void validate() const;
+};
+
+struct View {
+  Camera camera;
+  int width = 512;
+  int height = 512;
+  CropBox crop;
+
+  void validate() const;
+};
+
+// Engine options. Every acceleration can be switched off on its own; the image must not change beyond
+// float rounding when it is (the exactness tests check this).
+struct EngineOptions {
+  int brickSize = 32;  // power of two, 2..256
+  bool entryPoints = true;
+  bool cellCache = true;
+  bool brickSkipping = true;
+  bool gradientCache = true;
+  bool earlyTermination = true;
+  int threads = 0;    // 0: one per hardware thread
+  int subsample = 1;  // render every k-th pixel in x and y, upsample (interactive frames)
+
+  void validate() const;
+};
+
+}  // namespace tessera::render
