@@ -31,6 +31,5 @@ add_subdirectory(app)
 if(TESSERA_BUILD_TESTS)
   enable_testing()
 endif()
-if(TESSERA_BUILD_TESTS OR TESSERA_BUILD_BENCH)
-  add_subdirectory(tests)
-endif()
+# tests/ always provides the reference renderer (tessera-render --renderer reference uses it).
+add_subdirectory(tests)
