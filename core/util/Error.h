@@ -27,9 +27,11 @@ class Error : public std::runtime_error {
  private:
   static std::string compose(const std::string& source, const std::string& where, const std::string& reason) {
     std::string m;
-    if (!source.empty()) m += source;
-    if (!where.empty()) m += (m.empty() ? "" : ": ") + where;
-    m += (m.empty() ? "" : ": ") + reason;
+    for (const std::string* part : {&source, &where, &reason}) {
+      if (part->empty()) continue;
+      if (!m.empty()) m.append(": ");
+      m.append(*part);
+    }
     return m;
   }
   std::string source_, where_, reason_;

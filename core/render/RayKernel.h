@@ -1,0 +1,380 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// tessera::render - the hot loop: marching the rays queued at one brick (seed 000's ProcessRay).
+//
+// Everything per sample lives in this file (OSPRay keeps its whole ray march in one place too):
+// position on the global lattice, brick-exit test, cell invisibility test, reconstruction through the
+// 8-neighbourhood lookup table, classification through the transfer table, gradient (through the
+// 26-neighbourhood table and the gradient cache), shading, compositing and early termination. It is a
+// template over voxel type x interpolation x "needs a gradient" x blend mode, instantiated once per
+// combination and chosen by one switch per frame (Raycaster.cpp); there is no virtual call or
+// std::function per sample. Kernels read flat views (KernelParams) filled once per frame.
+//
+// Exactness: a sample's position is origin + (n - nBase) * step with nBase fixed per ray, so every
+// skipping mechanism (entry points, transparent bricks, invisible cells) changes only where work
+// starts, never which positions are sampled or how they are computed; a skipped sample is one whose
+// opacity is provably zero, and compositing a zero-opacity sample changes nothing. Determinism: each
+// ray's arithmetic is independent of which worker or in which order rays are processed.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/render/CellCache.h"
+#include "core/render/FrameStats.h"
+#include "core/render/GradientCache.h"
+#include "core/render/RenderSettings.h"
+#include "core/transfer/TransferTable.h"
+#include "core/volume/BrickLayout.h"
+#include "core/volume/ValueBins.h"
+
+namespace tessera::render {
+
+// One ray's state between brick visits.
+struct RayState {
+  glm::vec3 origin{0.0f};  // index-space position of sample nBase
+  glm::vec3 step{0.0f};    // index-space offset between consecutive samples
+  glm::vec3 light{0.0f};   // world-space unit vector towards the headlight (-ray direction)
+  std::int64_t nBase = 0, n = 0, nLast = -1;
+  float rgba[4] = {0, 0, 0, 0};
+  float depth = std::numeric_limits<float>::infinity();
+  float extreme = 0.0f;  // running maximum / minimum (MIP / MinIP)
+  double sum = 0.0;      // running sum (average)
+  std::int64_t count = 0;
+  bool active = false;
+};
+
+// Per-frame flat view the kernels read.
+struct KernelParams {
+  const void* data = nullptr;
+  const volume::BrickLayout* layout = nullptr;
+  glm::vec3 maxPosition{0.0f};  // dims - 1
+  glm::ivec3 cellMax{0};        // max(dims - 2, 0): largest cell base
+  int shift = 0, mask = 0, brickSize = 0;
+  std::size_t brickVoxels = 0;
+
+  const transfer::TransferTable* table = nullptr;
+  volume::ValueBins bins;
+  float stepOverUnit = 1.0f;
+  double sampleDistance = 1.0;
+
+  bool shading = false, gradientOpacity = false;
+  float ambient = 0, diffuse = 0, specular = 0;
+  const float* specularPow = nullptr;  // |n.l|^power at 1024 + 1 points over [0, 1]
+  glm::mat3 gradientToWorld{1.0f};     // inverse transpose of the index-to-world matrix
+  float unshadedGradient2 = 0.0f;
+
+  float terminationThreshold = 2.0f;  // > 1: never
+  bool cellCache = false, gradientCache = false, brickSkipping = false;
+  BlendMode blend = BlendMode::Composite;
+
+  const std::uint8_t* brickTransparent = nullptr;  // composite: per brick, opacity zero over its range
+  const float* brickMin = nullptr;                 // per brick value range (MIP / MinIP skipping)
+  const float* brickMax = nullptr;
+
+  RayState* rays = nullptr;
+  CellCache* cells = nullptr;
+  std::vector<std::uint32_t>* queues = nullptr;  // [brick * workers + worker]
+  int workers = 1;
+};
+
+struct WorkerState {
+  FrameCounters counters;
+  GradientCache gradients;
+};
+
+namespace kernel {
+
+inline float lerp(float a, float b, float f) { return a + f * (b - a); }
+
+inline glm::vec3 samplePosition(const KernelParams& P, const RayState& r, std::int64_t n) {
+  const float k = float(n - r.nBase);
+  glm::vec3 p(r.origin.x + k * r.step.x, r.origin.y + k * r.step.y, r.origin.z + k * r.step.z);
+  return glm::clamp(p, glm::vec3(0.0f), P.maxPosition);
+}
+
+inline glm::ivec3 cellBase(const KernelParams& P, const glm::vec3& p) {
+  return glm::min(glm::ivec3(p), P.cellMax);  // p >= 0, so the conversion is floor
+}
+
+inline std::size_t brickOf(const KernelParams& P, const glm::ivec3& base) {
+  return P.layout->brickIndex(base.x >> P.shift, base.y >> P.shift, base.z >> P.shift);
+}
+
+inline bool brickSkippable(const KernelParams& P, const RayState& r, std::size_t b) {
+  switch (P.blend) {
+    case BlendMode::Composite: return P.brickTransparent[b] != 0;
+    case BlendMode::Maximum: return r.count > 0 && P.brickMax[b] <= r.extreme;
+    case BlendMode::Minimum: return r.count > 0 && P.brickMin[b] >= r.extreme;
+    case BlendMode::Average: return false;
+  }
+  return false;
+}
+
+// First sample index after n whose cell lies outside brick b (n's cell lies inside): a slab estimate
+// corrected by exact tests with the same position arithmetic the kernel uses.
+inline std::int64_t exitBrick(const KernelParams& P, const RayState& r, std::int64_t n, std::size_t b) {
+  const glm::ivec3 bc = P.layout->brickCoord(b);
+  double tExit = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a) {
+    const double s = r.step[a];
+    if (s == 0.0) continue;
+    const double lo = double(bc[a] << P.shift), hi = double((bc[a] + 1) << P.shift);
+    const double bound = s > 0.0 ? hi : lo;
+    if (s > 0.0 && hi > double(P.cellMax[a])) continue;  // the last brick extends to the volume's end
+    if (s < 0.0 && lo <= 0.0) continue;
+    tExit = std::min(tExit, (bound - double(r.origin[a])) / s);
+  }
+  std::int64_t m = r.nLast + 1;
+  if (tExit < double(r.nLast - r.nBase)) m = std::max<std::int64_t>(n + 1, r.nBase + std::int64_t(std::floor(tExit)) - 1);
+  auto inside = [&](std::int64_t k) { return brickOf(P, cellBase(P, samplePosition(P, r, k))) == b; };
+  while (m - 1 > n && !inside(m - 1)) --m;
+  while (m <= r.nLast && inside(m)) ++m;
+  return m;
+}
+
+// Queues ray id at brick b for worker w, first passing through any bricks it may skip.
+inline void route(const KernelParams& P, WorkerState& W, std::uint32_t id, std::size_t b, int w) {
+  RayState& r = P.rays[id];
+  while (P.brickSkipping && brickSkippable(P, r, b)) {
+    const std::int64_t m = exitBrick(P, r, r.n, b);
+    W.counters.skippedByBrick += std::uint64_t(m - r.n);
+    ++W.counters.bricksSkipped;
+    r.n = m;
+    if (m > r.nLast) {
+      r.active = false;
+      return;
+    }
+    b = brickOf(P, cellBase(P, samplePosition(P, r, m)));
+  }
+  P.queues[b * std::size_t(P.workers) + w].push_back(id);
+}
+
+// Index-space central-difference gradient at grid point g (address a), clamped at the volume borders
+// through the 26-neighbourhood table.
+template <typename T>
+inline glm::vec3 gridGradient(const KernelParams& P, const T* data, std::size_t a, const glm::ivec3& g) {
+  const volume::BrickLayout& L = *P.layout;
+  const int c = L.neighbourCase(g.x, g.y, g.z), m = L.borderMask(g.x, g.y, g.z);
+  auto at = [&](int dx, int dy, int dz) {
+    return float(data[std::ptrdiff_t(a) + L.neighbourOffset(c, m, volume::BrickLayout::neighbourIndex(dx, dy, dz))]);
+  };
+  return {0.5f * (at(1, 0, 0) - at(-1, 0, 0)), 0.5f * (at(0, 1, 0) - at(0, -1, 0)),
+          0.5f * (at(0, 0, 1) - at(0, 0, -1))};
+}
+
+template <typename T>
+inline glm::vec3 cornerGradient(const KernelParams& P, WorkerState& W, const T* data, std::size_t cellAddress,
+                                const std::array<std::ptrdiff_t, 8>& off, const glm::ivec3& base,
+                                const glm::ivec3& local, int corner) {
+  const glm::ivec3 d(corner & 1, (corner >> 1) & 1, corner >> 2);
+  if (P.gradientCache) {
+    const int ci = W.gradients.index(local.x + d.x, local.y + d.y, local.z + d.z);
+    if (W.gradients.valid(ci)) {
+      ++W.counters.gradientCacheHits;
+      return W.gradients.get(ci);
+    }
+    const glm::vec3 g = gridGradient(P, data, cellAddress + off[corner], base + d);
+    ++W.counters.gradientsComputed;
+    W.gradients.put(ci, g);
+    return g;
+  }
+  ++W.counters.gradientsComputed;
+  return gridGradient(P, data, cellAddress + off[corner], base + d);
+}
+
+inline glm::vec3 lerp3(const glm::vec3& a, const glm::vec3& b, float f) {
+  return {lerp(a.x, b.x, f), lerp(a.y, b.y, f), lerp(a.z, b.z, f)};
+}
+
+inline glm::vec3 toWorld(const glm::mat3& m, const glm::vec3& g) {
+  return {m[0][0] * g.x + m[1][0] * g.y + m[2][0] * g.z, m[0][1] * g.x + m[1][1] * g.y + m[2][1] * g.z,
+          m[0][2] * g.x + m[1][2] * g.y + m[2][2] * g.z};
+}
+
+inline float tableLookup(const float* table, int size, float x) {
+  const int i = int(x);
+  const int i1 = std::min(i + 1, size - 1);
+  return lerp(table[i], table[i1], x - float(i));
+}
+
+// Classifies the extreme / mean scalar of a MIP / MinIP / average ray (no opacity correction).
+inline void classifyOnce(const KernelParams& P, float s, float out[4]) {
+  const float x = P.bins.position(s);
+  const int i = int(x), i1 = std::min(i + 1, P.bins.count - 1);
+  const float f = x - float(i);
+  const transfer::TransferTable& T = *P.table;
+  const transfer::TableEntry &e0 = T.entries()[i], &e1 = T.entries()[i1];
+  const float a = lerp(T.rawAlpha()[i], T.rawAlpha()[i1], f);
+  out[0] = lerp(e0.r, e1.r, f) * a;
+  out[1] = lerp(e0.g, e1.g, f) * a;
+  out[2] = lerp(e0.b, e1.b, f) * a;
+  out[3] = a;
+}
+
+}  // namespace kernel
+
+// Marches every ray queued at brick b (all workers' queues) until it leaves the brick or ends; rays
+// leaving are routed to their next brick in this worker's queues.
+template <typename T, bool Linear, bool Gradient, BlendMode Mode>
+void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
+  using namespace kernel;
+  const T* data = static_cast<const T*>(P.data);
+  const glm::ivec3 bc = P.layout->brickCoord(b);
+  const std::size_t brickBase = b * P.brickVoxels;
+  const int B = P.brickSize;
+  const transfer::TableEntry* table = P.table->entries();
+  const float* rawAlpha = P.table->rawAlpha();
+  const int tableSize = P.bins.count;
+  const std::uint64_t* cellBits = nullptr;
+  std::uint64_t* cellBitsW = nullptr;
+  if (Mode == BlendMode::Composite && P.cellCache) cellBits = P.cells->read(b);
+  if (Gradient && P.gradientCache) W.gradients.beginBrick();
+  ++W.counters.brickVisits;
+
+  for (int qw = 0; qw < P.workers; ++qw) {
+    std::vector<std::uint32_t>& queue = P.queues[b * std::size_t(P.workers) + qw];
+    for (const std::uint32_t id : queue) {
+      RayState& r = P.rays[id];
+      int lastCell = -1;
+      bool lastInvisible = false;
+      std::int64_t n = r.n;
+      bool terminated = false;
+      glm::ivec3 base{0};
+      for (; n <= r.nLast; ++n) {
+        const glm::vec3 p = samplePosition(P, r, n);
+        base = cellBase(P, p);
+        if ((base.x >> P.shift) != bc.x || (base.y >> P.shift) != bc.y || (base.z >> P.shift) != bc.z) break;
+        const glm::ivec3 local = base & P.mask;
+        const int cell = local.x + B * (local.y + B * local.z);
+        bool newCell = false;
+        if constexpr (Mode == BlendMode::Composite) {
+          if (P.cellCache) {
+            if (cell == lastCell) {
+              if (lastInvisible) {
+                ++W.counters.skippedByCellCache;
+                continue;
+              }
+            } else {
+              lastCell = cell;
+              lastInvisible = cellBits && CellCache::test(cellBits, cell);
+              if (lastInvisible) {
+                ++W.counters.skippedByCellCache;
+                continue;
+              }
+              newCell = true;
+            }
+          }
+        }
+        const std::size_t cellAddress = brickBase + std::size_t(cell);
+        const auto& off = P.layout->cellOffsets(volume::BrickLayout::cellCase(local.x, local.y, local.z, P.mask));
+        float v[8];
+        for (int c = 0; c < 8; ++c) v[c] = float(data[cellAddress + off[c]]);
+        if constexpr (Mode == BlendMode::Composite) {
+          if (newCell) {
+            float lo = v[0], hi = v[0];
+            for (int c = 1; c < 8; ++c) {
+              lo = std::min(lo, v[c]);
+              hi = std::max(hi, v[c]);
+            }
+            if (P.table->transparent(P.bins.lowBin(lo), P.bins.highBin(hi))) {
+              if (!cellBitsW) cellBits = cellBitsW = P.cells->write(b);
+              CellCache::set(cellBitsW, cell);
+              ++W.counters.cellsMarkedInvisible;
+              ++W.counters.skippedByCellCache;
+              lastInvisible = true;
+              continue;
+            }
+          }
+        }
+        const glm::vec3 f = p - glm::vec3(base);
+        float s;
+        int nearest = 0;
+        if constexpr (Linear) {
+          const float c00 = lerp(v[0], v[1], f.x), c10 = lerp(v[2], v[3], f.x);
+          const float c01 = lerp(v[4], v[5], f.x), c11 = lerp(v[6], v[7], f.x);
+          s = lerp(lerp(c00, c10, f.y), lerp(c01, c11, f.y), f.z);
+        } else {
+          nearest = int(f.x >= 0.5f) | (int(f.y >= 0.5f) << 1) | (int(f.z >= 0.5f) << 2);
+          s = v[nearest];
+        }
+        ++W.counters.samples;
+
+        if constexpr (Mode == BlendMode::Maximum || Mode == BlendMode::Minimum) {
+          const bool better = Mode == BlendMode::Maximum ? s > r.extreme : s < r.extreme;
+          if (r.count == 0 || better) {
+            r.extreme = s;
+            r.depth = float(double(n) * P.sampleDistance);
+          }
+          r.count = 1;
+          continue;
+        } else if constexpr (Mode == BlendMode::Average) {
+          if (r.count == 0) r.depth = float(double(n) * P.sampleDistance);
+          r.sum += double(s);
+          ++r.count;
+          continue;
+        } else {
+          const float x = P.bins.position(s);
+          const int ti = int(x), ti1 = std::min(ti + 1, tableSize - 1);
+          const float tf = x - float(ti);
+          float a = Gradient && P.gradientOpacity ? lerp(rawAlpha[ti], rawAlpha[ti1], tf)
+                                                  : lerp(table[ti].a, table[ti1].a, tf);
+          if (!(a > 0.0f)) continue;
+          float rgb[3] = {lerp(table[ti].r, table[ti1].r, tf), lerp(table[ti].g, table[ti1].g, tf),
+                          lerp(table[ti].b, table[ti1].b, tf)};
+          if constexpr (Gradient) {
+            ++W.counters.samplesShaded;
+            glm::vec3 gi;
+            if constexpr (Linear) {
+              glm::vec3 g[8];
+              for (int c = 0; c < 8; ++c) g[c] = cornerGradient(P, W, data, cellAddress, off, base, local, c);
+              gi = lerp3(lerp3(lerp3(g[0], g[1], f.x), lerp3(g[2], g[3], f.x), f.y),
+                         lerp3(lerp3(g[4], g[5], f.x), lerp3(g[6], g[7], f.x), f.y), f.z);
+            } else {
+              gi = cornerGradient(P, W, data, cellAddress, off, base, local, nearest);
+            }
+            const glm::vec3 gw = toWorld(P.gradientToWorld, gi);
+            const float g2 = gw.x * gw.x + gw.y * gw.y + gw.z * gw.z;
+            if (P.gradientOpacity) {
+              const float gm = std::sqrt(g2);
+              const float gx = std::min(gm * P.table->gradientOpacityScale(), float(P.table->gradientOpacitySize() - 1));
+              a *= tableLookup(P.table->gradientOpacity(), P.table->gradientOpacitySize(), gx);
+              a = a >= 1.0f ? 1.0f : 1.0f - std::pow(1.0f - a, P.stepOverUnit);
+              if (!(a > 0.0f)) continue;
+            }
+            if (P.shading && g2 >= P.unshadedGradient2) {
+              const float ndl = std::min(1.0f, std::abs(gw.x * r.light.x + gw.y * r.light.y + gw.z * r.light.z) / std::sqrt(g2));
+              const float diffuse = P.ambient + P.diffuse * ndl;
+              const float spec = P.specular * tableLookup(P.specularPow, 1025, ndl * 1024.0f);
+              for (float& c : rgb) c = std::clamp(c * diffuse + spec, 0.0f, 1.0f);
+            }
+          }
+          const float wgt = (1.0f - r.rgba[3]) * a;
+          r.rgba[0] += wgt * rgb[0];
+          r.rgba[1] += wgt * rgb[1];
+          r.rgba[2] += wgt * rgb[2];
+          r.rgba[3] += wgt;
+          if (r.depth == std::numeric_limits<float>::infinity()) r.depth = float(double(n) * P.sampleDistance);
+          if (r.rgba[3] >= P.terminationThreshold) {
+            terminated = true;
+            ++W.counters.raysTerminatedEarly;
+            break;
+          }
+        }
+      }
+      r.n = n;
+      if (terminated || n > r.nLast) {
+        r.active = false;
+        continue;
+      }
+      route(P, W, id, brickOf(P, base), w);
+    }
+    queue.clear();
+  }
+}
+
+}  // namespace tessera::render

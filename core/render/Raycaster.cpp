@@ -1,0 +1,345 @@
+// SPDX-License-Identifier: MIT
+#include "core/render/Raycaster.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/render/BlockOrder.h"
+#include "core/render/EntryPointBuffer.h"
+#include "core/render/RayKernel.h"
+#include "core/render/RenderContract.h"
+#include "core/util/Error.h"
+#include "core/util/ThreadPool.h"
+#include "core/util/Timer.h"
+#include "core/volume/BrickedVolume.h"
+
+namespace tessera::render {
+
+using MarchFn = void (*)(const KernelParams&, WorkerState&, std::size_t, int);
+
+namespace {
+
+template <typename T, bool Linear>
+MarchFn selectForBlend(BlendMode mode, bool gradient) {
+  switch (mode) {
+    case BlendMode::Composite:
+      return gradient ? &marchBrick<T, Linear, true, BlendMode::Composite>
+                      : &marchBrick<T, Linear, false, BlendMode::Composite>;
+    case BlendMode::Maximum: return &marchBrick<T, Linear, false, BlendMode::Maximum>;
+    case BlendMode::Minimum: return &marchBrick<T, Linear, false, BlendMode::Minimum>;
+    case BlendMode::Average: return &marchBrick<T, Linear, false, BlendMode::Average>;
+  }
+  return nullptr;
+}
+
+// The one switch per frame that picks the kernel instantiation.
+MarchFn selectKernel(volume::VoxelType type, bool linear, BlendMode mode, bool gradient) {
+  return volume::dispatchVoxelType(type, [&](auto t) {
+    using T = decltype(t);
+    return linear ? selectForBlend<T, true>(mode, gradient) : selectForBlend<T, false>(mode, gradient);
+  });
+}
+
+}  // namespace
+
+struct Raycaster::Impl {
+  EngineOptions options;
+  std::unique_ptr<util::ThreadPool> pool;
+  std::shared_ptr<const volume::Volume> volume;
+  std::unique_ptr<volume::BrickedVolume> bricked;
+  transfer::TransferFunction tf;
+  std::unique_ptr<transfer::TransferTable> table;
+  std::vector<std::uint8_t> brickTransparent;
+  CellCache cells;
+  std::vector<WorkerState> workers;
+  std::vector<RayState> rays;
+  std::vector<std::vector<std::uint32_t>> queues;
+  EntryPointBuffer entry;
+  BlockOrder order;
+  std::vector<float> specularPow;
+  double specularPowFor = -1.0;
+  FrameStats stats;
+  double brickingMs = 0.0, classificationMs = 0.0;
+
+  void ensurePool() {
+    const int n = options.threads <= 0 ? util::ThreadPool::hardwareThreads() : options.threads;
+    if (!pool || pool->size() != n) pool = std::make_unique<util::ThreadPool>(n);
+    workers.resize(pool->size());
+  }
+
+  void rebrick(const std::shared_ptr<const volume::Volume>& v, const ProgressCallback& progress) {
+    util::Timer t;
+    auto b = std::make_unique<volume::BrickedVolume>(*v, options.brickSize, *pool, progress);
+    // Commit only after success: a failed or cancelled build keeps the previous volume.
+    bricked = std::move(b);
+    volume = v;
+    brickingMs = t.ms();
+    cells.reset(bricked->layout().brickCount(), options.brickSize);
+    queues.assign(bricked->layout().brickCount() * workers.size(), {});
+    order = BlockOrder();
+    table.reset();
+  }
+
+  void classify() {
+    util::Timer t;
+    table = std::make_unique<transfer::TransferTable>(tf, bricked->bins());
+    const auto& oct = bricked->octree();
+    brickTransparent.resize(bricked->layout().brickCount());
+    for (std::size_t b = 0; b < brickTransparent.size(); ++b)
+      brickTransparent[b] = table->transparent(oct.root(b).lo, oct.root(b).hi) ? 1 : 0;
+    cells.invalidate();
+    classificationMs = t.ms();
+  }
+
+  const float* specularTable(double power) {
+    if (power != specularPowFor) {
+      specularPow.resize(1025);
+      for (int i = 0; i <= 1024; ++i) specularPow[i] = float(std::pow(i / 1024.0, power));
+      specularPowFor = power;
+    }
+    return specularPow.data();
+  }
+
+  Image render(const Appearance& ap, const View& view);
+};
+
+Raycaster::Raycaster(const EngineOptions& options) : impl_(std::make_unique<Impl>()) { setOptions(options); }
+Raycaster::~Raycaster() = default;
+
+void Raycaster::setOptions(const EngineOptions& options) {
+  options.validate();
+  const bool rebrick = options.brickSize != impl_->options.brickSize;
+  impl_->options = options;
+  impl_->ensurePool();
+  if (impl_->volume && (rebrick || impl_->queues.size() != impl_->bricked->layout().brickCount() * impl_->workers.size())) {
+    if (rebrick) impl_->rebrick(impl_->volume, {});
+    impl_->queues.assign(impl_->bricked->layout().brickCount() * impl_->workers.size(), {});
+  }
+}
+const EngineOptions& Raycaster::options() const { return impl_->options; }
+
+void Raycaster::setVolume(std::shared_ptr<const volume::Volume> volume, const ProgressCallback& progress) {
+  if (!volume) throw util::Error("<engine>", "volume", "no volume given");
+  impl_->rebrick(volume, progress);
+}
+
+void Raycaster::setTransferFunction(const transfer::TransferFunction& tf) {
+  tf.validate();
+  impl_->tf = tf;
+  impl_->table.reset();
+  if (impl_->bricked) impl_->classify();
+}
+
+const FrameStats& Raycaster::lastStats() const { return impl_->stats; }
+double Raycaster::lastBrickingMs() const { return impl_->brickingMs; }
+double Raycaster::lastClassificationMs() const { return impl_->classificationMs; }
+
+double MemoryStats::accelerationFraction() const {
+  if (volumeBytes == 0) return 0.0;
+  const std::size_t padding = brickBytes > volumeBytes ? brickBytes - volumeBytes : 0;
+  return double(padding + octreeBytes + cellCacheBytes + gradientCacheBytes) / double(volumeBytes);
+}
+
+MemoryStats Raycaster::memory() const {
+  MemoryStats m;
+  const Impl& I = *impl_;
+  if (I.volume) m.volumeBytes = I.volume->byteSize();
+  if (I.bricked) {
+    m.brickBytes = I.bricked->byteSize();
+    m.octreeBytes = I.bricked->octree().byteSize() + I.brickTransparent.size() +
+                    2 * I.bricked->brickMin().size() * sizeof(float);
+  }
+  m.cellCacheBytes = I.cells.byteSize();
+  for (const auto& w : I.workers) m.gradientCacheBytes += w.gradients.byteSize();
+  m.frameBytes = I.rays.capacity() * sizeof(RayState) + I.entry.byteSize();
+  for (const auto& q : I.queues) m.frameBytes += q.capacity() * sizeof(std::uint32_t);
+  return m;
+}
+
+Image Raycaster::render(const Appearance& ap, const View& view) { return impl_->render(ap, view); }
+
+Image Raycaster::Impl::render(const Appearance& ap, const View& view) {
+  ap.validate();
+  view.validate();
+  if (!bricked) throw util::Error("<engine>", "render", "no volume set");
+  util::Timer total, stage;
+  stats = FrameStats();
+  stats.threads = pool->size();
+  const int k = options.subsample;
+  stats.subsample = k;
+  if (!table) classify();
+  const double dt = ap.sampleDistance;
+  table->setStep(dt / ap.opacityUnitDistance);
+
+  const volume::Geometry& geo = bricked->geometry();
+  const volume::BrickLayout& layout = bricked->layout();
+  const int rw = (view.width + k - 1) / k, rh = (view.height + k - 1) / k;
+  const std::size_t pixels = std::size_t(rw) * rh;
+  Image low(rw, rh);
+
+  glm::dvec3 boxLo, boxHi;
+  const bool anyBox = samplingBox(geo.dims, view.crop.enabled, view.crop.min, view.crop.max, boxLo, boxHi);
+  const bool composite = ap.blend == BlendMode::Composite;
+  const bool allTransparent = composite && table->fullyTransparent();
+
+  // Flat kernel view.
+  KernelParams P;
+  P.data = bricked->data<std::uint8_t>();
+  P.layout = &layout;
+  P.maxPosition = glm::vec3(geo.dims - 1);
+  P.cellMax = glm::max(geo.dims - 2, glm::ivec3(0));
+  P.shift = layout.shift();
+  P.mask = layout.mask();
+  P.brickSize = layout.brickSize();
+  P.brickVoxels = layout.brickVoxels();
+  P.table = table.get();
+  P.bins = bricked->bins();
+  P.stepOverUnit = float(dt / ap.opacityUnitDistance);
+  P.sampleDistance = dt;
+  P.shading = ap.shading.enabled;
+  P.gradientOpacity = table->usesGradientOpacity();
+  P.ambient = float(ap.shading.ambient);
+  P.diffuse = float(ap.shading.diffuse);
+  P.specular = float(ap.shading.specular);
+  P.specularPow = specularTable(ap.shading.specularPower);
+  const glm::dmat3 M = geo.indexToWorldMatrix(), Minv = glm::inverse(M);
+  P.gradientToWorld = glm::mat3(glm::transpose(Minv));
+  const double minSpacing = std::min({geo.spacing.x, geo.spacing.y, geo.spacing.z});
+  const double g0 = unshadedGradient(bricked->maxValue() - bricked->minValue(), minSpacing);
+  P.unshadedGradient2 = float(g0 * g0);
+  P.terminationThreshold = options.earlyTermination ? float(ap.terminationThreshold) : 2.0f;
+  P.cellCache = options.cellCache && composite;
+  P.gradientCache = options.gradientCache;
+  P.brickSkipping = options.brickSkipping && ap.blend != BlendMode::Average;
+  P.blend = ap.blend;
+  P.brickTransparent = brickTransparent.data();
+  P.brickMin = bricked->brickMin().data();
+  P.brickMax = bricked->brickMax().data();
+  P.cells = &cells;
+  P.queues = queues.data();
+  P.workers = int(workers.size());
+  const bool gradient = composite && (P.shading || P.gradientOpacity);
+  const MarchFn march = selectKernel(bricked->type(), ap.interpolation == Interpolation::Linear, ap.blend, gradient);
+  for (auto& w : workers) {
+    w.counters = FrameCounters();
+    if (gradient && P.gradientCache) w.gradients.resize(layout.brickSize());
+  }
+
+  const RayGenerator gen(view.camera, view.width, view.height);
+  const bool entryPoints = options.entryPoints && composite && anyBox && !allTransparent;
+  if (entryPoints) {
+    entry.compute(*bricked, *table, brickTransparent, boxLo, boxHi, gen, k, rw, rh, *pool);
+    stats.timings.entryPointsMs = stage.ms();
+    stage.reset();
+  }
+
+  // Ray setup: clip to the sampling box, find the lattice range, apply the entry point, queue.
+  rays.assign(pixels, RayState());
+  P.rays = rays.data();
+  const glm::dvec3 O = geo.origin;
+  if (anyBox && !allTransparent) {
+    pool->parallelFor(std::size_t(rh), [&](int w, std::size_t j) {
+      WorkerState& W = workers[w];
+      for (int i = 0; i < rw; ++i) {
+        const std::uint32_t id = std::uint32_t(j * rw + i);
+        const Ray ray = gen.ray((i + 0.5) * k, (double(j) + 0.5) * k);
+        const glm::dvec3 o = Minv * (ray.origin - O), d = Minv * ray.direction;
+        double t0, t1;
+        std::int64_t first, last;
+        if (!clipToBox(o, d, boxLo, boxHi, t0, t1) || !sampleRange(t0, t1, dt, first, last)) continue;
+        ++W.counters.rays;
+        RayState& r = rays[id];
+        r.nBase = r.n = first;
+        r.nLast = last;
+        r.origin = glm::vec3(o + (double(first) * dt) * d);
+        r.step = glm::vec3(dt * d);
+        r.light = glm::vec3(-ray.direction);
+        r.extreme = 0.0f;
+        if (entryPoints) {
+          const float te = entry.depth(id);
+          std::int64_t m = last + 1;
+          if (te != std::numeric_limits<float>::infinity())
+            m = std::max(first, std::int64_t(std::floor(double(te) / dt)) - 1);
+          W.counters.skippedByEntryPoint += std::uint64_t(std::min(m, last + 1) - first);
+          if (m > last) continue;
+          r.n = m;
+        }
+        r.active = true;
+        kernel::route(P, W, id, kernel::brickOf(P, kernel::cellBase(P, kernel::samplePosition(P, r, r.n))), w);
+      }
+    });
+  }
+  stats.timings.setupMs = stage.ms();
+  stage.reset();
+
+  // Block-wise traversal: lists front to back, bricks of a list in parallel.
+  if (anyBox && !allTransparent) {
+    if (gen.parallel()) {
+      const glm::vec3 dir(Minv * gen.forward());
+      const glm::ivec3 sign(dir.x >= 0 ? 1 : -1, dir.y >= 0 ? 1 : -1, dir.z >= 0 ? 1 : -1);
+      if (!order.sameAs(0, sign, layout.bricks())) order = BlockOrder::forParallel(layout.bricks(), dir);
+    } else {
+      const glm::vec3 eye = glm::clamp(glm::vec3(Minv * (gen.eye() - O)), glm::vec3(0.0f), P.maxPosition);
+      const glm::ivec3 eb = kernel::cellBase(P, eye) >> P.shift;
+      if (!order.sameAs(1, eb, layout.bricks())) order = BlockOrder::forPerspective(layout.bricks(), eb);
+    }
+    std::vector<std::uint32_t> active;
+    const std::size_t W = workers.size();
+    for (int l = 0; l < order.listCount(); ++l) {
+      active.clear();
+      for (std::size_t i = order.listStart(l); i < order.listStart(l + 1); ++i) {
+        const std::uint32_t b = order.bricks()[i];
+        for (std::size_t w = 0; w < W; ++w)
+          if (!queues[b * W + w].empty()) {
+            active.push_back(b);
+            break;
+          }
+      }
+      pool->parallelFor(active.size(), [&](int w, std::size_t i) { march(P, workers[w], active[i], w); });
+    }
+  }
+  stats.timings.traversalMs = stage.ms();
+  stage.reset();
+
+  // Finish: write pixels (classify MIP / MinIP / average once per ray), upsample if subsampled.
+  pool->parallelFor(std::size_t(rh), [&](int, std::size_t j) {
+    for (int i = 0; i < rw; ++i) {
+      const RayState& r = rays[j * rw + i];
+      float* px = low.pixel(i, int(j));
+      if (composite) {
+        std::copy(r.rgba, r.rgba + 4, px);
+      } else if (r.count > 0) {
+        const float s = ap.blend == BlendMode::Average ? float(r.sum / double(r.count)) : r.extreme;
+        kernel::classifyOnce(P, s, px);
+      }
+      low.depth[j * rw + i] = r.depth;
+    }
+  });
+  for (const auto& w : workers) stats.counters += w.counters;
+  Image out;
+  if (k == 1) {
+    out = std::move(low);
+  } else {
+    out = Image(view.width, view.height);
+    for (int y = 0; y < view.height; ++y)
+      for (int x = 0; x < view.width; ++x) {
+        const double u = std::clamp((x + 0.5) / k - 0.5, 0.0, double(rw - 1));
+        const double v = std::clamp((y + 0.5) / k - 0.5, 0.0, double(rh - 1));
+        const int i0 = int(u), j0 = int(v), i1 = std::min(i0 + 1, rw - 1), j1 = std::min(j0 + 1, rh - 1);
+        const float fu = float(u - i0), fv = float(v - j0);
+        float* o = out.pixel(x, y);
+        for (int c = 0; c < 4; ++c) {
+          const float top = kernel::lerp(low.pixel(i0, j0)[c], low.pixel(i1, j0)[c], fu);
+          const float bottom = kernel::lerp(low.pixel(i0, j1)[c], low.pixel(i1, j1)[c], fu);
+          o[c] = kernel::lerp(top, bottom, fv);
+        }
+        out.depth[std::size_t(y) * view.width + x] = low.depth[std::size_t(std::lround(v)) * rw + std::size_t(std::lround(u))];
+      }
+  }
+  stats.timings.finishMs = stage.ms();
+  stats.timings.totalMs = total.ms();
+  return out;
+}
+
+}  // namespace tessera::render
