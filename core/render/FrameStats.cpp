@@ -11,6 +11,7 @@ FrameCounters& FrameCounters::operator+=(const FrameCounters& o) {
   samplesShaded += o.samplesShaded;
   skippedByEntryPoint += o.skippedByEntryPoint;
   skippedByBrick += o.skippedByBrick;
+  skippedByNode += o.skippedByNode;
   skippedByCellCache += o.skippedByCellCache;
   cellsMarkedInvisible += o.cellsMarkedInvisible;
   raysTerminatedEarly += o.raysTerminatedEarly;
@@ -29,7 +30,7 @@ std::string FrameStats::toString() const {
     << ", traversal " << t.traversalMs << ", finish " << t.finishMs << ")\n"
     << "threads " << threads << ", subsample " << subsample << "\n"
     << "rays " << c.rays << ", samples " << c.samples << " (shaded " << c.samplesShaded << ")\n"
-    << "skipped samples: entry point " << c.skippedByEntryPoint << ", bricks " << c.skippedByBrick
+    << "skipped samples: entry point " << c.skippedByEntryPoint << ", bricks " << c.skippedByBrick << ", octree nodes " << c.skippedByNode
     << ", cell cache " << c.skippedByCellCache << "\n"
     << "cells marked invisible " << c.cellsMarkedInvisible << ", rays terminated early "
     << c.raysTerminatedEarly << "\n"

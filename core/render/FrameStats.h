@@ -13,6 +13,7 @@ struct FrameCounters {
   std::uint64_t samplesShaded = 0;      // samples that needed a gradient
   std::uint64_t skippedByEntryPoint = 0;  // lattice samples before the entry point
   std::uint64_t skippedByBrick = 0;       // lattice samples inside skipped (transparent) bricks
+  std::uint64_t skippedByNode = 0;        // lattice samples inside transparent octree nodes
   std::uint64_t skippedByCellCache = 0;   // samples in cells known invisible
   std::uint64_t cellsMarkedInvisible = 0;
   std::uint64_t raysTerminatedEarly = 0;

@@ -30,6 +30,7 @@
 #include "core/render/RenderSettings.h"
 #include "core/transfer/TransferTable.h"
 #include "core/volume/BrickLayout.h"
+#include "core/volume/MinMaxOctree.h"
 #include "core/volume/ValueBins.h"
 
 namespace tessera::render {
@@ -76,6 +77,9 @@ struct KernelParams {
   const float* brickMin = nullptr;                 // per brick value range (MIP / MinIP skipping)
   const float* brickMax = nullptr;
 
+  const volume::MinMaxOctree* octree = nullptr;  // node skipping inside bricks (with brickSkipping)
+  int leafShift = 0;                              // log2 of the octree's leaf size in cells
+
   RayState* rays = nullptr;
   CellCache* cells = nullptr;
   std::vector<std::uint32_t>* queues = nullptr;  // [brick * workers + worker]
@@ -115,26 +119,56 @@ inline bool brickSkippable(const KernelParams& P, const RayState& r, std::size_t
   return false;
 }
 
-// First sample index after n whose cell lies outside brick b (n's cell lies inside): a slab estimate
-// corrected by exact tests with the same position arithmetic the kernel uses.
-inline std::int64_t exitBrick(const KernelParams& P, const RayState& r, std::int64_t n, std::size_t b) {
-  const glm::ivec3 bc = P.layout->brickCoord(b);
+// First sample index after n whose cell base lies outside the cell box [lo, hi] (n's lies inside): a
+// slab estimate corrected by exact tests with the same position arithmetic the kernel uses, so the
+// result is exactly the first lattice sample outside whatever the estimate's rounding.
+inline std::int64_t exitRegion(const KernelParams& P, const RayState& r, std::int64_t n, const glm::ivec3& lo,
+                               const glm::ivec3& hi) {
   double tExit = std::numeric_limits<double>::infinity();
   for (int a = 0; a < 3; ++a) {
     const double s = r.step[a];
-    if (s == 0.0) continue;
-    const double lo = double(bc[a] << P.shift), hi = double((bc[a] + 1) << P.shift);
-    const double bound = s > 0.0 ? hi : lo;
-    if (s > 0.0 && hi > double(P.cellMax[a])) continue;  // the last brick extends to the volume's end
-    if (s < 0.0 && lo <= 0.0) continue;
-    tExit = std::min(tExit, (bound - double(r.origin[a])) / s);
+    if (s > 0.0 && hi[a] < P.cellMax[a])  // a box reaching the last cell extends to the volume's end
+      tExit = std::min(tExit, (double(hi[a] + 1) - double(r.origin[a])) / s);
+    else if (s < 0.0 && lo[a] > 0)
+      tExit = std::min(tExit, (double(lo[a]) - double(r.origin[a])) / s);
   }
   std::int64_t m = r.nLast + 1;
-  if (tExit < double(r.nLast - r.nBase)) m = std::max<std::int64_t>(n + 1, r.nBase + std::int64_t(std::floor(tExit)) - 1);
-  auto inside = [&](std::int64_t k) { return brickOf(P, cellBase(P, samplePosition(P, r, k))) == b; };
+  if (tExit < double(r.nLast - r.nBase))
+    m = std::max<std::int64_t>(n + 1, r.nBase + std::int64_t(std::floor(tExit)) - 1);
+  auto inside = [&](std::int64_t k) {
+    const glm::ivec3 b = cellBase(P, samplePosition(P, r, k));
+    return b.x >= lo.x && b.y >= lo.y && b.z >= lo.z && b.x <= hi.x && b.y <= hi.y && b.z <= hi.z;
+  };
   while (m - 1 > n && !inside(m - 1)) --m;
   while (m <= r.nLast && inside(m)) ++m;
   return m;
+}
+
+inline std::int64_t exitBrick(const KernelParams& P, const RayState& r, std::int64_t n, std::size_t b) {
+  const glm::ivec3 lo = P.layout->brickCoord(b) << P.shift;
+  return exitRegion(P, r, n, lo, lo + P.mask);
+}
+
+// If the octree leaf holding cell `local` of brick b is transparent, the cell box of the largest
+// transparent node containing it; false otherwise.
+inline bool transparentNode(const KernelParams& P, std::size_t b, const glm::ivec3& brickOrigin,
+                            const glm::ivec3& local, glm::ivec3& lo, glm::ivec3& hi) {
+  const volume::MinMaxOctree& oct = *P.octree;
+  int level = oct.levels() - 1;
+  glm::ivec3 c = local >> P.leafShift;
+  auto transparent = [&](int l, const glm::ivec3& x) {
+    const volume::BinRange& r = oct.node(b, oct.nodeIndex(l, x.x, x.y, x.z));
+    return P.table->transparent(r.lo, r.hi);
+  };
+  if (!transparent(level, c)) return false;
+  while (level > 0 && transparent(level - 1, c >> 1)) {
+    --level;
+    c >>= 1;
+  }
+  const int cells = oct.cellsPerNode(level);
+  lo = brickOrigin + c * cells;
+  hi = lo + (cells - 1);
+  return true;
 }
 
 // Queues ray id at brick b for worker w, first passing through any bricks it may skip.
@@ -225,6 +259,8 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
   using namespace kernel;
   const T* data = static_cast<const T*>(P.data);
   const glm::ivec3 bc = P.layout->brickCoord(b);
+  const glm::ivec3 brickOrigin = bc << P.shift;
+  const bool nodeSkipping = Mode == BlendMode::Composite && P.brickSkipping;
   const std::size_t brickBase = b * P.brickVoxels;
   const int B = P.brickSize;
   const transfer::TableEntry* table = P.table->entries();
@@ -253,6 +289,16 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
         const int cell = local.x + B * (local.y + B * local.z);
         bool newCell = false;
         if constexpr (Mode == BlendMode::Composite) {
+          if (nodeSkipping && cell != lastCell) {
+            glm::ivec3 lo, hi;
+            if (transparentNode(P, b, brickOrigin, local, lo, hi)) {
+              const std::int64_t m = exitRegion(P, r, n, lo, hi);
+              W.counters.skippedByNode += std::uint64_t(m - n);
+              lastCell = -1;
+              n = m - 1;  // the loop's ++n lands on m
+              continue;
+            }
+          }
           if (P.cellCache) {
             if (cell == lastCell) {
               if (lastInvisible) {

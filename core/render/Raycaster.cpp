@@ -216,6 +216,9 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view) {
   P.brickTransparent = brickTransparent.data();
   P.brickMin = bricked->brickMin().data();
   P.brickMax = bricked->brickMax().data();
+  P.octree = &bricked->octree();
+  P.leafShift = 0;
+  while ((1 << P.leafShift) < bricked->octree().leafCells()) ++P.leafShift;
   P.cells = &cells;
   P.queues = queues.data();
   P.workers = int(workers.size());

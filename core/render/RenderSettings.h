@@ -57,7 +57,7 @@ struct EngineOptions {
   int brickSize = 32;  // power of two, 2..256
   bool entryPoints = true;
   bool cellCache = true;
-  bool brickSkipping = true;
+  bool brickSkipping = true;  // transparent bricks and octree nodes skipped during traversal
   bool gradientCache = true;
   bool earlyTermination = true;
   int threads = 0;    // 0: one per hardware thread

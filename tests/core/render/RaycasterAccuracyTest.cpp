@@ -1,0 +1,146 @@
+// SPDX-License-Identifier: MIT
+// The engine against the reference renderer on the same scene (same contract, double precision, no
+// tables, no skipping), and against the analytic Marschner-Lobb field as the sample distance shrinks.
+// Bounds are stated per case: RMSE and max abs error on premultiplied RGBA in [0, 1].
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "core/render/Raycaster.h"
+#include "tests/reference/ImageMetrics.h"
+#include "tests/reference/ReferenceRenderer.h"
+#include "tests/support/TestScenes.h"
+
+namespace tessera::render {
+namespace {
+
+using testing::appearance;
+using testing::orbitView;
+
+struct AccuracyCase {
+  std::string name;
+  std::function<std::shared_ptr<const volume::Volume>()> volume;
+  std::function<transfer::TransferFunction()> tf;
+  bool shaded;
+  BlendMode blend;
+  bool parallel;
+  double rmseBound, maxBound;
+};
+
+std::vector<AccuracyCase> cases() {
+  auto ml = [] { return testing::fixture("marschner-lobb", {41, 41, 41}, volume::VoxelType::Float32); };
+  auto mlBand = [] { return testing::bandTF(0.45, 0.6); };
+  auto xray = [] { return testing::xrayRampTF(-1000, 3000); };
+  auto gradOp = [] {
+    transfer::TransferFunction tf = testing::softTissueTF();
+    tf.gradientOpacity = {{0, 0.0}, {50, 0.3}, {200, 1.0}};
+    return tf;
+  };
+  auto airTF = [] {
+    transfer::TransferFunction tf;
+    tf.color = {{-1024, {0.8, 0.9, 1.0}}, {500, {1, 1, 1}}};
+    tf.opacity = {{-1024, 0.9}, {500, 0.1}};
+    return tf;
+  };
+  const BlendMode C = BlendMode::Composite;
+  return {
+      // Measured (96x96, dt = half the smallest spacing): head cases rmse ~1e-6..3e-6, max <= 3e-4;
+      // Marschner-Lobb (float data, 4096 table bins) rmse ~1e-4, max ~7e-3. Bounds leave ~10x room.
+      {"head_bone_shaded", testing::ctHead, testing::boneTF, true, C, false, 3e-5, 3e-3},
+      {"head_bone_unshaded", testing::ctHead, testing::boneTF, false, C, true, 3e-5, 3e-3},
+      {"head_soft_shaded", testing::ctHead, testing::softTissueTF, true, C, true, 3e-5, 3e-3},
+      {"head_xray_shaded", testing::ctHead, xray, true, C, false, 3e-5, 3e-3},
+      {"head_gradient_opacity", testing::ctHead, gradOp, true, C, false, 3e-5, 3e-3},
+      {"head_mip", testing::ctHead, testing::boneTF, false, BlendMode::Maximum, true, 3e-5, 3e-3},
+      {"head_minip", testing::ctHead, airTF, false, BlendMode::Minimum, false, 3e-5, 3e-3},
+      {"head_average", testing::ctHead, xray, false, BlendMode::Average, true, 3e-5, 3e-3},
+      {"ml_band_shaded", ml, mlBand, true, C, false, 1e-3, 0.03},
+      {"ml_band_unshaded", ml, mlBand, false, C, true, 1e-3, 0.03},
+  };
+}
+
+class Accuracy : public ::testing::TestWithParam<int> {};
+
+TEST_P(Accuracy, EngineMatchesReference) {
+  const AccuracyCase c = cases()[GetParam()];
+  const auto vol = c.volume();
+  const double dt = 0.5 * std::min({vol->geometry().spacing.x, vol->geometry().spacing.y, vol->geometry().spacing.z});
+  Appearance a = appearance(c.shaded, dt);
+  a.blend = c.blend;
+  const View view = orbitView(vol->geometry(), 35.0, 15.0, c.parallel, 96);
+  Raycaster rc;
+  rc.setVolume(vol);
+  rc.setTransferFunction(c.tf());
+  const Image engine = rc.render(a, view);
+  const Image ref = reference::renderReference(*vol, c.tf(), a, view);
+  const reference::ImageError e = reference::compare(engine, ref);
+  RecordProperty("rmse", std::to_string(e.rmse));
+  RecordProperty("maxAbs", std::to_string(e.maxAbs));
+  std::printf("[ accuracy ] %-24s %s\n", c.name.c_str(), reference::toString(e).c_str());
+  double alpha = 0.0;
+  for (std::size_t i = 3; i < ref.rgba.size(); i += 4) alpha += ref.rgba[i];
+  ASSERT_GT(alpha, 10.0) << "scene renders (almost) nothing";
+  EXPECT_LT(e.rmse, c.rmseBound) << c.name;
+  EXPECT_LT(e.maxAbs, c.maxBound) << c.name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, Accuracy, ::testing::Range(0, int(cases().size())),
+                         [](const auto& info) { return cases()[info.param].name; });
+
+// Against the continuous Marschner-Lobb field: the reference at a very fine step stands in for the
+// integral; the engine's error must shrink as its step shrinks.
+TEST(Accuracy, ErrorShrinksWithSampleDistance) {
+  const auto vol = testing::fixture("marschner-lobb", {41, 41, 41}, volume::VoxelType::Float32);
+  const transfer::TransferFunction tf = testing::bandTF(0.3, 0.7);
+  const View view = orbitView(vol->geometry(), 20.0, 30.0, true, 64);
+  Appearance fine = appearance(false, 0.02);
+  fine.terminationThreshold = 1.0;
+  const Image truth = reference::renderReference(*vol, tf, fine, view);
+  Raycaster rc;
+  rc.setVolume(vol);
+  rc.setTransferFunction(tf);
+  double previous = 1e9;
+  for (double dt : {2.0, 1.0, 0.5, 0.25}) {
+    Appearance a = fine;
+    a.sampleDistance = dt;
+    const double err = reference::rmse(rc.render(a, view), truth);
+    std::printf("[ accuracy ] dt %.3f rmse vs fine reference %.5f\n", dt, err);
+    EXPECT_LT(err, previous) << "dt " << dt;
+    previous = err;
+  }
+  EXPECT_LT(previous, 0.01);
+}
+
+// A transfer-function change re-classifies: the image after the change equals a fresh engine's image
+// with the new function (so stale cell-cache bits or brick flags cannot survive), and the bricks are
+// not rebuilt.
+TEST(Reclassification, InvalidatesExactlyWhatItMust) {
+  const auto vol = testing::ctHead();
+  const View view = orbitView(vol->geometry(), 10.0, 10.0, false, 80);
+  const Appearance a = appearance(true, 0.8);
+  EngineOptions o;
+  o.threads = 2;
+  Raycaster rc(o);
+  rc.setVolume(vol);
+  const double brickingMs = rc.lastBrickingMs();
+  const std::size_t brickBytes = rc.memory().brickBytes;
+  rc.setTransferFunction(testing::boneTF());
+  rc.render(a, view);  // fills the cell cache with cells invisible under the bone preset
+  ASSERT_GT(rc.lastStats().counters.cellsMarkedInvisible, 0u);
+  rc.setTransferFunction(testing::softTissueTF());  // those cells are visible now
+  const Image changed = rc.render(a, view);
+  Raycaster fresh(o);
+  fresh.setVolume(vol);
+  fresh.setTransferFunction(testing::softTissueTF());
+  EXPECT_TRUE(reference::identical(changed, fresh.render(a, view)));
+  EXPECT_EQ(rc.lastBrickingMs(), brickingMs) << "a transfer-function change must not rebrick";
+  EXPECT_EQ(rc.memory().brickBytes, brickBytes);
+  EXPECT_LT(rc.lastClassificationMs(), 50.0);
+  // A second frame with an unchanged function reuses the cache: fewer cells newly marked.
+  rc.render(a, view);
+  EXPECT_EQ(rc.lastStats().counters.cellsMarkedInvisible, 0u) << "the cell cache must persist across frames";
+}
+
+}  // namespace
+}  // namespace tessera::render

@@ -1,0 +1,167 @@
+// SPDX-License-Identifier: MIT
+// Every acceleration on vs off, thread counts and brick sizes give the same image. The target is
+// bit-identical (skips change where work starts, never the arithmetic of a sample), and these tests
+// assert exactly that: any difference at all fails.
+#include <gtest/gtest.h>
+
+#include <functional>
+
+#include "core/render/Raycaster.h"
+#include "tests/reference/ImageMetrics.h"
+#include "tests/support/TestScenes.h"
+
+namespace tessera::render {
+namespace {
+
+using testing::appearance;
+using testing::orbitView;
+
+struct Scene {
+  std::string name;
+  std::function<std::shared_ptr<const volume::Volume>()> volume;
+  std::function<transfer::TransferFunction()> tf;
+  bool shaded;
+  double dt;
+};
+
+std::vector<Scene> scenes() {
+  return {
+      {"head_bone_shaded", testing::ctHead, testing::boneTF, true, 0.7},
+      {"head_soft_unshaded", testing::ctHead, testing::softTissueTF, false, 0.9},
+      {"head_xray_shaded", testing::ctHead, [] { return testing::xrayRampTF(-1000, 3000); }, true, 1.3},
+      {"ml_band_shaded", [] { return testing::fixture("marschner-lobb", {41, 41, 41}, volume::VoxelType::Float32); },
+       [] { return testing::bandTF(0.45, 0.6); }, true, 0.37},
+      {"sphere_u8_unshaded", [] { return testing::fixture("sphere", {30, 33, 35}, volume::VoxelType::UInt8); },
+       [] { return testing::bandTF(60, 250); }, false, 0.5},
+  };
+}
+
+Image renderWith(const Scene& s, const View& view, EngineOptions o, BlendMode blend = BlendMode::Composite,
+                 double threshold = 0.99) {
+  Raycaster rc(o);
+  rc.setVolume(s.volume());
+  rc.setTransferFunction(s.tf());
+  Appearance a = appearance(s.shaded, s.dt);
+  a.blend = blend;
+  a.terminationThreshold = threshold;
+  return rc.render(a, view);
+}
+
+void expectIdentical(const Image& a, const Image& b, const std::string& what) {
+  ASSERT_EQ(a.width, b.width);
+  EXPECT_TRUE(reference::identical(a, b)) << what << ": " << reference::differingPixels(a, b)
+                                          << " pixels differ, max abs " << reference::maxAbs(a, b);
+  EXPECT_EQ(a.depth, b.depth) << what << ": depth differs";
+}
+
+class Exactness : public ::testing::TestWithParam<std::tuple<int, bool>> {};
+
+TEST_P(Exactness, EachAccelerationOffGivesTheSameImage) {
+  const auto [sceneIndex, parallel] = GetParam();
+  const Scene s = scenes()[sceneIndex];
+  const View view = orbitView(s.volume()->geometry(), 30.0, 20.0, parallel, 96);
+  EngineOptions on;
+  on.threads = 2;
+  on.brickSize = 16;
+  const Image ref = renderWith(s, view, on);
+  double alpha = 0.0;
+  for (std::size_t i = 3; i < ref.rgba.size(); i += 4) alpha += ref.rgba[i];
+  ASSERT_GT(alpha, 10.0) << "scene renders (almost) nothing: the test would prove little";
+  const std::pair<const char*, bool EngineOptions::*> switches[] = {
+      {"entryPoints", &EngineOptions::entryPoints},
+      {"cellCache", &EngineOptions::cellCache},
+      {"brickSkipping", &EngineOptions::brickSkipping},
+      {"gradientCache", &EngineOptions::gradientCache}};
+  for (const auto& [name, member] : switches) {
+    EngineOptions off = on;
+    off.*member = false;
+    expectIdentical(ref, renderWith(s, view, off), s.name + " without " + name);
+  }
+  EngineOptions none = on;
+  none.entryPoints = none.cellCache = none.brickSkipping = none.gradientCache = false;
+  expectIdentical(ref, renderWith(s, view, none), s.name + " without any acceleration");
+}
+
+TEST_P(Exactness, EarlyTerminationAtThresholdOneIsExact) {
+  const auto [sceneIndex, parallel] = GetParam();
+  const Scene s = scenes()[sceneIndex];
+  const View view = orbitView(s.volume()->geometry(), -50.0, 10.0, parallel, 64);
+  EngineOptions on;
+  on.threads = 2;
+  EngineOptions off = on;
+  off.earlyTermination = false;
+  expectIdentical(renderWith(s, view, on, BlendMode::Composite, 1.0), renderWith(s, view, off, BlendMode::Composite, 1.0),
+                  s.name + " early termination at 1.0");
+}
+
+TEST_P(Exactness, BrickSizesGiveTheSameImage) {
+  const auto [sceneIndex, parallel] = GetParam();
+  const Scene s = scenes()[sceneIndex];
+  const View view = orbitView(s.volume()->geometry(), 100.0, -35.0, parallel, 64);
+  EngineOptions o;
+  o.threads = 2;
+  o.brickSize = 32;
+  const Image ref = renderWith(s, view, o);
+  for (int b : {8, 16, 64}) {
+    o.brickSize = b;
+    expectIdentical(ref, renderWith(s, view, o), s.name + " brick size " + std::to_string(b));
+  }
+}
+
+TEST_P(Exactness, ThreadCountsGiveBitIdenticalImages) {
+  const auto [sceneIndex, parallel] = GetParam();
+  const Scene s = scenes()[sceneIndex];
+  const View view = orbitView(s.volume()->geometry(), 200.0, 60.0, parallel, 80);
+  EngineOptions o;
+  o.threads = 1;
+  const Image ref = renderWith(s, view, o);
+  for (int t : {2, 7}) {
+    o.threads = t;
+    expectIdentical(ref, renderWith(s, view, o), s.name + " threads " + std::to_string(t));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, Exactness, ::testing::Combine(::testing::Range(0, 5), ::testing::Bool()),
+                         [](const auto& info) {
+                           return scenes()[std::get<0>(info.param)].name +
+                                  (std::get<1>(info.param) ? "_parallel" : "_perspective");
+                         });
+
+// Skipping for the other blend modes: MIP / MinIP brick skipping on vs off.
+TEST(Exactness, ExtremeBlendModesSkipExactly) {
+  const Scene s = scenes()[0];
+  for (BlendMode m : {BlendMode::Maximum, BlendMode::Minimum, BlendMode::Average})
+    for (bool parallel : {true, false}) {
+      const View view = orbitView(s.volume()->geometry(), 15.0, 5.0, parallel, 64);
+      EngineOptions on;
+      on.threads = 2;
+      on.brickSize = 16;
+      EngineOptions off = on;
+      off.brickSkipping = off.entryPoints = off.cellCache = false;
+      expectIdentical(renderWith(s, view, on, m), renderWith(s, view, off, m),
+                      "blend " + std::to_string(int(m)) + (parallel ? " parallel" : " perspective"));
+    }
+}
+
+// A camera inside the volume (perspective) and cropping keep exactness too.
+TEST(Exactness, CameraInsideAndCropped) {
+  const Scene s = scenes()[1];
+  const auto vol = s.volume();
+  View view = orbitView(vol->geometry(), 0.0, 0.0, false, 72);
+  view.camera.position = vol->geometry().centre() + glm::dvec3(0, -30, 10);
+  view.camera.viewAngle = 90.0;
+  for (bool crop : {false, true}) {
+    view.crop.enabled = crop;
+    view.crop.min = {40, 30, 10};
+    view.crop.max = {200, 220, 90};
+    EngineOptions on;
+    on.threads = 2;
+    on.brickSize = 16;
+    EngineOptions off = on;
+    off.brickSkipping = off.entryPoints = off.cellCache = off.gradientCache = false;
+    expectIdentical(renderWith(s, view, on), renderWith(s, view, off), crop ? "inside, cropped" : "inside");
+  }
+}
+
+}  // namespace
+}  // namespace tessera::render
