@@ -39,6 +39,7 @@ namespace tessera::render {
 struct RayState {
   glm::vec3 origin{0.0f};  // index-space position of sample nBase
   glm::vec3 step{0.0f};    // index-space offset between consecutive samples
+  glm::dvec3 invStep{0.0}; // 1 / step per axis (0 where step is 0), for region exits
   glm::vec3 light{0.0f};   // world-space unit vector towards the headlight (-ray direction)
   std::int64_t nBase = 0, n = 0, nLast = -1;
   float rgba[4] = {0, 0, 0, 0};
@@ -126,20 +127,25 @@ inline std::int64_t exitRegion(const KernelParams& P, const RayState& r, std::in
                                const glm::ivec3& hi) {
   double tExit = std::numeric_limits<double>::infinity();
   for (int a = 0; a < 3; ++a) {
-    const double s = r.step[a];
-    if (s > 0.0 && hi[a] < P.cellMax[a])  // a box reaching the last cell extends to the volume's end
-      tExit = std::min(tExit, (double(hi[a] + 1) - double(r.origin[a])) / s);
-    else if (s < 0.0 && lo[a] > 0)
-      tExit = std::min(tExit, (double(lo[a]) - double(r.origin[a])) / s);
+    const float s = r.step[a];
+    if (s > 0.0f && hi[a] < P.cellMax[a])  // a box reaching the last cell extends to the volume's end
+      tExit = std::min(tExit, (double(hi[a] + 1) - double(r.origin[a])) * r.invStep[a]);
+    else if (s < 0.0f && lo[a] > 0)
+      tExit = std::min(tExit, (double(lo[a]) - double(r.origin[a])) * r.invStep[a]);
   }
-  std::int64_t m = r.nLast + 1;
-  if (tExit < double(r.nLast - r.nBase))
-    m = std::max<std::int64_t>(n + 1, r.nBase + std::int64_t(std::floor(tExit)) - 1);
   auto inside = [&](std::int64_t k) {
     const glm::ivec3 b = cellBase(P, samplePosition(P, r, k));
     return b.x >= lo.x && b.y >= lo.y && b.z >= lo.z && b.x <= hi.x && b.y <= hi.y && b.z <= hi.z;
   };
-  while (m - 1 > n && !inside(m - 1)) --m;
+  // The estimate sits a sample before the exit; only if rounding put it past the exit walk back.
+  std::int64_t m = r.nLast + 1;
+  if (tExit < double(r.nLast - r.nBase)) {
+    m = std::max<std::int64_t>(n + 1, r.nBase + std::int64_t(std::floor(tExit)) - 1);
+    if (!inside(m - 1))
+      while (m - 1 > n && !inside(m - 1)) --m;
+  } else if (m - 1 > n && !inside(m - 1)) {
+    while (m - 1 > n && !inside(m - 1)) --m;
+  }
   while (m <= r.nLast && inside(m)) ++m;
   return m;
 }
@@ -221,8 +227,18 @@ inline glm::vec3 cornerGradient(const KernelParams& P, WorkerState& W, const T* 
   return gridGradient(P, data, cellAddress + off[corner], base + d);
 }
 
-inline glm::vec3 lerp3(const glm::vec3& a, const glm::vec3& b, float f) {
-  return {lerp(a.x, b.x, f), lerp(a.y, b.y, f), lerp(a.z, b.z, f)};
+// Trilinear blend of the 8 corner vectors through the corner weights (cheaper than 7 vector lerps).
+inline glm::vec3 trilinearBlend(const glm::vec3 g[8], const glm::vec3& f) {
+  const float x0 = 1.0f - f.x, y0 = 1.0f - f.y, z0 = 1.0f - f.z;
+  const float w[8] = {x0 * y0 * z0, f.x * y0 * z0, x0 * f.y * z0, f.x * f.y * z0,
+                      x0 * y0 * f.z, f.x * y0 * f.z, x0 * f.y * f.z, f.x * f.y * f.z};
+  glm::vec3 out(0.0f);
+  for (int c = 0; c < 8; ++c) {
+    out.x += w[c] * g[c].x;
+    out.y += w[c] * g[c].y;
+    out.z += w[c] * g[c].z;
+  }
+  return out;
 }
 
 inline glm::vec3 toWorld(const glm::mat3& m, const glm::vec3& g) {
@@ -276,8 +292,12 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
     std::vector<std::uint32_t>& queue = P.queues[b * std::size_t(P.workers) + qw];
     for (const std::uint32_t id : queue) {
       RayState& r = P.rays[id];
-      int lastCell = -1;
+      int lastCell = -1;  // cell whose invisibility was last decided
       bool lastInvisible = false;
+      int loadedCell = -1;  // cell whose corner values (and gradients) are loaded: consecutive samples
+      bool gradientsLoaded = false;  // of a ray often share a cell, so they share the fetches
+      float v[8] = {};
+      glm::vec3 g[8]{};
       std::int64_t n = r.n;
       bool terminated = false;
       glm::ivec3 base{0};
@@ -318,8 +338,11 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
         }
         const std::size_t cellAddress = brickBase + std::size_t(cell);
         const auto& off = P.layout->cellOffsets(volume::BrickLayout::cellCase(local.x, local.y, local.z, P.mask));
-        float v[8];
-        for (int c = 0; c < 8; ++c) v[c] = float(data[cellAddress + off[c]]);
+        if (cell != loadedCell) {
+          for (int c = 0; c < 8; ++c) v[c] = float(data[cellAddress + off[c]]);
+          loadedCell = cell;
+          gradientsLoaded = false;
+        }
         if constexpr (Mode == BlendMode::Composite) {
           if (newCell) {
             float lo = v[0], hi = v[0];
@@ -376,10 +399,11 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
             ++W.counters.samplesShaded;
             glm::vec3 gi;
             if constexpr (Linear) {
-              glm::vec3 g[8];
-              for (int c = 0; c < 8; ++c) g[c] = cornerGradient(P, W, data, cellAddress, off, base, local, c);
-              gi = lerp3(lerp3(lerp3(g[0], g[1], f.x), lerp3(g[2], g[3], f.x), f.y),
-                         lerp3(lerp3(g[4], g[5], f.x), lerp3(g[6], g[7], f.x), f.y), f.z);
+              if (!gradientsLoaded) {
+                for (int c = 0; c < 8; ++c) g[c] = cornerGradient(P, W, data, cellAddress, off, base, local, c);
+                gradientsLoaded = true;
+              }
+              gi = trilinearBlend(g, f);
             } else {
               gi = cornerGradient(P, W, data, cellAddress, off, base, local, nearest);
             }

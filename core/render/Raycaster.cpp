@@ -257,6 +257,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view) {
         r.nLast = last;
         r.origin = glm::vec3(o + (double(first) * dt) * d);
         r.step = glm::vec3(dt * d);
+        for (int a = 0; a < 3; ++a) r.invStep[a] = r.step[a] != 0.0f ? 1.0 / double(r.step[a]) : 0.0;
         r.light = glm::vec3(-ray.direction);
         r.extreme = 0.0f;
         if (entryPoints) {

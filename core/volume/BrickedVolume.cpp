@@ -20,28 +20,73 @@ T sanitized(T v, double lo, double hi) {
   return v;
 }
 
+// Per-worker scratch: the brick plus the layer shared with the next brick, and the leaf reductions.
+template <typename T>
+struct BrickScratch {
+  std::vector<T> ext;           // (B+1)^3 samples, source index clamped (replicated edges)
+  std::vector<T> lo[3], hi[3];  // separable min / max after reducing x, then y, then z
+};
+
 template <typename T>
 void brickOne(const Volume& src, const BrickLayout& layout, const ValueBins& bins, MinMaxOctree& octree,
-              std::size_t brick, T* dst, float& brickMin, float& brickMax) {
+              std::size_t brick, T* dst, float& brickMin, float& brickMax, BrickScratch<T>& S) {
   const glm::ivec3 d = src.dims();
-  const int B = layout.brickSize();
+  const int B = layout.brickSize(), E = B + 1;
   const glm::ivec3 b0 = layout.brickCoord(brick) * B;
   const T* s = src.data<T>();
-  const double lo = src.minValue(), hi = src.maxValue();
-  T* out = dst + brick * layout.brickVoxels();
-  // Copy with replicated padding: clamp the source index.
-  for (int lz = 0; lz < B; ++lz) {
-    const int k = std::min(b0.z + lz, d.z - 1);
-    for (int ly = 0; ly < B; ++ly) {
-      const int j = std::min(b0.y + ly, d.y - 1);
+  const double vlo = src.minValue(), vhi = src.maxValue();
+  // Gather the extended brick once from the source; rows inside the volume are plain copies.
+  S.ext.resize(std::size_t(E) * E * E);
+  for (int z = 0; z < E; ++z) {
+    const int k = std::min(b0.z + z, d.z - 1);
+    for (int y = 0; y < E; ++y) {
+      const int j = std::min(b0.y + y, d.y - 1);
       const T* row = s + src.linearIndex(0, j, k);
-      T* o = out + std::size_t(B) * (ly + std::size_t(B) * lz);
-      for (int lx = 0; lx < B; ++lx) o[lx] = sanitized(row[std::min(b0.x + lx, d.x - 1)], lo, hi);
+      T* e = S.ext.data() + std::size_t(E) * (y + std::size_t(E) * z);
+      const int inside = std::clamp(d.x - b0.x, 0, E);
+      std::copy(row + b0.x, row + b0.x + inside, e);
+      std::fill(e + inside, e + E, row[d.x - 1]);
+      if constexpr (std::is_floating_point_v<T>)
+        for (int x = 0; x < E; ++x) e[x] = sanitized(e[x], vlo, vhi);
     }
   }
-  // Leaves: the sample interval of the cells they cover. Cells with base beyond max(dim-2, 0) are never
-  // sampled (RenderContract: cell base clamp), so a leaf made only of such cells is empty.
+  T* out = dst + brick * layout.brickVoxels();
+  for (int z = 0; z < B; ++z)
+    for (int y = 0; y < B; ++y) {
+      const T* e = S.ext.data() + std::size_t(E) * (y + std::size_t(E) * z);
+      std::copy(e, e + B, out + std::size_t(B) * (y + std::size_t(B) * z));
+    }
+  // Leaves: min / max over each leaf's (leaf + 1)^3 corner samples, reduced one axis at a time. Edge
+  // replication means windows reaching past the volume see no new values; leaves whose first cell is
+  // past the last sampled cell (base clamp) are empty.
   const int leaf = octree.leafCells(), level = octree.levels() - 1, n = 1 << level;
+  auto reduce = [&](int axis, const T* inLo, const T* inHi, std::vector<T>& oLo, std::vector<T>& oHi,
+                    glm::ivec3 in) {
+    glm::ivec3 o = in;
+    o[axis] = n;
+    oLo.resize(std::size_t(o.x) * o.y * o.z);
+    oHi.resize(oLo.size());
+    const std::size_t stride = axis == 0 ? 1 : axis == 1 ? std::size_t(in.x) : std::size_t(in.x) * in.y;
+    for (int z = 0; z < o.z; ++z)
+      for (int y = 0; y < o.y; ++y)
+        for (int x = 0; x < o.x; ++x) {
+          glm::ivec3 p(x, y, z);
+          p[axis] *= leaf;
+          const std::size_t base = std::size_t(p.x) + std::size_t(in.x) * (p.y + std::size_t(in.y) * p.z);
+          T mn = inLo[base], mx = inHi[base];
+          for (int t = 1; t <= leaf; ++t) {
+            mn = std::min(mn, inLo[base + t * stride]);
+            mx = std::max(mx, inHi[base + t * stride]);
+          }
+          const std::size_t oi = std::size_t(x) + std::size_t(o.x) * (y + std::size_t(o.y) * z);
+          oLo[oi] = mn;
+          oHi[oi] = mx;
+        }
+    return o;
+  };
+  glm::ivec3 sz = reduce(0, S.ext.data(), S.ext.data(), S.lo[0], S.hi[0], glm::ivec3(E));
+  sz = reduce(1, S.lo[0].data(), S.hi[0].data(), S.lo[1], S.hi[1], sz);
+  reduce(2, S.lo[1].data(), S.hi[1].data(), S.lo[2], S.hi[2], sz);
   const glm::ivec3 cellMax = glm::max(d - 2, glm::ivec3(0));
   brickMin = std::numeric_limits<float>::infinity();
   brickMax = -brickMin;
@@ -51,21 +96,11 @@ void brickOne(const Volume& src, const BrickLayout& layout, const ValueBins& bin
         const glm::ivec3 c0 = b0 + glm::ivec3(x, y, z) * leaf;
         BinRange r{0xFFFF, 0};
         if (c0.x <= cellMax.x && c0.y <= cellMax.y && c0.z <= cellMax.z) {
-          const glm::ivec3 c1 = glm::min(c0 + (leaf - 1), cellMax);
-          const glm::ivec3 v1 = glm::min(c1 + 1, d - 1);
-          T vmin = std::numeric_limits<T>::max(), vmax = std::numeric_limits<T>::lowest();
-          for (int k = c0.z; k <= v1.z; ++k)
-            for (int j = c0.y; j <= v1.y; ++j) {
-              const T* row = s + src.linearIndex(0, j, k);
-              for (int i = c0.x; i <= v1.x; ++i) {
-                const T v = sanitized(row[i], lo, hi);
-                vmin = std::min(vmin, v);
-                vmax = std::max(vmax, v);
-              }
-            }
-          r = {bins.lowBin(float(vmin)), bins.highBin(float(vmax))};
-          brickMin = std::min(brickMin, float(vmin));
-          brickMax = std::max(brickMax, float(vmax));
+          const std::size_t i = std::size_t(x) + std::size_t(n) * (y + std::size_t(n) * z);
+          const float mn = float(S.lo[2][i]), mx = float(S.hi[2][i]);
+          r = {bins.lowBin(mn), bins.highBin(mx)};
+          brickMin = std::min(brickMin, mn);
+          brickMax = std::max(brickMax, mx);
         }
         octree.node(brick, octree.nodeIndex(level, x, y, z)) = r;
       }
@@ -80,7 +115,8 @@ BrickedVolume::BrickedVolume(const Volume& src, int brickSize, util::ThreadPool&
   max_ = src.maxValue();
   bins_ = ValueBins::forRange(type_, min_, max_);
   octree_ = MinMaxOctree(brickSize, layout_.brickCount());
-  bytes_.resize(layout_.paddedVoxels() * voxelSize(type_));
+  bytes_.reset(new std::byte[layout_.paddedVoxels() * voxelSize(type_)]);  // every byte is written below
+  byteSize_ = layout_.paddedVoxels() * voxelSize(type_);
   brickMin_.resize(layout_.brickCount());
   brickMax_.resize(layout_.brickCount());
 
@@ -91,10 +127,11 @@ BrickedVolume::BrickedVolume(const Volume& src, int brickSize, util::ThreadPool&
   const std::size_t reportEvery = std::max<std::size_t>(1, total / 100);
   dispatchVoxelType(type_, [&](auto t) {
     using T = decltype(t);
-    T* dst = reinterpret_cast<T*>(bytes_.data());
-    pool.parallelFor(total, [&](int, std::size_t brick) {
+    T* dst = reinterpret_cast<T*>(bytes_.get());
+    std::vector<BrickScratch<T>> scratch(pool.size());
+    pool.parallelFor(total, [&](int w, std::size_t brick) {
       if (cancelled.load(std::memory_order_relaxed)) return;
-      brickOne<T>(src, layout_, bins_, octree_, brick, dst, brickMin_[brick], brickMax_[brick]);
+      brickOne<T>(src, layout_, bins_, octree_, brick, dst, brickMin_[brick], brickMax_[brick], scratch[w]);
       const std::size_t n = done.fetch_add(1) + 1;
       if (progress && (n % reportEvery == 0 || n == total)) {
         std::lock_guard lock(progressMutex);

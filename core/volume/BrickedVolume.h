@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "core/volume/BrickLayout.h"
@@ -46,9 +47,9 @@ class BrickedVolume {
 
   template <typename T>
   const T* data() const {
-    return reinterpret_cast<const T*>(bytes_.data());
+    return reinterpret_cast<const T*>(bytes_.get());
   }
-  std::size_t byteSize() const { return bytes_.size(); }
+  std::size_t byteSize() const { return byteSize_; }
   // The sample at (i, j, k) through the bricked address (tests).
   double value(int i, int j, int k) const;
 
@@ -60,7 +61,8 @@ class BrickedVolume {
   MinMaxOctree octree_;
   double min_ = 0.0, max_ = 0.0;
   std::vector<float> brickMin_, brickMax_;
-  std::vector<std::byte> bytes_;
+  std::unique_ptr<std::byte[]> bytes_;
+  std::size_t byteSize_ = 0;
 };
 
 }  // namespace tessera::volume
