@@ -25,11 +25,12 @@ endif()
 find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
 
-add_subdirectory(core)
-add_subdirectory(app)
-
+# Before any add_subdirectory: enable_testing() is directory-scoped.
 if(TESSERA_BUILD_TESTS)
   enable_testing()
 endif()
+
+add_subdirectory(core)
+add_subdirectory(app)
 # tests/ always provides the reference renderer (tessera-render --renderer reference uses it).
 add_subdirectory(tests)

@@ -41,7 +41,8 @@ Camera fitCamera(const volume::Geometry& geometry, std::string_view view, double
     throw util::Error(kSource, "view",
                       "unknown view '" + std::string(view) +
                           "' (expected anterior, posterior, left, right, superior or inferior)");
-  if (!(zoom > 0.0) || !std::isfinite(zoom)) throw util::Error(kSource, "zoom", "must be positive and finite");
+  if (!(zoom > 0.0) || !std::isfinite(zoom))
+    throw util::Error(kSource, "zoom", "must be positive and finite");
   if (!std::isfinite(azimuth)) throw util::Error(kSource, "azimuth", "must be finite");
   if (!std::isfinite(elevation)) throw util::Error(kSource, "elevation", "must be finite");
   if (!(viewAngle > 0.0 && viewAngle < 180.0))

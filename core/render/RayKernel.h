@@ -194,10 +194,20 @@ inline void route(const KernelParams& P, WorkerState& W, std::uint32_t id, std::
   P.queues[b * std::size_t(P.workers) + w].push_back(id);
 }
 
-// Index-space central-difference gradient at grid point g (address a), clamped at the volume borders
-// through the 26-neighbourhood table.
+// Index-space central-difference gradient at grid point g (address a), clamped at the volume borders.
+// Grid points off the brick's faces read their 6 neighbours inside the brick (for a grid point on the
+// volume's high border the +1 neighbour is the replicated padding, which is exactly the clamp); the
+// others go through the 26-neighbourhood table. Both read the same samples, so the result is the same.
 template <typename T>
 inline glm::vec3 gridGradient(const KernelParams& P, const T* data, std::size_t a, const glm::ivec3& g) {
+  const unsigned inner = unsigned(P.mask - 1);
+  const glm::ivec3 l = g & P.mask;
+  if (unsigned(l.x - 1) < inner && unsigned(l.y - 1) < inner && unsigned(l.z - 1) < inner) {
+    const std::ptrdiff_t B = P.brickSize, B2 = std::ptrdiff_t(P.brickSize) * P.brickSize;
+    const T* c = data + a;
+    return {0.5f * (float(c[1]) - float(c[-1])), 0.5f * (float(c[B]) - float(c[-B])),
+            0.5f * (float(c[B2]) - float(c[-B2]))};
+  }
   const volume::BrickLayout& L = *P.layout;
   const int c = L.neighbourCase(g.x, g.y, g.z), m = L.borderMask(g.x, g.y, g.z);
   auto at = [&](int dx, int dy, int dz) {

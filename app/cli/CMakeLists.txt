@@ -1,0 +1,48 @@
+# SPDX-License-Identifier: MIT
+# tessera-render: the headless renderer (scene file in, PNG / EXR / PFM out).
+if(NOT TARGET OpenImageIO::OpenImageIO)
+  find_package(OpenImageIO CONFIG REQUIRED)
+endif()
+add_executable(tessera-render RenderMain.cpp)
+target_link_libraries(tessera-render PRIVATE tessera_core tessera_reference tessera_image OpenImageIO::OpenImageIO)
+target_compile_definitions(tessera-render PRIVATE TESSERA_VERSION="${PROJECT_VERSION}")
+
+if(TESSERA_BUILD_TESTS)
+  # End-to-end runs of the program. RunRenderTest.cmake checks the exit code, the files written and the
+  # messages; arguments are separated by '|' (a ';' would split the add_test argument).
+  set(_scenes ${PROJECT_SOURCE_DIR}/tests/scenes)
+  set(_out ${CMAKE_CURRENT_BINARY_DIR}/test-output)
+  set(_run ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:tessera-render> -DOUTPUT_DIR=${_out})
+  set(_script -P ${CMAKE_CURRENT_SOURCE_DIR}/RunRenderTest.cmake)
+
+  add_test(NAME tessera_render.engine_png
+           COMMAND ${_run} "-DARGS=${_scenes}/sphere-small.json|-o|${_out}/sphere-engine.png|--stats"
+                   "-DFILES=${_out}/sphere-engine.png" -DEXIT=0 "-DSTDOUT=${_out}/sphere-engine\\.png" ${_script})
+  add_test(NAME tessera_render.engine_exr_depth
+           COMMAND ${_run}
+                   "-DARGS=${_scenes}/sphere-small.json|-o|${_out}/sphere-engine.exr|--depth|${_out}/sphere-depth.pfm"
+                   "-DFILES=${_out}/sphere-engine.exr|${_out}/sphere-depth.pfm" -DEXIT=0 ${_script})
+  add_test(NAME tessera_render.reference_pfm
+           COMMAND ${_run}
+                   "-DARGS=${_scenes}/sphere-small.json|-o|${_out}/sphere-reference.pfm|--renderer|reference|--size|40x24"
+                   "-DFILES=${_out}/sphere-reference.pfm|${_out}/sphere-reference.alpha.pfm" -DEXIT=0 ${_script})
+  add_test(NAME tessera_render.reference_png_alpha
+           COMMAND ${_run}
+                   "-DARGS=${_scenes}/sphere-small.json|-o|${_out}/sphere-reference.png|--renderer|reference|--alpha"
+                   "-DFILES=${_out}/sphere-reference.png" -DEXIT=0 ${_script})
+  add_test(NAME tessera_render.missing_volume
+           COMMAND ${_run} "-DARGS=${_scenes}/missing-volume.json|-o|${_out}/missing.png"
+                   "-DNO_FILES=${_out}/missing.png" -DEXIT=1 "-DSTDERR=no-such-volume\\.nrrd" ${_script})
+  add_test(NAME tessera_render.missing_scene
+           COMMAND ${_run} "-DARGS=${_out}/no-such-scene.json|-o|${_out}/none.png"
+                   "-DNO_FILES=${_out}/none.png" -DEXIT=1 "-DSTDERR=no-such-scene\\.json" ${_script})
+  add_test(NAME tessera_render.bad_arguments
+           COMMAND ${_run} "-DARGS=${_scenes}/sphere-small.json|-o|${_out}/bad.tiff" -DEXIT=2 "-DSTDERR=Usage:"
+                   ${_script})
+  add_test(NAME tessera_render.version
+           COMMAND ${_run} "-DARGS=--version" -DEXIT=0 "-DSTDOUT=tessera-render ${PROJECT_VERSION}" ${_script})
+  set_tests_properties(tessera_render.engine_png tessera_render.engine_exr_depth tessera_render.reference_pfm
+                       tessera_render.reference_png_alpha tessera_render.missing_volume
+                       tessera_render.missing_scene tessera_render.bad_arguments tessera_render.version
+                       PROPERTIES TIMEOUT 300 LABELS cli)
+endif()

@@ -1,0 +1,680 @@
+// SPDX-License-Identifier: MIT
+#include "core/io/Scene.h"
+
+#include <algorithm>
+#include <cctype>
+#include <climits>
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include "core/io/NrrdVolumeIO.h"
+#include "core/io/RawVolumeIO.h"
+#include "core/render/CameraFit.h"
+#include "core/util/Error.h"
+#include "core/util/Json.h"
+
+namespace tessera::io {
+namespace {
+
+using util::Json;
+namespace fs = std::filesystem;
+
+constexpr std::uintmax_t kMaxSceneBytes = 16u << 20;
+constexpr long long kMaxExactInteger = 1LL << 53;
+
+const std::initializer_list<std::string_view> kFixtureNames = {"sphere", "ramp", "marschner-lobb",
+                                                               "single-voxel", "constant"};
+const std::initializer_list<std::string_view> kViewNames = {"anterior", "posterior", "left",
+                                                            "right",    "superior",  "inferior"};
+const std::initializer_list<std::string_view> kVoxelTypes = {"uint8", "int16", "uint16", "float32"};
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+// Optimal string alignment distance (Levenshtein plus adjacent transpositions), case-insensitive:
+// "veiwAngle" is one edit from "viewAngle".
+std::size_t editDistance(std::string_view a0, std::string_view b0) {
+  const std::string a = lower(a0), b = lower(b0);
+  const std::size_t n = a.size(), m = b.size();
+  std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1));
+  for (std::size_t i = 0; i <= n; ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= m; ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= n; ++i)
+    for (std::size_t j = 1; j <= m; ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[n][m];
+}
+
+// " (did you mean 'x'?)" when a known word is close to the given one, else "".
+std::string suggestion(std::string_view given, std::initializer_list<std::string_view> known) {
+  if (given.size() > 64) return "";
+  std::string_view best;
+  std::size_t bestDistance = SIZE_MAX;
+  for (const std::string_view k : known) {
+    const std::size_t d = editDistance(given, k);
+    if (d < bestDistance) {
+      bestDistance = d;
+      best = k;
+    }
+  }
+  const std::size_t allowed = given.size() >= 5 ? 2 : 1;
+  if (bestDistance <= allowed) return " (did you mean '" + std::string(best) + "'?)";
+  return "";
+}
+
+std::string listOf(std::initializer_list<std::string_view> words) {
+  std::string out;
+  std::size_t i = 0;
+  for (const std::string_view w : words) {
+    if (i > 0) out += (i + 1 == words.size()) ? " or " : ", ";
+    out += '\'';
+    out += w;
+    out += '\'';
+    ++i;
+  }
+  return out;
+}
+
+bool contains(std::initializer_list<std::string_view> words, std::string_view w) {
+  return std::find(words.begin(), words.end(), w) != words.end();
+}
+
+std::string describeValue(const Json& v) {
+  std::string out(Json::describe(v.type()));
+  if (v.isNumber()) out += " (" + Json::formatNumber(v.asNumber()) + ")";
+  if (v.isString() && v.asString().size() <= 40) out += " ('" + v.asString() + "')";
+  return out;
+}
+
+std::string join(const std::string& path, std::string_view key) {
+  return path.empty() ? std::string(key) : path + "." + std::string(key);
+}
+std::string indexed(const std::string& path, std::size_t i) {
+  return path + "[" + std::to_string(i) + "]";
+}
+
+// Typed access to the scene's JSON with the file name and JSON path in every error.
+class Reader {
+ public:
+  explicit Reader(const std::string& source) : source_(source) {}
+
+  [[noreturn]] void fail(const std::string& path, const std::string& reason) const {
+    throw util::Error(source_, path, reason);
+  }
+
+  void requireObject(const Json& v, const std::string& path) const {
+    if (!v.isObject()) fail(path, "expected an object, found " + describeValue(v));
+  }
+
+  void checkKeys(const Json& obj, const std::string& path,
+                 std::initializer_list<std::string_view> known) const {
+    requireObject(obj, path);
+    for (const auto& [key, value] : obj.asObject())
+      if (!contains(known, key)) fail(join(path, key), "unknown key" + suggestion(key, known));
+  }
+
+  double number(const Json& v, const std::string& path) const {
+    if (!v.isNumber()) fail(path, "expected a number, found " + describeValue(v));
+    return v.asNumber();
+  }
+
+  long long integer(const Json& v, const std::string& path, long long lo, long long hi) const {
+    const double d = number(v, path);
+    if (std::floor(d) != d) fail(path, "expected an integer, found " + Json::formatNumber(d));
+    if (d < double(lo) || d > double(hi))
+      fail(path, "must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                     Json::formatNumber(d));
+    return static_cast<long long>(d);
+  }
+
+  int intValue(const Json& v, const std::string& path) const {
+    return int(integer(v, path, INT_MIN, INT_MAX));
+  }
+
+  bool boolean(const Json& v, const std::string& path) const {
+    if (!v.isBool()) fail(path, "expected true or false, found " + describeValue(v));
+    return v.asBool();
+  }
+
+  const std::string& string(const Json& v, const std::string& path) const {
+    if (!v.isString()) fail(path, "expected a string, found " + describeValue(v));
+    return v.asString();
+  }
+
+  // A string that must be one of `allowed`.
+  const std::string& word(const Json& v, const std::string& path,
+                          std::initializer_list<std::string_view> allowed) const {
+    const std::string& s = string(v, path);
+    if (!contains(allowed, s))
+      fail(path, "expected " + listOf(allowed) + ", found '" + s + "'" + suggestion(s, allowed));
+    return s;
+  }
+
+  // An array of exactly n numbers; shape names the elements for the message, e.g. "[x, y, z]".
+  std::vector<double> numbers(const Json& v, const std::string& path, std::size_t n,
+                              const char* shape) const {
+    const std::string expected = "expected an array of " + std::to_string(n) + " numbers " + shape;
+    if (!v.isArray()) fail(path, expected + ", found " + describeValue(v));
+    const Json::Array& items = v.asArray();
+    if (items.size() != n)
+      fail(path, expected + ", found " + std::to_string(items.size()) +
+                     (items.size() == 1 ? " element" : " elements"));
+    std::vector<double> out;
+    for (std::size_t i = 0; i < n; ++i) out.push_back(number(items[i], indexed(path, i)));
+    return out;
+  }
+
+  glm::dvec3 vec3(const Json& v, const std::string& path) const {
+    const auto n = numbers(v, path, 3, "[x, y, z]");
+    return {n[0], n[1], n[2]};
+  }
+
+  glm::ivec3 ivec3(const Json& v, const std::string& path) const {
+    numbers(v, path, 3, "[x, y, z]");
+    const Json::Array& items = v.asArray();
+    glm::ivec3 out;
+    for (int a = 0; a < 3; ++a) out[a] = intValue(items[std::size_t(a)], indexed(path, std::size_t(a)));
+    return out;
+  }
+
+  const std::string& source() const { return source_; }
+
+ private:
+  const std::string& source_;
+};
+
+// Calls f(value, path) for an optional member.
+template <typename F>
+void optional(const Json& obj, const std::string& path, std::string_view key, F&& f) {
+  if (const Json* v = obj.find(key)) f(*v, join(path, key));
+}
+
+const Json& required(const Reader& r, const Json& obj, const std::string& path, std::string_view key) {
+  const Json* v = obj.find(key);
+  if (!v) r.fail(join(path, key), "missing required key");
+  return *v;
+}
+
+void requirePositive(const Reader& r, const glm::dvec3& v, const std::string& path) {
+  for (int a = 0; a < 3; ++a)
+    if (!(v[a] > 0.0))
+      r.fail(indexed(path, std::size_t(a)), "must be positive, got " + Json::formatNumber(v[a]));
+}
+
+volume::VoxelType voxelType(const Reader& r, const Json& v, const std::string& path) {
+  return *volume::voxelTypeFromName(r.word(v, path, kVoxelTypes));
+}
+
+void parseFixture(const Reader& r, const Json& v, VolumeSource& out) {
+  const std::string path = "volume";
+  for (const std::string_view key : {"format", "endian", "offset"})
+    if (v.find(key))
+      r.fail(join(path, key), "only for volumes read from a file (\"path\"), not for fixtures");
+  out.format = "fixture";
+  volume::FixtureSpec& f = out.fixture;
+  f.name = r.word(*v.find("fixture"), "volume.fixture", kFixtureNames);
+  optional(v, path, "dims", [&](const Json& x, const std::string& p) { f.dims = r.ivec3(x, p); });
+  optional(v, path, "type", [&](const Json& x, const std::string& p) { f.type = voxelType(r, x, p); });
+  optional(v, path, "spacing", [&](const Json& x, const std::string& p) { f.spacing = r.vec3(x, p); });
+  optional(v, path, "origin", [&](const Json& x, const std::string& p) { f.origin = r.vec3(x, p); });
+  optional(v, path, "params", [&](const Json& x, const std::string& p) {
+    r.requireObject(x, p);
+    for (const auto& [key, value] : x.asObject()) f.params[key] = r.number(value, join(p, key));
+  });
+  checkedVoxelCount(f.dims, r.source(), "volume.dims");
+  requirePositive(r, f.spacing, "volume.spacing");
+  // The fixture's own checks (parameter names and values) on a tiny copy, so that a bad parameter is
+  // reported now, with the scene's name, rather than at load time.
+  volume::FixtureSpec probe = f;
+  probe.dims = glm::ivec3(2);
+  try {
+    volume::makeFixture(probe);
+  } catch (const util::Error& e) {
+    r.fail(e.where() == "name" ? "volume.fixture" : join(path, e.where()), e.reason());
+  }
+}
+
+void parseFile(const Reader& r, const Json& v, const fs::path& baseDir, VolumeSource& out) {
+  const std::string path = "volume";
+  if (v.find("params"))
+    r.fail("volume.params", "only for fixtures (\"fixture\"), not for volumes read from a file");
+  const std::string& name = r.string(*v.find("path"), "volume.path");
+  if (name.empty()) r.fail("volume.path", "must not be empty");
+
+  if (const Json* f = v.find("format")) {
+    out.format = r.word(*f, "volume.format", {"nrrd", "raw"});
+  } else {
+    const std::string ext = lower(fs::path(name).extension().string());
+    if (ext == ".nrrd" || ext == ".nhdr")
+      out.format = "nrrd";
+    else if (ext == ".raw")
+      out.format = "raw";
+    else
+      r.fail("volume.format", "missing, and the extension of '" + name +
+                                  "' does not tell the format (add \"format\": \"nrrd\" or \"raw\")");
+  }
+
+  if (out.format == "nrrd") {
+    for (const std::string_view key : {"dims", "type", "endian", "offset", "spacing", "origin"})
+      if (v.find(key))
+        r.fail(join(path, key), "only for raw volumes (\"format\": \"raw\"); a NRRD header gives it");
+  } else {
+    out.dims = r.ivec3(required(r, v, path, "dims"), "volume.dims");
+    checkedVoxelCount(out.dims, r.source(), "volume.dims");
+    optional(v, path, "type", [&](const Json& x, const std::string& p) { out.type = voxelType(r, x, p); });
+    optional(v, path, "endian", [&](const Json& x, const std::string& p) {
+      out.bigEndian = r.word(x, p, {"little", "big"}) == "big";
+    });
+    optional(v, path, "offset", [&](const Json& x, const std::string& p) {
+      out.headerOffset = std::uint64_t(r.integer(x, p, 0, kMaxExactInteger));
+    });
+    optional(v, path, "spacing", [&](const Json& x, const std::string& p) { out.spacing = r.vec3(x, p); });
+    optional(v, path, "origin", [&](const Json& x, const std::string& p) { out.origin = r.vec3(x, p); });
+    requirePositive(r, out.spacing, "volume.spacing");
+  }
+
+  std::error_code ec;
+  fs::path file(name);
+  if (file.is_relative()) file = baseDir / file;
+  fs::path absolute = fs::absolute(file, ec);
+  if (ec) r.fail("volume.path", "cannot make '" + file.string() + "' absolute: " + ec.message());
+  absolute = absolute.lexically_normal();
+  const auto status = fs::status(absolute, ec);
+  if (!fs::exists(status)) r.fail("volume.path", "file not found: " + absolute.string());
+  if (!fs::is_regular_file(status)) r.fail("volume.path", "not a regular file: " + absolute.string());
+  out.path = absolute;
+}
+
+void parseVolume(const Reader& r, const Json& v, const fs::path& baseDir, VolumeSource& out) {
+  r.checkKeys(
+      v, "volume",
+      {"path", "format", "dims", "type", "endian", "offset", "spacing", "origin", "fixture", "params"});
+  const bool hasFixture = v.find("fixture") != nullptr, hasPath = v.find("path") != nullptr;
+  if (hasFixture && hasPath) r.fail("volume", "give either \"path\" (a file) or \"fixture\", not both");
+  if (!hasFixture && !hasPath)
+    r.fail("volume", "missing required key \"path\" (a volume file) or \"fixture\" (a procedural volume)");
+  if (hasFixture)
+    parseFixture(r, v, out);
+  else
+    parseFile(r, v, baseDir, out);
+}
+
+template <typename Point, typename Make>
+std::vector<Point> parsePoints(const Reader& r, const Json& v, const std::string& path, std::size_t n,
+                               const char* shape, Make make) {
+  if (!v.isArray())
+    r.fail(path, "expected an array of points " + std::string(shape) + ", found " + describeValue(v));
+  std::vector<Point> out;
+  const Json::Array& items = v.asArray();
+  for (std::size_t i = 0; i < items.size(); ++i)
+    out.push_back(make(r.numbers(items[i], indexed(path, i), n, shape)));
+  return out;
+}
+
+void parseTransfer(const Reader& r, const Json& v, transfer::TransferFunction& tf) {
+  const std::string path = "transfer";
+  r.checkKeys(v, path, {"color", "opacity", "gradientOpacity"});
+  optional(v, path, "color", [&](const Json& x, const std::string& p) {
+    tf.color =
+        parsePoints<transfer::ColorPoint>(r, x, p, 4, "[x, r, g, b]", [](const std::vector<double>& n) {
+          return transfer::ColorPoint{n[0], {n[1], n[2], n[3]}};
+        });
+  });
+  optional(v, path, "opacity", [&](const Json& x, const std::string& p) {
+    tf.opacity =
+        parsePoints<transfer::OpacityPoint>(r, x, p, 2, "[x, alpha]", [](const std::vector<double>& n) {
+          return transfer::OpacityPoint{n[0], n[1]};
+        });
+  });
+  optional(v, path, "gradientOpacity", [&](const Json& x, const std::string& p) {
+    tf.gradientOpacity = parsePoints<transfer::OpacityPoint>(r, x, p, 2, "[gradient, alpha]",
+                                                             [](const std::vector<double>& n) {
+                                                               return transfer::OpacityPoint{n[0], n[1]};
+                                                             });
+  });
+}
+
+void parseShading(const Reader& r, const Json& v, render::Shading& s) {
+  const std::string path = "shading";
+  r.checkKeys(v, path, {"enabled", "ambient", "diffuse", "specular", "power"});
+  optional(v, path, "enabled", [&](const Json& x, const std::string& p) { s.enabled = r.boolean(x, p); });
+  optional(v, path, "ambient", [&](const Json& x, const std::string& p) { s.ambient = r.number(x, p); });
+  optional(v, path, "diffuse", [&](const Json& x, const std::string& p) { s.diffuse = r.number(x, p); });
+  optional(v, path, "specular", [&](const Json& x, const std::string& p) { s.specular = r.number(x, p); });
+  optional(v, path, "power", [&](const Json& x, const std::string& p) { s.specularPower = r.number(x, p); });
+}
+
+void parseCamera(const Reader& r, const Json& v, Scene& scene) {
+  const std::string path = "camera";
+  r.checkKeys(v, path,
+              {"position", "focalPoint", "viewUp", "viewAngle", "parallelScale", "parallel", "fit", "zoom",
+               "azimuth", "elevation"});
+  if (v.find("fit")) {
+    for (const std::string_view key : {"position", "focalPoint", "viewUp", "parallelScale"})
+      if (v.find(key))
+        r.fail(join(path, key), "cannot be combined with \"fit\" (a camera is either explicit or fitted)");
+    CameraFit fit;
+    fit.view = r.word(*v.find("fit"), "camera.fit", kViewNames);
+    optional(v, path, "zoom", [&](const Json& x, const std::string& p) { fit.zoom = r.number(x, p); });
+    optional(v, path, "azimuth", [&](const Json& x, const std::string& p) { fit.azimuth = r.number(x, p); });
+    optional(v, path, "elevation",
+             [&](const Json& x, const std::string& p) { fit.elevation = r.number(x, p); });
+    optional(v, path, "parallel",
+             [&](const Json& x, const std::string& p) { fit.parallel = r.boolean(x, p); });
+    optional(v, path, "viewAngle",
+             [&](const Json& x, const std::string& p) { fit.viewAngle = r.number(x, p); });
+    // fitCamera's own parameter checks, on a unit geometry: the real one is known only at load time.
+    try {
+      render::fitCamera(volume::Geometry{}, fit.view, fit.zoom, fit.azimuth, fit.elevation, fit.parallel,
+                        fit.viewAngle);
+    } catch (const util::Error& e) {
+      r.fail(e.where() == "view" ? "camera.fit" : join(path, e.where()), e.reason());
+    }
+    scene.cameraFit = fit;
+    return;
+  }
+  for (const std::string_view key : {"zoom", "azimuth", "elevation"})
+    if (v.find(key)) r.fail(join(path, key), "only allowed together with \"fit\" (the fitted camera form)");
+  render::Camera& c = scene.view.camera;
+  optional(v, path, "position", [&](const Json& x, const std::string& p) { c.position = r.vec3(x, p); });
+  optional(v, path, "focalPoint", [&](const Json& x, const std::string& p) { c.focalPoint = r.vec3(x, p); });
+  optional(v, path, "viewUp", [&](const Json& x, const std::string& p) { c.viewUp = r.vec3(x, p); });
+  optional(v, path, "viewAngle", [&](const Json& x, const std::string& p) { c.viewAngle = r.number(x, p); });
+  optional(v, path, "parallelScale",
+           [&](const Json& x, const std::string& p) { c.parallelScale = r.number(x, p); });
+  optional(v, path, "parallel", [&](const Json& x, const std::string& p) { c.parallel = r.boolean(x, p); });
+  scene.cameraFit.reset();
+}
+
+void parseEngine(const Reader& r, const Json& v, render::EngineOptions& e) {
+  const std::string path = "engine";
+  r.checkKeys(v, path,
+              {"brickSize", "entryPoints", "cellCache", "brickSkipping", "gradientCache", "earlyTermination",
+               "threads", "subsample"});
+  optional(v, path, "brickSize",
+           [&](const Json& x, const std::string& p) { e.brickSize = r.intValue(x, p); });
+  optional(v, path, "entryPoints",
+           [&](const Json& x, const std::string& p) { e.entryPoints = r.boolean(x, p); });
+  optional(v, path, "cellCache", [&](const Json& x, const std::string& p) { e.cellCache = r.boolean(x, p); });
+  optional(v, path, "brickSkipping",
+           [&](const Json& x, const std::string& p) { e.brickSkipping = r.boolean(x, p); });
+  optional(v, path, "gradientCache",
+           [&](const Json& x, const std::string& p) { e.gradientCache = r.boolean(x, p); });
+  optional(v, path, "earlyTermination",
+           [&](const Json& x, const std::string& p) { e.earlyTermination = r.boolean(x, p); });
+  optional(v, path, "threads", [&](const Json& x, const std::string& p) { e.threads = r.intValue(x, p); });
+  optional(v, path, "subsample",
+           [&](const Json& x, const std::string& p) { e.subsample = r.intValue(x, p); });
+}
+
+// The structs' own validate() name their fields in C++ terms; these map them to the scene's JSON paths.
+std::string appearancePath(const std::string& where) {
+  return where == "shading.specularPower" ? "shading.power" : where;
+}
+std::string viewPath(const util::Error& e) {
+  if (e.source() == "<camera>") return "camera." + e.where();
+  if (e.where() == "width" || e.where() == "height") return "image." + e.where();
+  return e.where();
+}
+
+Json vec3Json(const glm::dvec3& v) {
+  return Json(Json::Array{v.x, v.y, v.z});
+}
+Json ivec3Json(const glm::ivec3& v) {
+  return Json(Json::Array{v.x, v.y, v.z});
+}
+
+}  // namespace
+
+Scene parseScene(std::string_view text, const std::string& sourceName, const fs::path& baseDir) {
+  const Json root = Json::parse(text, sourceName);
+  const Reader r(sourceName);
+  if (!root.isObject()) r.fail("", "expected an object at the top level, found " + describeValue(root));
+  r.checkKeys(root, "",
+              {"version", "volume", "transfer", "shading", "interpolation", "blend", "sampleDistance",
+               "opacityUnitDistance", "terminationThreshold", "camera", "image", "crop", "engine"});
+
+  Scene s;
+  optional(root, "", "version", [&](const Json& x, const std::string& p) {
+    const long long version = r.integer(x, p, LLONG_MIN / 2, LLONG_MAX / 2);
+    if (version != 1)
+      r.fail(p, "unsupported version " + std::to_string(version) + " (this program reads version 1)");
+  });
+  parseVolume(r, required(r, root, "", "volume"), baseDir, s.volume);
+  optional(root, "", "transfer", [&](const Json& x, const std::string&) { parseTransfer(r, x, s.transfer); });
+  optional(root, "", "shading",
+           [&](const Json& x, const std::string&) { parseShading(r, x, s.appearance.shading); });
+  optional(root, "", "interpolation", [&](const Json& x, const std::string& p) {
+    s.appearance.interpolation = r.word(x, p, {"linear", "nearest"}) == "linear"
+                                     ? render::Interpolation::Linear
+                                     : render::Interpolation::Nearest;
+  });
+  optional(root, "", "blend", [&](const Json& x, const std::string& p) {
+    const std::string& b = r.word(x, p, {"composite", "maximum", "minimum", "average"});
+    s.appearance.blend = b == "composite" ? render::BlendMode::Composite
+                         : b == "maximum" ? render::BlendMode::Maximum
+                         : b == "minimum" ? render::BlendMode::Minimum
+                                          : render::BlendMode::Average;
+  });
+  optional(root, "", "sampleDistance",
+           [&](const Json& x, const std::string& p) { s.appearance.sampleDistance = r.number(x, p); });
+  optional(root, "", "opacityUnitDistance",
+           [&](const Json& x, const std::string& p) { s.appearance.opacityUnitDistance = r.number(x, p); });
+  optional(root, "", "terminationThreshold",
+           [&](const Json& x, const std::string& p) { s.appearance.terminationThreshold = r.number(x, p); });
+  if (const Json* camera = root.find("camera"))
+    parseCamera(r, *camera, s);
+  else
+    s.cameraFit = CameraFit{};
+  optional(root, "", "image", [&](const Json& x, const std::string& p) {
+    r.checkKeys(x, p, {"width", "height"});
+    optional(x, p, "width", [&](const Json& y, const std::string& q) { s.view.width = r.intValue(y, q); });
+    optional(x, p, "height", [&](const Json& y, const std::string& q) { s.view.height = r.intValue(y, q); });
+  });
+  optional(root, "", "crop", [&](const Json& x, const std::string& p) {
+    r.checkKeys(x, p, {"min", "max"});
+    s.view.crop.enabled = true;
+    s.view.crop.min = r.vec3(required(r, x, p, "min"), join(p, "min"));
+    s.view.crop.max = r.vec3(required(r, x, p, "max"), join(p, "max"));
+  });
+  optional(root, "", "engine", [&](const Json& x, const std::string&) { parseEngine(r, x, s.engine); });
+
+  try {
+    s.appearance.validate();
+  } catch (const util::Error& e) {
+    r.fail(appearancePath(e.where()), e.reason());
+  }
+  try {
+    s.view.validate();
+  } catch (const util::Error& e) {
+    r.fail(viewPath(e), e.reason());
+  }
+  try {
+    s.engine.validate();
+  } catch (const util::Error& e) {
+    r.fail("engine." + e.where(), e.reason());
+  }
+  try {
+    s.transfer.validate();
+  } catch (const util::Error& e) {
+    r.fail("transfer." + e.where(), e.reason());
+  }
+  return s;
+}
+
+Scene loadScene(const fs::path& file) {
+  const std::string source = file.string();
+  std::error_code ec;
+  const auto status = fs::status(file, ec);
+  if (!fs::exists(status)) {
+    const fs::path abs = fs::absolute(file, ec);
+    throw util::Error(source, "", "file not found: " + (ec ? file : abs).lexically_normal().string());
+  }
+  if (!fs::is_regular_file(status)) throw util::Error(source, "", "not a regular file");
+  const std::uintmax_t size = fs::file_size(file, ec);
+  if (ec) throw util::Error(source, "", "cannot read the file size: " + ec.message());
+  if (size > kMaxSceneBytes)
+    throw util::Error(source, "",
+                      "a scene file may be at most 16 MiB, this one has " + std::to_string(size) + " bytes");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw util::Error(source, "", "cannot open the file");
+  std::string text(std::size_t(size), '\0');
+  in.read(text.data(), std::streamsize(size));
+  if (std::uintmax_t(in.gcount()) != size) throw util::Error(source, "", "read error");
+  fs::path base = fs::absolute(file, ec);
+  if (ec) base = file;
+  return parseScene(text, source, base.parent_path());
+}
+
+std::string writeScene(const Scene& s) {
+  Json root = Json::object();
+  root.set("version", 1);
+
+  Json vol = Json::object();
+  const VolumeSource& src = s.volume;
+  if (src.format == "fixture") {
+    const volume::FixtureSpec& f = src.fixture;
+    vol.set("fixture", f.name);
+    vol.set("dims", ivec3Json(f.dims));
+    vol.set("type", volume::voxelTypeName(f.type));
+    vol.set("spacing", vec3Json(f.spacing));
+    vol.set("origin", vec3Json(f.origin));
+    Json params = Json::object();
+    for (const auto& [key, value] : f.params) params.set(key, value);
+    vol.set("params", std::move(params));
+  } else {
+    vol.set("path", src.path.string());
+    vol.set("format", src.format);
+    if (src.format == "raw") {
+      vol.set("dims", ivec3Json(src.dims));
+      vol.set("type", volume::voxelTypeName(src.type));
+      vol.set("endian", src.bigEndian ? "big" : "little");
+      vol.set("offset", double(src.headerOffset));
+      vol.set("spacing", vec3Json(src.spacing));
+      vol.set("origin", vec3Json(src.origin));
+    }
+  }
+  root.set("volume", std::move(vol));
+
+  Json tf = Json::object();
+  Json color = Json::array(), opacity = Json::array(), gradient = Json::array();
+  for (const auto& p : s.transfer.color) color.push(Json(Json::Array{p.x, p.rgb[0], p.rgb[1], p.rgb[2]}));
+  for (const auto& p : s.transfer.opacity) opacity.push(Json(Json::Array{p.x, p.alpha}));
+  for (const auto& p : s.transfer.gradientOpacity) gradient.push(Json(Json::Array{p.x, p.alpha}));
+  tf.set("color", std::move(color));
+  tf.set("opacity", std::move(opacity));
+  tf.set("gradientOpacity", std::move(gradient));
+  root.set("transfer", std::move(tf));
+
+  const render::Appearance& a = s.appearance;
+  Json shading = Json::object();
+  shading.set("enabled", a.shading.enabled);
+  shading.set("ambient", a.shading.ambient);
+  shading.set("diffuse", a.shading.diffuse);
+  shading.set("specular", a.shading.specular);
+  shading.set("power", a.shading.specularPower);
+  root.set("shading", std::move(shading));
+  root.set("interpolation", a.interpolation == render::Interpolation::Linear ? "linear" : "nearest");
+  const char* blend = "composite";
+  switch (a.blend) {
+    case render::BlendMode::Composite:
+      blend = "composite";
+      break;
+    case render::BlendMode::Maximum:
+      blend = "maximum";
+      break;
+    case render::BlendMode::Minimum:
+      blend = "minimum";
+      break;
+    case render::BlendMode::Average:
+      blend = "average";
+      break;
+  }
+  root.set("blend", blend);
+  root.set("sampleDistance", a.sampleDistance);
+  root.set("opacityUnitDistance", a.opacityUnitDistance);
+  root.set("terminationThreshold", a.terminationThreshold);
+
+  Json camera = Json::object();
+  if (s.cameraFit) {
+    const CameraFit& f = *s.cameraFit;
+    camera.set("fit", f.view);
+    camera.set("zoom", f.zoom);
+    camera.set("azimuth", f.azimuth);
+    camera.set("elevation", f.elevation);
+    camera.set("parallel", f.parallel);
+    camera.set("viewAngle", f.viewAngle);
+  } else {
+    const render::Camera& c = s.view.camera;
+    camera.set("position", vec3Json(c.position));
+    camera.set("focalPoint", vec3Json(c.focalPoint));
+    camera.set("viewUp", vec3Json(c.viewUp));
+    camera.set("viewAngle", c.viewAngle);
+    camera.set("parallelScale", c.parallelScale);
+    camera.set("parallel", c.parallel);
+  }
+  root.set("camera", std::move(camera));
+
+  Json image = Json::object();
+  image.set("width", s.view.width);
+  image.set("height", s.view.height);
+  root.set("image", std::move(image));
+  if (s.view.crop.enabled) {
+    Json crop = Json::object();
+    crop.set("min", vec3Json(s.view.crop.min));
+    crop.set("max", vec3Json(s.view.crop.max));
+    root.set("crop", std::move(crop));
+  }
+
+  const render::EngineOptions& e = s.engine;
+  Json engine = Json::object();
+  engine.set("brickSize", e.brickSize);
+  engine.set("entryPoints", e.entryPoints);
+  engine.set("cellCache", e.cellCache);
+  engine.set("brickSkipping", e.brickSkipping);
+  engine.set("gradientCache", e.gradientCache);
+  engine.set("earlyTermination", e.earlyTermination);
+  engine.set("threads", e.threads);
+  engine.set("subsample", e.subsample);
+  root.set("engine", std::move(engine));
+  return root.dump();
+}
+
+volume::Volume loadSceneVolume(Scene& scene) {
+  const VolumeSource& src = scene.volume;
+  volume::Volume vol;
+  if (src.format == "nrrd") {
+    vol = readNrrd(src.path);
+  } else if (src.format == "raw") {
+    volume::Geometry g;
+    g.dims = src.dims;
+    g.spacing = src.spacing;
+    g.origin = src.origin;
+    vol = readRaw(src.path, src.type, g, src.bigEndian, src.headerOffset);
+  } else if (src.format == "fixture") {
+    vol = volume::makeFixture(src.fixture);
+  } else {
+    throw util::Error("<scene>", "volume.format",
+                      "unknown format '" + src.format + "' (expected 'nrrd', 'raw' or 'fixture')");
+  }
+  // Only now, so that a failed load leaves the scene as it was.
+  if (scene.cameraFit) {
+    const CameraFit& f = *scene.cameraFit;
+    scene.view.camera =
+        render::fitCamera(vol.geometry(), f.view, f.zoom, f.azimuth, f.elevation, f.parallel, f.viewAngle);
+  }
+  return vol;
+}
+
+}  // namespace tessera::io

@@ -1,0 +1,307 @@
+// SPDX-License-Identifier: MIT
+#include "tests/reference/ReferenceRenderer.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/render/Camera.h"
+#include "core/render/RenderContract.h"
+#include "core/util/Error.h"
+
+namespace tessera::reference {
+namespace {
+
+using glm::dvec3;
+using glm::ivec3;
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// The voxels as the contract reads them: the typed linear array, each value sanitized (non-finite
+// voxels become the volume's finite minimum / maximum) and widened to double.
+template <typename T>
+class ScalarField {
+ public:
+  explicit ScalarField(const volume::Volume& v)
+      : data_(v.data<T>()), dims_(v.dims()), min_(v.minValue()), max_(v.maxValue()) {}
+
+  const ivec3& dims() const { return dims_; }
+
+  double at(int i, int j, int k) const {
+    const std::size_t n =
+        std::size_t(i) + std::size_t(dims_.x) * (std::size_t(j) + std::size_t(dims_.y) * std::size_t(k));
+    return render::sanitizeScalar(data_[n], min_, max_);
+  }
+
+  // Central differences in index space; the borders replicate the edge voxel, so on the first and
+  // last layer this is half the one-sided difference, and 0 on an axis with a single voxel.
+  dvec3 gradientAt(int i, int j, int k) const {
+    const int ip = std::min(i + 1, dims_.x - 1), im = std::max(i - 1, 0);
+    const int jp = std::min(j + 1, dims_.y - 1), jm = std::max(j - 1, 0);
+    const int kp = std::min(k + 1, dims_.z - 1), km = std::max(k - 1, 0);
+    return {(at(ip, j, k) - at(im, j, k)) / 2.0, (at(i, jp, k) - at(i, jm, k)) / 2.0,
+            (at(i, j, kp) - at(i, j, km)) / 2.0};
+  }
+
+ private:
+  const T* data_;
+  ivec3 dims_;
+  double min_, max_;
+};
+
+// The trilinear cell of an index-space position: base corner clamp(floor(p), 0, dims-2) per axis, so
+// positions on the last voxel plane interpolate inside the volume; an axis with one voxel has base 0,
+// weight 0 (its "next" corner is the same voxel, never weighted).
+struct Cell {
+  ivec3 base, next;
+  dvec3 weight;
+};
+
+Cell cellAt(const dvec3& p, const ivec3& dims) {
+  Cell c;
+  for (int a = 0; a < 3; ++a) {
+    if (dims[a] == 1) {
+      c.base[a] = c.next[a] = 0;
+      c.weight[a] = 0.0;
+      continue;
+    }
+    const double b = std::clamp(std::floor(p[a]), 0.0, double(dims[a] - 2));
+    c.base[a] = int(b);
+    c.next[a] = c.base[a] + 1;
+    c.weight[a] = p[a] - b;
+  }
+  return c;
+}
+
+// The voxel nearest to p (halves round up), clamped to the volume.
+ivec3 nearestVoxel(const dvec3& p, const ivec3& dims) {
+  ivec3 v;
+  for (int a = 0; a < 3; ++a) v[a] = int(std::clamp(std::floor(p[a] + 0.5), 0.0, double(dims[a] - 1)));
+  return v;
+}
+
+// Blends f(corner) over the 8 corners of the cell with the trilinear weights.
+template <typename Value, typename F>
+Value trilinear(const Cell& c, F f) {
+  Value sum = Value(0.0);
+  for (int corner = 0; corner < 8; ++corner) {
+    const bool x = corner & 1, y = corner & 2, z = corner & 4;
+    const double w = (x ? c.weight.x : 1.0 - c.weight.x) * (y ? c.weight.y : 1.0 - c.weight.y) *
+                     (z ? c.weight.z : 1.0 - c.weight.z);
+    sum += w * f(x ? c.next.x : c.base.x, y ? c.next.y : c.base.y, z ? c.next.z : c.base.z);
+  }
+  return sum;
+}
+
+// Reconstruction of the scalar and of the index-space gradient at a sample position.
+template <typename T>
+class Sampler {
+ public:
+  Sampler(const ScalarField<T>& field, render::Interpolation interpolation)
+      : field_(field), linear_(interpolation == render::Interpolation::Linear) {}
+
+  double scalar(const dvec3& p) const {
+    if (!linear_) {
+      const ivec3 v = nearestVoxel(p, field_.dims());
+      return field_.at(v.x, v.y, v.z);
+    }
+    return trilinear<double>(cellAt(p, field_.dims()),
+                             [&](int i, int j, int k) { return field_.at(i, j, k); });
+  }
+
+  // Trilinear blend of the cell's 8 grid-point gradients (nearest: the nearest grid point's).
+  dvec3 gradient(const dvec3& p) const {
+    if (!linear_) {
+      const ivec3 v = nearestVoxel(p, field_.dims());
+      return field_.gradientAt(v.x, v.y, v.z);
+    }
+    return trilinear<dvec3>(cellAt(p, field_.dims()),
+                            [&](int i, int j, int k) { return field_.gradientAt(i, j, k); });
+  }
+
+ private:
+  const ScalarField<T>& field_;
+  bool linear_;
+};
+
+// What is the same for every ray of the frame.
+struct Frame {
+  Frame(const volume::Geometry& g, const transfer::TransferFunction& t, const render::Appearance& a,
+        const render::View& view)
+      : geometry(&g), tf(&t), appearance(&a), rays(view.camera, view.width, view.height) {}
+
+  const volume::Geometry* geometry;
+  const transfer::TransferFunction* tf;
+  const render::Appearance* appearance;
+  render::RayGenerator rays;
+  glm::dmat3 worldToIndex{1.0};     // inverse of the index-to-world matrix, for ray directions
+  glm::dmat3 gradientToWorld{1.0};  // its transpose: index-space gradients to world space
+  bool box = false;                 // false: the sampling box is empty
+  dvec3 lo{0.0}, hi{0.0};           // the sampling box in index space
+  bool gradients = false;           // shading or gradient opacity needs them
+  double unshaded = 0.0;            // world gradient magnitude below which a sample stays unlit
+  double stepOverUnit = 1.0;        // dt / opacity unit distance
+};
+
+struct Pixel {
+  double rgba[4] = {0.0, 0.0, 0.0, 0.0};
+  double depth = kInfinity;
+};
+
+template <typename T>
+void composite(const Frame& f, const Sampler<T>& sampler, const render::Ray& ray, const dvec3& o,
+               const dvec3& d, std::int64_t first, std::int64_t last, Pixel& px) {
+  const render::Appearance& ap = *f.appearance;
+  const render::Shading& sh = ap.shading;
+  const double dt = ap.sampleDistance;
+  double color[3] = {0.0, 0.0, 0.0}, alpha = 0.0;
+  for (std::int64_t n = first; n <= last; ++n) {
+    const double t = double(n) * dt;
+    const dvec3 p = o + t * d;
+    const double s = sampler.scalar(p);
+    dvec3 g(0.0);
+    double gLength = 0.0;
+    if (f.gradients) {
+      g = f.gradientToWorld * sampler.gradient(p);
+      gLength = glm::length(g);
+    }
+    double a = f.tf->evalOpacity(s);
+    if (f.tf->usesGradientOpacity()) a *= f.tf->evalGradientOpacity(gLength);
+    const double ac = render::correctOpacity(a, f.stepOverUnit);
+    const std::array<double, 3> c = f.tf->evalColor(s);
+    double rgb[3] = {c[0], c[1], c[2]};
+    if (sh.enabled && gLength >= f.unshaded) {
+      const dvec3 normal = g / gLength;
+      const double nDotL = std::abs(glm::dot(normal, -ray.direction));
+      const double power = sh.specularPower;
+      render::shadeColor(rgb, nDotL, sh.ambient, sh.diffuse, sh.specular,
+                         [power](double x) { return std::pow(x, power); });
+    }
+    if (ac > 0.0 && px.depth == kInfinity) px.depth = t;
+    for (int k = 0; k < 3; ++k) color[k] += (1.0 - alpha) * ac * rgb[k];
+    alpha += (1.0 - alpha) * ac;
+    if (alpha >= ap.terminationThreshold) break;
+  }
+  px.rgba[0] = color[0];
+  px.rgba[1] = color[1];
+  px.rgba[2] = color[2];
+  px.rgba[3] = alpha;
+}
+
+// Maximum, minimum and average: one scalar per ray, classified once by colour and opacity only.
+template <typename T>
+void projection(const Frame& f, const Sampler<T>& sampler, const dvec3& o, const dvec3& d, std::int64_t first,
+                std::int64_t last, Pixel& px) {
+  const render::BlendMode blend = f.appearance->blend;
+  const double dt = f.appearance->sampleDistance;
+  double best = sampler.scalar(o + double(first) * dt * d), sum = 0.0;
+  double tBest = double(first) * dt;
+  for (std::int64_t n = first; n <= last; ++n) {
+    const double t = double(n) * dt;
+    const double s = sampler.scalar(o + t * d);
+    sum += s;
+    if ((blend == render::BlendMode::Maximum && s > best) ||
+        (blend == render::BlendMode::Minimum && s < best)) {
+      best = s;
+      tBest = t;
+    }
+  }
+  if (blend == render::BlendMode::Average) {
+    best = sum / double(last - first + 1);
+    tBest = double(first) * dt;
+  }
+  const double a = f.tf->evalOpacity(best);
+  const std::array<double, 3> c = f.tf->evalColor(best);
+  px.rgba[0] = c[0] * a;
+  px.rgba[1] = c[1] * a;
+  px.rgba[2] = c[2] * a;
+  px.rgba[3] = a;
+  px.depth = tBest;
+}
+
+template <typename T>
+Pixel renderPixel(const Frame& f, const Sampler<T>& sampler, int x, int y) {
+  Pixel px;
+  if (!f.box) return px;
+  const render::Ray ray = f.rays.ray(x + 0.5, y + 0.5);
+  // Index space; the parameter t stays the world distance along the (unit) world direction.
+  const dvec3 o = f.geometry->worldToIndex(ray.origin);
+  const dvec3 d = f.worldToIndex * ray.direction;
+  double tEnter = 0.0, tExit = 0.0;
+  if (!render::clipToBox(o, d, f.lo, f.hi, tEnter, tExit)) return px;
+  std::int64_t first = 0, last = -1;
+  if (!render::sampleRange(tEnter, tExit, f.appearance->sampleDistance, first, last)) return px;
+  if (f.appearance->blend == render::BlendMode::Composite)
+    composite(f, sampler, ray, o, d, first, last, px);
+  else
+    projection(f, sampler, o, d, first, last, px);
+  return px;
+}
+
+template <typename T>
+void renderRows(const Frame& f, const ScalarField<T>& field, render::Image& image, int firstRow,
+                int rowStep) {
+  const Sampler<T> sampler(field, f.appearance->interpolation);
+  for (int y = firstRow; y < image.height; y += rowStep) {
+    for (int x = 0; x < image.width; ++x) {
+      const Pixel px = renderPixel(f, sampler, x, y);
+      float* out = image.pixel(x, y);
+      for (int c = 0; c < 4; ++c) out[c] = float(px.rgba[c]);
+      image.depth[std::size_t(y) * image.width + x] = float(px.depth);
+    }
+  }
+}
+
+}  // namespace
+
+render::Image renderReference(const volume::Volume& volume, const transfer::TransferFunction& tf,
+                              const render::Appearance& appearance, const render::View& view, int threads) {
+  appearance.validate();
+  view.validate();
+  tf.validate();
+  if (threads < 0)
+    throw util::Error("<reference>", "threads",
+                      "must be >= 0 (0: one per hardware thread), got " + std::to_string(threads));
+  if (volume.voxelCount() == 0 || volume.byteSize() != volume.voxelCount() * volume::voxelSize(volume.type()))
+    throw util::Error("<reference>", "volume", "holds no voxels (nothing was loaded)");
+  const volume::Geometry& geometry = volume.geometry();
+  const glm::dmat3 indexToWorld = geometry.indexToWorldMatrix();
+  const double det = glm::determinant(indexToWorld);
+  if (!(det != 0.0) || !std::isfinite(det))
+    throw util::Error("<reference>", "volume.direction", "the index-to-world matrix is not invertible");
+
+  Frame f(geometry, tf, appearance, view);
+  f.worldToIndex = glm::inverse(indexToWorld);
+  f.gradientToWorld = glm::transpose(f.worldToIndex);
+  f.box = render::samplingBox(volume.dims(), view.crop.enabled, view.crop.min, view.crop.max, f.lo, f.hi);
+  f.gradients = appearance.shading.enabled || tf.usesGradientOpacity();
+  const dvec3& sp = geometry.spacing;
+  f.unshaded = render::unshadedGradient(volume.maxValue() - volume.minValue(), std::min({sp.x, sp.y, sp.z}));
+  f.stepOverUnit = appearance.sampleDistance / appearance.opacityUnitDistance;
+
+  render::Image image(view.width, view.height);
+  int workers = threads > 0 ? threads : int(std::thread::hardware_concurrency());
+  workers = std::clamp(workers, 1, view.height);
+  volume::dispatchVoxelType(volume.type(), [&](auto tag) {
+    using T = decltype(tag);
+    const ScalarField<T> field(volume);
+    if (workers == 1) {
+      renderRows(f, field, image, 0, 1);
+      return;
+    }
+    // Row y goes to worker y % workers: each pixel is written by exactly one thread.
+    std::vector<std::thread> pool;
+    pool.reserve(std::size_t(workers));
+    for (int w = 0; w < workers; ++w) pool.emplace_back([&, w] { renderRows(f, field, image, w, workers); });
+    for (std::thread& t : pool) t.join();
+  });
+  return image;
+}
+
+}  // namespace tessera::reference
