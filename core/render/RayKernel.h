@@ -36,17 +36,20 @@
 namespace tessera::render {
 
 // One ray's state between brick visits.
+// Sample indices n are relative to the ray's first lattice sample nBase (absolute index nBase + n,
+// at t = (nBase + n) * dt); a ray takes at most kMaxSamplesPerRay samples, so they fit 32 bits.
 struct RayState {
-  glm::vec3 origin{0.0f};  // index-space position of sample nBase
-  glm::vec3 step{0.0f};    // index-space offset between consecutive samples
-  glm::dvec3 invStep{0.0}; // 1 / step per axis (0 where step is 0), for region exits
-  glm::vec3 light{0.0f};   // world-space unit vector towards the headlight (-ray direction)
-  std::int64_t nBase = 0, n = 0, nLast = -1;
+  glm::vec3 origin{0.0f};   // index-space position of sample nBase
+  glm::vec3 step{0.0f};     // index-space offset between consecutive samples
+  glm::vec3 invStep{0.0f};  // 1 / step per axis (0 where step is 0), for region exits
+  glm::vec3 light{0.0f};    // world-space unit vector towards the headlight (-ray direction)
+  std::int64_t nBase = 0;
+  std::int32_t n = 0, nLast = -1;
   float rgba[4] = {0, 0, 0, 0};
   float depth = std::numeric_limits<float>::infinity();
   float extreme = 0.0f;  // running maximum / minimum (MIP / MinIP)
   double sum = 0.0;      // running sum (average)
-  std::int64_t count = 0;
+  std::int32_t count = 0;
   bool active = false;
 };
 
@@ -97,7 +100,7 @@ namespace kernel {
 inline float lerp(float a, float b, float f) { return a + f * (b - a); }
 
 inline glm::vec3 samplePosition(const KernelParams& P, const RayState& r, std::int64_t n) {
-  const float k = float(n - r.nBase);
+  const float k = float(n);
   glm::vec3 p(r.origin.x + k * r.step.x, r.origin.y + k * r.step.y, r.origin.z + k * r.step.z);
   return glm::clamp(p, glm::vec3(0.0f), P.maxPosition);
 }
@@ -129,9 +132,9 @@ inline std::int64_t exitRegion(const KernelParams& P, const RayState& r, std::in
   for (int a = 0; a < 3; ++a) {
     const float s = r.step[a];
     if (s > 0.0f && hi[a] < P.cellMax[a])  // a box reaching the last cell extends to the volume's end
-      tExit = std::min(tExit, (double(hi[a] + 1) - double(r.origin[a])) * r.invStep[a]);
+      tExit = std::min(tExit, (double(hi[a] + 1) - double(r.origin[a])) * double(r.invStep[a]));
     else if (s < 0.0f && lo[a] > 0)
-      tExit = std::min(tExit, (double(lo[a]) - double(r.origin[a])) * r.invStep[a]);
+      tExit = std::min(tExit, (double(lo[a]) - double(r.origin[a])) * double(r.invStep[a]));
   }
   auto inside = [&](std::int64_t k) {
     const glm::ivec3 b = cellBase(P, samplePosition(P, r, k));
@@ -139,8 +142,8 @@ inline std::int64_t exitRegion(const KernelParams& P, const RayState& r, std::in
   };
   // The estimate sits a sample before the exit; only if rounding put it past the exit walk back.
   std::int64_t m = r.nLast + 1;
-  if (tExit < double(r.nLast - r.nBase)) {
-    m = std::max<std::int64_t>(n + 1, r.nBase + std::int64_t(std::floor(tExit)) - 1);
+  if (tExit < double(r.nLast)) {
+    m = std::max<std::int64_t>(n + 1, std::int64_t(std::floor(tExit)) - 1);
     if (!inside(m - 1))
       while (m - 1 > n && !inside(m - 1)) --m;
   } else if (m - 1 > n && !inside(m - 1)) {
@@ -184,7 +187,7 @@ inline void route(const KernelParams& P, WorkerState& W, std::uint32_t id, std::
     const std::int64_t m = exitBrick(P, r, r.n, b);
     W.counters.skippedByBrick += std::uint64_t(m - r.n);
     ++W.counters.bricksSkipped;
-    r.n = m;
+    r.n = std::int32_t(m);
     if (m > r.nLast) {
       r.active = false;
       return;
@@ -387,12 +390,12 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
           const bool better = Mode == BlendMode::Maximum ? s > r.extreme : s < r.extreme;
           if (r.count == 0 || better) {
             r.extreme = s;
-            r.depth = float(double(n) * P.sampleDistance);
+            r.depth = float(double(r.nBase + n) * P.sampleDistance);
           }
           r.count = 1;
           continue;
         } else if constexpr (Mode == BlendMode::Average) {
-          if (r.count == 0) r.depth = float(double(n) * P.sampleDistance);
+          if (r.count == 0) r.depth = float(double(r.nBase + n) * P.sampleDistance);
           r.sum += double(s);
           ++r.count;
           continue;
@@ -438,7 +441,8 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
           r.rgba[1] += wgt * rgb[1];
           r.rgba[2] += wgt * rgb[2];
           r.rgba[3] += wgt;
-          if (r.depth == std::numeric_limits<float>::infinity()) r.depth = float(double(n) * P.sampleDistance);
+          if (r.depth == std::numeric_limits<float>::infinity())
+            r.depth = float(double(r.nBase + n) * P.sampleDistance);
           if (r.rgba[3] >= P.terminationThreshold) {
             terminated = true;
             ++W.counters.raysTerminatedEarly;
@@ -446,7 +450,7 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
           }
         }
       }
-      r.n = n;
+      r.n = std::int32_t(n);
       if (terminated || n > r.nLast) {
         r.active = false;
         continue;

@@ -238,42 +238,44 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view) {
   }
 
   // Ray setup: clip to the sampling box, find the lattice range, apply the entry point, queue.
-  rays.assign(pixels, RayState());
+  // Every state is rewritten below (in parallel, so first-touch page faults are shared out too).
+  rays.resize(pixels);
   P.rays = rays.data();
   const glm::dvec3 O = geo.origin;
-  if (anyBox && !allTransparent) {
-    pool->parallelFor(std::size_t(rh), [&](int w, std::size_t j) {
-      WorkerState& W = workers[w];
-      for (int i = 0; i < rw; ++i) {
-        const std::uint32_t id = std::uint32_t(j * rw + i);
-        const Ray ray = gen.ray((i + 0.5) * k, (double(j) + 0.5) * k);
-        const glm::dvec3 o = Minv * (ray.origin - O), d = Minv * ray.direction;
-        double t0, t1;
-        std::int64_t first, last;
-        if (!clipToBox(o, d, boxLo, boxHi, t0, t1) || !sampleRange(t0, t1, dt, first, last)) continue;
-        ++W.counters.rays;
-        RayState& r = rays[id];
-        r.nBase = r.n = first;
-        r.nLast = last;
-        r.origin = glm::vec3(o + (double(first) * dt) * d);
-        r.step = glm::vec3(dt * d);
-        for (int a = 0; a < 3; ++a) r.invStep[a] = r.step[a] != 0.0f ? 1.0 / double(r.step[a]) : 0.0;
-        r.light = glm::vec3(-ray.direction);
-        r.extreme = 0.0f;
-        if (entryPoints) {
-          const float te = entry.depth(id);
-          std::int64_t m = last + 1;
-          if (te != std::numeric_limits<float>::infinity())
-            m = std::max(first, std::int64_t(std::floor(double(te) / dt)) - 1);
-          W.counters.skippedByEntryPoint += std::uint64_t(std::min(m, last + 1) - first);
-          if (m > last) continue;
-          r.n = m;
-        }
-        r.active = true;
-        kernel::route(P, W, id, kernel::brickOf(P, kernel::cellBase(P, kernel::samplePosition(P, r, r.n))), w);
+  const bool anyRays = anyBox && !allTransparent;
+  pool->parallelFor(std::size_t(rh), [&](int w, std::size_t j) {
+    WorkerState& W = workers[w];
+    for (int i = 0; i < rw; ++i) {
+      const std::uint32_t id = std::uint32_t(j * rw + i);
+      RayState& r = rays[id];
+      r = RayState();
+      if (!anyRays) continue;
+      const Ray ray = gen.ray((i + 0.5) * k, (double(j) + 0.5) * k);
+      const glm::dvec3 o = Minv * (ray.origin - O), d = Minv * ray.direction;
+      double t0, t1;
+      std::int64_t first, last;
+      if (!clipToBox(o, d, boxLo, boxHi, t0, t1) || !sampleRange(t0, t1, dt, first, last)) continue;
+      ++W.counters.rays;
+      r.nBase = first;
+      r.n = 0;
+      r.nLast = std::int32_t(last - first);
+      r.origin = glm::vec3(o + (double(first) * dt) * d);
+      r.step = glm::vec3(dt * d);
+      for (int a = 0; a < 3; ++a) r.invStep[a] = r.step[a] != 0.0f ? 1.0f / r.step[a] : 0.0f;
+      r.light = glm::vec3(-ray.direction);
+      if (entryPoints) {
+        const float te = entry.depth(id);
+        std::int64_t m = std::int64_t(r.nLast) + 1;
+        if (te != std::numeric_limits<float>::infinity())
+          m = std::max<std::int64_t>(0, std::int64_t(std::floor(double(te) / dt)) - 1 - first);
+        W.counters.skippedByEntryPoint += std::uint64_t(std::min<std::int64_t>(m, r.nLast + 1));
+        if (m > r.nLast) continue;
+        r.n = std::int32_t(m);
       }
-    });
-  }
+      r.active = true;
+      kernel::route(P, W, id, kernel::brickOf(P, kernel::cellBase(P, kernel::samplePosition(P, r, r.n))), w);
+    }
+  });
   stats.timings.setupMs = stage.ms();
   stage.reset();
 
