@@ -86,11 +86,15 @@ struct KernelParams {
 
   RayState* rays = nullptr;
   CellCache* cells = nullptr;
-  std::vector<std::uint32_t>* queues = nullptr;  // [brick * workers + worker]
+  // [worker * brickCount + brick]: each worker appends only to its own block of queue headers, so
+  // workers never write the same cache line.
+  std::vector<std::uint32_t>* queues = nullptr;
+  std::size_t brickCount = 0;
   int workers = 1;
 };
 
-struct WorkerState {
+// Aligned so that two workers' counters and caches never share a cache line.
+struct alignas(64) WorkerState {
   FrameCounters counters;
   GradientCache gradients;
 };
@@ -194,7 +198,7 @@ inline void route(const KernelParams& P, WorkerState& W, std::uint32_t id, std::
     }
     b = brickOf(P, cellBase(P, samplePosition(P, r, m)));
   }
-  P.queues[b * std::size_t(P.workers) + w].push_back(id);
+  P.queues[std::size_t(w) * P.brickCount + b].push_back(id);
 }
 
 // Index-space central-difference gradient at grid point g (address a), clamped at the volume borders.
@@ -302,7 +306,7 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
   ++W.counters.brickVisits;
 
   for (int qw = 0; qw < P.workers; ++qw) {
-    std::vector<std::uint32_t>& queue = P.queues[b * std::size_t(P.workers) + qw];
+    std::vector<std::uint32_t>& queue = P.queues[std::size_t(qw) * P.brickCount + b];
     for (const std::uint32_t id : queue) {
       RayState& r = P.rays[id];
       int lastCell = -1;  // cell whose invisibility was last decided

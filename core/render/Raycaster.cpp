@@ -222,6 +222,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view) {
   P.cells = &cells;
   P.queues = queues.data();
   P.workers = int(workers.size());
+  P.brickCount = layout.brickCount();
   const bool gradient = composite && (P.shading || P.gradientOpacity);
   const MarchFn march = selectKernel(bricked->type(), ap.interpolation == Interpolation::Linear, ap.blend, gradient);
   for (auto& w : workers) {
@@ -297,7 +298,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view) {
       for (std::size_t i = order.listStart(l); i < order.listStart(l + 1); ++i) {
         const std::uint32_t b = order.bricks()[i];
         for (std::size_t w = 0; w < W; ++w)
-          if (!queues[b * W + w].empty()) {
+          if (!queues[w * layout.brickCount() + b].empty()) {
             active.push_back(b);
             break;
           }
