@@ -20,6 +20,24 @@ T sanitized(T v, double lo, double hi) {
   return v;
 }
 
+// Min / max over windows of L + 1 samples with stride L along rows (L fixed so the window unrolls).
+template <typename T, int L>
+void reduceX(const T* in, std::size_t rows, int rowLength, int windows, T* lo, T* hi) {
+  for (std::size_t row = 0; row < rows; ++row) {
+    const T* e = in + row * rowLength;
+    for (int x = 0; x < windows; ++x) {
+      const T* w = e + x * L;
+      T mn = w[0], mx = w[0];
+      for (int t = 1; t <= L; ++t) {
+        mn = std::min(mn, w[t]);
+        mx = std::max(mx, w[t]);
+      }
+      lo[row * windows + x] = mn;
+      hi[row * windows + x] = mx;
+    }
+  }
+}
+
 // Per-worker scratch: the brick plus the layer shared with the next brick, and the leaf reductions.
 template <typename T>
 struct BrickScratch {
@@ -60,33 +78,38 @@ void brickOne(const Volume& src, const BrickLayout& layout, const ValueBins& bin
   // replication means windows reaching past the volume see no new values; leaves whose first cell is
   // past the last sampled cell (base clamp) are empty.
   const int leaf = octree.leafCells(), level = octree.levels() - 1, n = 1 << level;
-  auto reduce = [&](int axis, const T* inLo, const T* inHi, std::vector<T>& oLo, std::vector<T>& oHi,
-                    glm::ivec3 in) {
-    glm::ivec3 o = in;
-    o[axis] = n;
-    oLo.resize(std::size_t(o.x) * o.y * o.z);
+  // x: each row of E samples becomes n windows of leaf + 1 samples; y and z: windows of leaf + 1 rows
+  // (planes) reduced element-wise over contiguous memory.
+  S.lo[0].resize(std::size_t(n) * E * E);
+  S.hi[0].resize(S.lo[0].size());
+  if (leaf == 4)
+    reduceX<T, 4>(S.ext.data(), std::size_t(E) * E, E, n, S.lo[0].data(), S.hi[0].data());
+  else
+    reduceX<T, 2>(S.ext.data(), std::size_t(E) * E, E, n, S.lo[0].data(), S.hi[0].data());
+  // Reduces `planes` planes of `width` values, windows of leaf + 1 planes with stride leaf, per chunk.
+  auto reduceRows = [&](const std::vector<T>& inLo, const std::vector<T>& inHi, std::vector<T>& oLo,
+                        std::vector<T>& oHi, int chunks, int planes, int width) {
+    oLo.resize(std::size_t(chunks) * n * width);
     oHi.resize(oLo.size());
-    const std::size_t stride = axis == 0 ? 1 : axis == 1 ? std::size_t(in.x) : std::size_t(in.x) * in.y;
-    for (int z = 0; z < o.z; ++z)
-      for (int y = 0; y < o.y; ++y)
-        for (int x = 0; x < o.x; ++x) {
-          glm::ivec3 p(x, y, z);
-          p[axis] *= leaf;
-          const std::size_t base = std::size_t(p.x) + std::size_t(in.x) * (p.y + std::size_t(in.y) * p.z);
-          T mn = inLo[base], mx = inHi[base];
-          for (int t = 1; t <= leaf; ++t) {
-            mn = std::min(mn, inLo[base + t * stride]);
-            mx = std::max(mx, inHi[base + t * stride]);
+    for (int c = 0; c < chunks; ++c)
+      for (int y = 0; y < n; ++y) {
+        T* ol = oLo.data() + (std::size_t(c) * n + y) * width;
+        T* oh = oHi.data() + (std::size_t(c) * n + y) * width;
+        const std::size_t first = (std::size_t(c) * planes + std::size_t(y) * leaf) * width;
+        std::copy(inLo.begin() + first, inLo.begin() + first + width, ol);
+        std::copy(inHi.begin() + first, inHi.begin() + first + width, oh);
+        for (int t = 1; t <= leaf; ++t) {
+          const T* il = inLo.data() + first + std::size_t(t) * width;
+          const T* ih = inHi.data() + first + std::size_t(t) * width;
+          for (int x = 0; x < width; ++x) {
+            ol[x] = std::min(ol[x], il[x]);
+            oh[x] = std::max(oh[x], ih[x]);
           }
-          const std::size_t oi = std::size_t(x) + std::size_t(o.x) * (y + std::size_t(o.y) * z);
-          oLo[oi] = mn;
-          oHi[oi] = mx;
         }
-    return o;
+      }
   };
-  glm::ivec3 sz = reduce(0, S.ext.data(), S.ext.data(), S.lo[0], S.hi[0], glm::ivec3(E));
-  sz = reduce(1, S.lo[0].data(), S.hi[0].data(), S.lo[1], S.hi[1], sz);
-  reduce(2, S.lo[1].data(), S.hi[1].data(), S.lo[2], S.hi[2], sz);
+  reduceRows(S.lo[0], S.hi[0], S.lo[1], S.hi[1], E, E, n);  // y: per z plane, rows of n
+  reduceRows(S.lo[1], S.hi[1], S.lo[2], S.hi[2], 1, E, n * n);  // z: planes of n x n
   const glm::ivec3 cellMax = glm::max(d - 2, glm::ivec3(0));
   brickMin = std::numeric_limits<float>::infinity();
   brickMax = -brickMin;
