@@ -26,6 +26,7 @@
 
 #include "core/render/CellCache.h"
 #include "core/render/FrameStats.h"
+#include "core/render/GradientEstimator.h"
 #include "core/render/GradientCache.h"
 #include "core/render/RenderSettings.h"
 #include "core/transfer/TransferTable.h"
@@ -201,30 +202,7 @@ inline void route(const KernelParams& P, WorkerState& W, std::uint32_t id, std::
   P.queues[std::size_t(w) * P.brickCount + b].push_back(id);
 }
 
-// Index-space central-difference gradient at grid point g (address a), clamped at the volume borders.
-// Grid points off the brick's faces read their 6 neighbours inside the brick (for a grid point on the
-// volume's high border the +1 neighbour is the replicated padding, which is exactly the clamp); the
-// others go through the 26-neighbourhood table. Both read the same samples, so the result is the same.
-template <typename T>
-inline glm::vec3 gridGradient(const KernelParams& P, const T* data, std::size_t a, const glm::ivec3& g) {
-  const unsigned inner = unsigned(P.mask - 1);
-  const glm::ivec3 l = g & P.mask;
-  if (unsigned(l.x - 1) < inner && unsigned(l.y - 1) < inner && unsigned(l.z - 1) < inner) {
-    const std::ptrdiff_t B = P.brickSize, B2 = std::ptrdiff_t(P.brickSize) * P.brickSize;
-    const T* c = data + a;
-    return {0.5f * (float(c[1]) - float(c[-1])), 0.5f * (float(c[B]) - float(c[-B])),
-            0.5f * (float(c[B2]) - float(c[-B2]))};
-  }
-  const volume::BrickLayout& L = *P.layout;
-  const int c = L.neighbourCase(g.x, g.y, g.z), m = L.borderMask(g.x, g.y, g.z);
-  auto at = [&](int dx, int dy, int dz) {
-    return float(data[std::ptrdiff_t(a) + L.neighbourOffset(c, m, volume::BrickLayout::neighbourIndex(dx, dy, dz))]);
-  };
-  return {0.5f * (at(1, 0, 0) - at(-1, 0, 0)), 0.5f * (at(0, 1, 0) - at(0, -1, 0)),
-          0.5f * (at(0, 0, 1) - at(0, 0, -1))};
-}
-
-template <typename T>
+template <typename Estimator, typename T>
 inline glm::vec3 cornerGradient(const KernelParams& P, WorkerState& W, const T* data, std::size_t cellAddress,
                                 const std::array<std::ptrdiff_t, 8>& off, const glm::ivec3& base,
                                 const glm::ivec3& local, int corner) {
@@ -235,13 +213,13 @@ inline glm::vec3 cornerGradient(const KernelParams& P, WorkerState& W, const T* 
       ++W.counters.gradientCacheHits;
       return W.gradients.get(ci);
     }
-    const glm::vec3 g = gridGradient(P, data, cellAddress + off[corner], base + d);
+    const glm::vec3 g = Estimator::atGridPoint(*P.layout, data, cellAddress + off[corner], base + d);
     ++W.counters.gradientsComputed;
     W.gradients.put(ci, g);
     return g;
   }
   ++W.counters.gradientsComputed;
-  return gridGradient(P, data, cellAddress + off[corner], base + d);
+  return Estimator::atGridPoint(*P.layout, data, cellAddress + off[corner], base + d);
 }
 
 // Trilinear blend of the 8 corner vectors through the corner weights (cheaper than 7 vector lerps).
@@ -287,7 +265,7 @@ inline void classifyOnce(const KernelParams& P, float s, float out[4]) {
 
 // Marches every ray queued at brick b (all workers' queues) until it leaves the brick or ends; rays
 // leaving are routed to their next brick in this worker's queues.
-template <typename T, bool Linear, bool Gradient, BlendMode Mode>
+template <typename T, bool Linear, bool Gradient, BlendMode Mode, typename Estimator = CentralDifferences>
 void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
   using namespace kernel;
   const T* data = static_cast<const T*>(P.data);
@@ -417,12 +395,12 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
             glm::vec3 gi;
             if constexpr (Linear) {
               if (!gradientsLoaded) {
-                for (int c = 0; c < 8; ++c) g[c] = cornerGradient(P, W, data, cellAddress, off, base, local, c);
+                for (int c = 0; c < 8; ++c) g[c] = cornerGradient<Estimator>(P, W, data, cellAddress, off, base, local, c);
                 gradientsLoaded = true;
               }
               gi = trilinearBlend(g, f);
             } else {
-              gi = cornerGradient(P, W, data, cellAddress, off, base, local, nearest);
+              gi = cornerGradient<Estimator>(P, W, data, cellAddress, off, base, local, nearest);
             }
             const glm::vec3 gw = toWorld(P.gradientToWorld, gi);
             const float g2 = gw.x * gw.x + gw.y * gw.y + gw.z * gw.z;

@@ -144,3 +144,39 @@ TEST(Reclassification, InvalidatesExactlyWhatItMust) {
 
 }  // namespace
 }  // namespace tessera::render
+
+namespace tessera::render {
+namespace {
+
+// Interactive frames: subsample k renders a (w/k) x (h/k) grid of rays through the same camera and
+// upsamples it. Fewer rays, close to the full image, and the full image again at k = 1.
+TEST(Subsampling, RendersFewerRaysCloseToTheFullImage) {
+  const auto vol = testing::ctHead();
+  const View view = orbitView(vol->geometry(), -20.0, 10.0, false, 96);
+  const Appearance a = appearance(true, 0.8);
+  EngineOptions o;
+  o.threads = 2;
+  Raycaster rc(o);
+  rc.setVolume(vol);
+  rc.setTransferFunction(testing::boneTF());
+  const Image full = rc.render(a, view);
+  const std::uint64_t fullRays = rc.lastStats().counters.rays;
+  for (int k : {2, 4}) {
+    o.subsample = k;
+    rc.setOptions(o);
+    const Image sub = rc.render(a, view);
+    ASSERT_EQ(sub.width, full.width);
+    ASSERT_EQ(sub.height, full.height);
+    EXPECT_EQ(rc.lastStats().subsample, k);
+    EXPECT_LE(rc.lastStats().counters.rays, fullRays / (k * k) + 2 * 96 / k + 1);
+    const double err = reference::rmse(sub, full);
+    std::printf("[ accuracy ] subsample %d: rmse vs full %.4f\n", k, err);
+    EXPECT_LT(err, k == 2 ? 0.08 : 0.12);  // measured 0.061 and 0.078 on this 96 x 96 view
+  }
+  o.subsample = 1;
+  rc.setOptions(o);
+  EXPECT_TRUE(reference::identical(rc.render(a, view), full));
+}
+
+}  // namespace
+}  // namespace tessera::render
