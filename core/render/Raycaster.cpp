@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "core/render/BlockOrder.h"
@@ -291,19 +292,20 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view) {
       const glm::ivec3 eb = kernel::cellBase(P, eye) >> P.shift;
       if (!order.sameAs(1, eb, layout.bricks())) order = BlockOrder::forPerspective(layout.bricks(), eb);
     }
-    std::vector<std::uint32_t> active;
+    // Bricks with rays, busiest first: handed out dynamically, that balances the workers (longest
+    // processing time first) without changing any ray's arithmetic.
+    std::vector<std::pair<std::size_t, std::uint32_t>> active;
     const std::size_t W = workers.size();
     for (int l = 0; l < order.listCount(); ++l) {
       active.clear();
       for (std::size_t i = order.listStart(l); i < order.listStart(l + 1); ++i) {
         const std::uint32_t b = order.bricks()[i];
-        for (std::size_t w = 0; w < W; ++w)
-          if (!queues[w * layout.brickCount() + b].empty()) {
-            active.push_back(b);
-            break;
-          }
+        std::size_t n = 0;
+        for (std::size_t w = 0; w < W; ++w) n += queues[w * layout.brickCount() + b].size();
+        if (n) active.emplace_back(n, b);
       }
-      pool->parallelFor(active.size(), [&](int w, std::size_t i) { march(P, workers[w], active[i], w); });
+      if (W > 1) std::sort(active.begin(), active.end(), std::greater<>());
+      pool->parallelFor(active.size(), [&](int w, std::size_t i) { march(P, workers[w], active[i].second, w); });
     }
   }
   stats.timings.traversalMs = stage.ms();
