@@ -33,15 +33,8 @@ die() {
   printf 'fetch-sample-data.sh: error: %s\n' "$*" >&2
   exit 1
 }
-as_root() {
-  if ((EUID == 0)); then
-    "$@"
-  elif command -v sudo >/dev/null 2>&1; then
-    if [[ -t 0 ]]; then sudo "$@"; else sudo -n "$@"; fi
-  else
-    die "refreshing the package lists needs root: run as root, or install sudo"
-  fi
-}
+# shellcheck source=scripts/as-root.sh
+source "$(dirname "${BASH_SOURCE[0]}")/as-root.sh"
 sha256_of() { sha256sum <"$1" | cut -d' ' -f1; }
 # Whether two decimal numbers differ by less than 0.001.
 near() { awk -v a="$1" -v b="$2" 'BEGIN { d = a - b; exit !(a != "" && d < 0.001 && d > -0.001) }'; }

@@ -34,18 +34,8 @@ on_exit() {
   fi
 }
 trap on_exit EXIT
-
-# Runs a command as root: directly when we are root, else through sudo. Without a terminal (CI) sudo
-# must not wait for a password nobody can type, so it fails at once instead.
-as_root() {
-  if ((EUID == 0)); then
-    "$@"
-  elif command -v sudo >/dev/null 2>&1; then
-    if [[ -t 0 ]]; then sudo "$@"; else sudo -n "$@"; fi
-  else
-    die "installing packages needs root: run this script as root, or install sudo"
-  fi
-}
+# shellcheck source=scripts/as-root.sh
+source "$(dirname "${BASH_SOURCE[0]}")/as-root.sh"
 
 # Prints the packages of the list that dpkg does not report as installed, one per line.
 missing_packages() {
