@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/render/BrickClass.h"
 #include "core/util/ThreadPool.h"
 
 namespace tessera::render {
@@ -89,7 +90,7 @@ struct Projector {
 }  // namespace
 
 void EntryPointBuffer::compute(const volume::BrickedVolume& vol, const transfer::TransferTable& table,
-                               const std::vector<std::uint8_t>& brickTransparent, const glm::dvec3& boxLo,
+                               const std::vector<std::uint8_t>& brickClass, const glm::dvec3& boxLo,
                                const glm::dvec3& boxHi, const RayGenerator& gen, int k, int width, int height,
                                util::ThreadPool& pool) {
   const std::size_t pixels = std::size_t(width) * height;
@@ -98,8 +99,8 @@ void EntryPointBuffer::compute(const volume::BrickedVolume& vol, const transfer:
   const Projector pr{vol,    table, gen, boxLo, boxHi, glm::dvec3(vol.geometry().dims - 1),
                      vol.geometry().indexToWorldMatrix(), vol.geometry().origin, k, width, height};
   std::vector<std::uint32_t> bricks;
-  for (std::size_t b = 0; b < brickTransparent.size(); ++b)
-    if (!brickTransparent[b]) bricks.push_back(std::uint32_t(b));
+  for (std::size_t b = 0; b < brickClass.size(); ++b)
+    if (brickClass[b] != kBrickTransparent) bricks.push_back(std::uint32_t(b));
   std::atomic<std::size_t> projected{0};
   pool.parallelFor(bricks.size(), [&](int w, std::size_t i) {
     const std::size_t b = bricks[i];

@@ -31,7 +31,7 @@ class EntryPointBuffer {
   // Render grid of width x height pixels; pixel (i, j) is the ray through full-image position
   // ((i + 0.5) k, (j + 0.5) k) of gen's image.
   void compute(const volume::BrickedVolume& volume, const transfer::TransferTable& table,
-               const std::vector<std::uint8_t>& brickTransparent, const glm::dvec3& boxLo,
+               const std::vector<std::uint8_t>& brickClass, const glm::dvec3& boxLo,
                const glm::dvec3& boxHi, const RayGenerator& gen, int subsample, int width, int height,
                util::ThreadPool& pool);
   float depth(std::size_t pixel) const { return depth_[pixel]; }

@@ -24,6 +24,7 @@
 
 #include <glm/glm.hpp>
 
+#include "core/render/BrickClass.h"
 #include "core/render/CellCache.h"
 #include "core/render/FrameStats.h"
 #include "core/render/GradientEstimator.h"
@@ -78,7 +79,7 @@ struct KernelParams {
   bool cellCache = false, gradientCache = false, brickSkipping = false;
   BlendMode blend = BlendMode::Composite;
 
-  const std::uint8_t* brickTransparent = nullptr;  // composite: per brick, opacity zero over its range
+  const std::uint8_t* brickClass = nullptr;  // composite: per brick, kBrickTransparent / Mixed / Visible
   const float* brickMin = nullptr;                 // per brick value range (MIP / MinIP skipping)
   const float* brickMax = nullptr;
 
@@ -120,7 +121,7 @@ inline std::size_t brickOf(const KernelParams& P, const glm::ivec3& base) {
 
 inline bool brickSkippable(const KernelParams& P, const RayState& r, std::size_t b) {
   switch (P.blend) {
-    case BlendMode::Composite: return P.brickTransparent[b] != 0;
+    case BlendMode::Composite: return P.brickClass[b] == kBrickTransparent;
     case BlendMode::Maximum: return r.count > 0 && P.brickMax[b] <= r.extreme;
     case BlendMode::Minimum: return r.count > 0 && P.brickMin[b] >= r.extreme;
     case BlendMode::Average: return false;
@@ -271,7 +272,9 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
   const T* data = static_cast<const T*>(P.data);
   const glm::ivec3 bc = P.layout->brickCoord(b);
   const glm::ivec3 brickOrigin = bc << P.shift;
-  const bool nodeSkipping = Mode == BlendMode::Composite && P.brickSkipping;
+  const bool mixed = Mode == BlendMode::Composite && P.brickClass[b] == kBrickMixed;
+  const bool nodeSkipping = mixed && P.brickSkipping;
+  const bool cellTests = mixed && P.cellCache;
   const std::size_t brickBase = b * P.brickVoxels;
   const int B = P.brickSize;
   const transfer::TableEntry* table = P.table->entries();
@@ -279,7 +282,7 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
   const int tableSize = P.bins.count;
   const std::uint64_t* cellBits = nullptr;
   std::uint64_t* cellBitsW = nullptr;
-  if (Mode == BlendMode::Composite && P.cellCache) cellBits = P.cells->read(b);
+  if (cellTests) cellBits = P.cells->read(b);
   if (Gradient && P.gradientCache) W.gradients.beginBrick();
   ++W.counters.brickVisits;
 
@@ -314,7 +317,7 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
               continue;
             }
           }
-          if (P.cellCache) {
+          if (cellTests) {
             if (cell == lastCell) {
               if (lastInvisible) {
                 ++W.counters.skippedByCellCache;

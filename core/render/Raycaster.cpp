@@ -51,7 +51,7 @@ struct Raycaster::Impl {
   std::unique_ptr<volume::BrickedVolume> bricked;
   transfer::TransferFunction tf;
   std::unique_ptr<transfer::TransferTable> table;
-  std::vector<std::uint8_t> brickTransparent;
+  std::vector<std::uint8_t> brickClass;
   CellCache cells;
   std::vector<WorkerState> workers;
   std::vector<RayState> rays;
@@ -86,9 +86,11 @@ struct Raycaster::Impl {
     util::Timer t;
     table = std::make_unique<transfer::TransferTable>(tf, bricked->bins());
     const auto& oct = bricked->octree();
-    brickTransparent.resize(bricked->layout().brickCount());
-    for (std::size_t b = 0; b < brickTransparent.size(); ++b)
-      brickTransparent[b] = table->transparent(oct.root(b).lo, oct.root(b).hi) ? 1 : 0;
+    brickClass.resize(bricked->layout().brickCount());
+    for (std::size_t b = 0; b < brickClass.size(); ++b)
+      brickClass[b] = table->transparent(oct.root(b).lo, oct.root(b).hi)   ? kBrickTransparent
+                      : table->allVisible(oct.root(b).lo, oct.root(b).hi) ? kBrickVisible
+                                                                          : kBrickMixed;
     cells.invalidate();
     classificationMs = t.ms();
   }
@@ -148,7 +150,7 @@ MemoryStats Raycaster::memory() const {
   if (I.volume) m.volumeBytes = I.volume->byteSize();
   if (I.bricked) {
     m.brickBytes = I.bricked->byteSize();
-    m.octreeBytes = I.bricked->octree().byteSize() + I.brickTransparent.size() +
+    m.octreeBytes = I.bricked->octree().byteSize() + I.brickClass.size() +
                     2 * I.bricked->brickMin().size() * sizeof(float);
   }
   m.cellCacheBytes = I.cells.byteSize();
@@ -214,7 +216,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view) {
   P.gradientCache = options.gradientCache;
   P.brickSkipping = options.brickSkipping && ap.blend != BlendMode::Average;
   P.blend = ap.blend;
-  P.brickTransparent = brickTransparent.data();
+  P.brickClass = brickClass.data();
   P.brickMin = bricked->brickMin().data();
   P.brickMax = bricked->brickMax().data();
   P.octree = &bricked->octree();
@@ -234,7 +236,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view) {
   const RayGenerator gen(view.camera, view.width, view.height);
   const bool entryPoints = options.entryPoints && composite && anyBox && !allTransparent;
   if (entryPoints) {
-    entry.compute(*bricked, *table, brickTransparent, boxLo, boxHi, gen, k, rw, rh, *pool);
+    entry.compute(*bricked, *table, brickClass, boxLo, boxHi, gen, k, rw, rh, *pool);
     stats.timings.entryPointsMs = stage.ms();
     stage.reset();
   }

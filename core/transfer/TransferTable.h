@@ -40,6 +40,8 @@ class TransferTable {
   // True when every entry in [lo, hi] has zero opacity; an empty interval (lo > hi) is transparent.
   bool transparent(int lo, int hi) const { return lo > hi || visible_[hi + 1] == visible_[lo]; }
   bool fullyTransparent() const { return visible_.back() == 0; }
+  // True when every entry in [lo, hi] has non-zero opacity (then no sub-interval is transparent).
+  bool allVisible(int lo, int hi) const { return lo <= hi && visible_[hi + 1] - visible_[lo] == std::uint32_t(hi - lo + 1); }
 
   bool usesGradientOpacity() const { return !gradient_.empty(); }
   const float* gradientOpacity() const { return gradient_.data(); }
