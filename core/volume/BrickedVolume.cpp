@@ -138,8 +138,7 @@ BrickedVolume::BrickedVolume(const Volume& src, int brickSize, util::ThreadPool&
   max_ = src.maxValue();
   bins_ = ValueBins::forRange(type_, min_, max_);
   octree_ = MinMaxOctree(brickSize, layout_.brickCount());
-  bytes_.reset(new std::byte[layout_.paddedVoxels() * voxelSize(type_)]);  // every byte is written below
-  byteSize_ = layout_.paddedVoxels() * voxelSize(type_);
+  bytes_ = util::LargeBuffer(layout_.paddedVoxels() * voxelSize(type_));  // every byte is written below
   brickMin_.resize(layout_.brickCount());
   brickMax_.resize(layout_.brickCount());
 
@@ -150,7 +149,7 @@ BrickedVolume::BrickedVolume(const Volume& src, int brickSize, util::ThreadPool&
   const std::size_t reportEvery = std::max<std::size_t>(1, total / 100);
   dispatchVoxelType(type_, [&](auto t) {
     using T = decltype(t);
-    T* dst = reinterpret_cast<T*>(bytes_.get());
+    T* dst = reinterpret_cast<T*>(bytes_.data());
     std::vector<BrickScratch<T>> scratch(pool.size());
     pool.parallelFor(total, [&](int w, std::size_t brick) {
       if (cancelled.load(std::memory_order_relaxed)) return;

@@ -15,6 +15,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/util/LargeBuffer.h"
 #include "core/volume/BrickLayout.h"
 #include "core/volume/MinMaxOctree.h"
 #include "core/volume/ValueBins.h"
@@ -47,9 +48,9 @@ class BrickedVolume {
 
   template <typename T>
   const T* data() const {
-    return reinterpret_cast<const T*>(bytes_.get());
+    return reinterpret_cast<const T*>(bytes_.data());
   }
-  std::size_t byteSize() const { return byteSize_; }
+  std::size_t byteSize() const { return bytes_.size(); }
   // The sample at (i, j, k) through the bricked address (tests).
   double value(int i, int j, int k) const;
 
@@ -61,8 +62,7 @@ class BrickedVolume {
   MinMaxOctree octree_;
   double min_ = 0.0, max_ = 0.0;
   std::vector<float> brickMin_, brickMax_;
-  std::unique_ptr<std::byte[]> bytes_;
-  std::size_t byteSize_ = 0;
+  util::LargeBuffer bytes_;
 };
 
 }  // namespace tessera::volume

@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// tessera::util::LargeBuffer - an uninitialised, 2 MiB-aligned byte buffer for volume-sized data.
+//
+// Bricked volumes are hundreds of MiB that are written once, completely: zero-filling them first (as
+// std::vector does) doubles the work, and 4 KiB pages cost a page fault each on first touch. The
+// buffer asks Linux for transparent huge pages (madvise MADV_HUGEPAGE; a hint, ignored elsewhere).
+#include <cstddef>
+#include <cstdlib>
+#include <memory>
+#include <new>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
+namespace tessera::util {
+
+class LargeBuffer {
+ public:
+  LargeBuffer() = default;
+  explicit LargeBuffer(std::size_t bytes) : size_(bytes) {
+    constexpr std::size_t kAlign = std::size_t(2) << 20;
+    const std::size_t rounded = (bytes + kAlign - 1) / kAlign * kAlign;
+    void* p = rounded ? std::aligned_alloc(kAlign, rounded) : nullptr;
+    if (rounded && !p) throw std::bad_alloc();
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    if (p) madvise(p, rounded, MADV_HUGEPAGE);
+#endif
+    data_.reset(static_cast<std::byte*>(p));
+  }
+  std::byte* data() { return data_.get(); }
+  const std::byte* data() const { return data_.get(); }
+  std::size_t size() const { return size_; }
+
+ private:
+  struct Free {
+    void operator()(std::byte* p) const { std::free(p); }
+  };
+  std::unique_ptr<std::byte, Free> data_;
+  std::size_t size_ = 0;
+};
+
+}  // namespace tessera::util
