@@ -11,6 +11,7 @@
 #include "core/render/RayKernel.h"
 #include "core/render/RenderContract.h"
 #include "core/util/Error.h"
+#include "core/util/LargeBuffer.h"
 #include "core/util/ThreadPool.h"
 #include "core/util/Timer.h"
 #include "core/volume/BrickedVolume.h"
@@ -54,7 +55,7 @@ struct Raycaster::Impl {
   std::vector<std::uint8_t> brickClass;
   CellCache cells;
   std::vector<WorkerState> workers;
-  std::vector<RayState> rays;
+  std::vector<RayState, util::HugePageAllocator<RayState>> rays;
   std::vector<std::vector<std::uint32_t>> queues;
   EntryPointBuffer entry;
   BlockOrder order;

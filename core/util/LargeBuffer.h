@@ -16,19 +16,36 @@
 
 namespace tessera::util {
 
+// 2 MiB-aligned allocation advised for huge pages; release with std::free.
+inline void* allocateHuge(std::size_t bytes) {
+  constexpr std::size_t kAlign = std::size_t(2) << 20;
+  const std::size_t rounded = (bytes + kAlign - 1) / kAlign * kAlign;
+  if (rounded == 0) return nullptr;
+  void* p = std::aligned_alloc(kAlign, rounded);
+  if (!p) throw std::bad_alloc();
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  madvise(p, rounded, MADV_HUGEPAGE);
+#endif
+  return p;
+}
+
+// A std::allocator for large per-frame arrays (ray states): the same huge-page allocation.
+template <typename T>
+struct HugePageAllocator {
+  using value_type = T;
+  HugePageAllocator() = default;
+  template <typename U>
+  HugePageAllocator(const HugePageAllocator<U>&) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(allocateHuge(n * sizeof(T))); }
+  void deallocate(T* p, std::size_t) { std::free(p); }
+  template <typename U>
+  bool operator==(const HugePageAllocator<U>&) const { return true; }
+};
+
 class LargeBuffer {
  public:
   LargeBuffer() = default;
-  explicit LargeBuffer(std::size_t bytes) : size_(bytes) {
-    constexpr std::size_t kAlign = std::size_t(2) << 20;
-    const std::size_t rounded = (bytes + kAlign - 1) / kAlign * kAlign;
-    void* p = rounded ? std::aligned_alloc(kAlign, rounded) : nullptr;
-    if (rounded && !p) throw std::bad_alloc();
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-    if (p) madvise(p, rounded, MADV_HUGEPAGE);
-#endif
-    data_.reset(static_cast<std::byte*>(p));
-  }
+  explicit LargeBuffer(std::size_t bytes) : size_(bytes) { data_.reset(static_cast<std::byte*>(allocateHuge(bytes))); }
   std::byte* data() { return data_.get(); }
   const std::byte* data() const { return data_.get(); }
   std::size_t size() const { return size_; }
