@@ -223,6 +223,35 @@ inline glm::vec3 cornerGradient(const KernelParams& P, WorkerState& W, const T* 
   return Estimator::atGridPoint(*P.layout, data, cellAddress + off[corner], base + d);
 }
 
+// The 8 corner gradients of a cell: cache entries of a cell's corners sit at fixed offsets from its
+// first corner's entry, so the index is computed once per cell.
+template <typename Estimator, typename T>
+inline void cellGradients(const KernelParams& P, WorkerState& W, const T* data, std::size_t cellAddress,
+                          const std::array<std::ptrdiff_t, 8>& off, const glm::ivec3& base, const glm::ivec3& local,
+                          glm::vec3 g[8]) {
+  if (!P.gradientCache) {
+    for (int c = 0; c < 8; ++c) g[c] = cornerGradient<Estimator>(P, W, data, cellAddress, off, base, local, c);
+    return;
+  }
+  const int side = P.brickSize + 1, plane = side * side;
+  const int first = W.gradients.index(local.x, local.y, local.z);
+  const int entry[8] = {0, 1, side, side + 1, plane, plane + 1, plane + side, plane + side + 1};
+  int hits = 0;
+  for (int c = 0; c < 8; ++c) {
+    const int ci = first + entry[c];
+    if (W.gradients.valid(ci)) {
+      g[c] = W.gradients.get(ci);
+      ++hits;
+    } else {
+      g[c] = Estimator::atGridPoint(*P.layout, data, cellAddress + off[c],
+                                    base + glm::ivec3(c & 1, (c >> 1) & 1, c >> 2));
+      W.gradients.put(ci, g[c]);
+    }
+  }
+  W.counters.gradientCacheHits += std::uint64_t(hits);
+  W.counters.gradientsComputed += std::uint64_t(8 - hits);
+}
+
 // Trilinear blend of the 8 corner vectors through the corner weights (cheaper than 7 vector lerps).
 inline glm::vec3 trilinearBlend(const glm::vec3 g[8], const glm::vec3& f) {
   const float x0 = 1.0f - f.x, y0 = 1.0f - f.y, z0 = 1.0f - f.z;
@@ -398,7 +427,7 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
             glm::vec3 gi;
             if constexpr (Linear) {
               if (!gradientsLoaded) {
-                for (int c = 0; c < 8; ++c) g[c] = cornerGradient<Estimator>(P, W, data, cellAddress, off, base, local, c);
+                cellGradients<Estimator>(P, W, data, cellAddress, off, base, local, g);
                 gradientsLoaded = true;
               }
               gi = trilinearBlend(g, f);
