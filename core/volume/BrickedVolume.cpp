@@ -8,6 +8,7 @@
 #include <mutex>
 
 #include "core/render/RenderContract.h"
+#include "core/util/Check.h"
 #include "core/util/Error.h"
 #include "core/util/ThreadPool.h"
 
@@ -82,10 +83,12 @@ void brickOne(const Volume& src, const BrickLayout& layout, const ValueBins& bin
   // (planes) reduced element-wise over contiguous memory.
   S.lo[0].resize(std::size_t(n) * E * E);
   S.hi[0].resize(S.lo[0].size());
-  if (leaf == 4)
-    reduceX<T, 4>(S.ext.data(), std::size_t(E) * E, E, n, S.lo[0].data(), S.hi[0].data());
-  else
-    reduceX<T, 2>(S.ext.data(), std::size_t(E) * E, E, n, S.lo[0].data(), S.hi[0].data());
+  switch (leaf) {
+    case 8: reduceX<T, 8>(S.ext.data(), std::size_t(E) * E, E, n, S.lo[0].data(), S.hi[0].data()); break;
+    case 4: reduceX<T, 4>(S.ext.data(), std::size_t(E) * E, E, n, S.lo[0].data(), S.hi[0].data()); break;
+    case 2: reduceX<T, 2>(S.ext.data(), std::size_t(E) * E, E, n, S.lo[0].data(), S.hi[0].data()); break;
+    default: TESSERA_CHECK(false && "octree leaves are 2, 4 or 8 cells");
+  }
   // Reduces `planes` planes of `width` values, windows of leaf + 1 planes with stride leaf, per chunk.
   auto reduceRows = [&](const std::vector<T>& inLo, const std::vector<T>& inHi, std::vector<T>& oLo,
                         std::vector<T>& oHi, int chunks, int planes, int width) {

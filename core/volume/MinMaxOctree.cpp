@@ -6,7 +6,7 @@
 namespace tessera::volume {
 
 MinMaxOctree::MinMaxOctree(int brickSize, std::size_t brickCount) : brickSize_(brickSize) {
-  leafCells_ = std::min(4, brickSize);
+  leafCells_ = std::min(brickSize, std::clamp(brickSize / 4, 2, 8));  // depth 3 for B = 32, as in seed 000
   levels_ = 1;
   while ((brickSize >> (levels_ - 1)) > leafCells_) ++levels_;
   int offset = 0;

@@ -3,8 +3,10 @@
 // tessera::volume::MinMaxOctree - per-brick min-max octrees (seed 000, section 5.2).
 //
 // Every brick has the same complete octree: level 0 is the whole brick (B cells per axis), level L has
-// 8^L nodes of B >> L cells, down to leaves of leafCells() cells (4, or B if B < 4). Nodes of one brick
-// are stored level by level, x fastest inside a level; the brick's nodes are contiguous. A node stores
+// 8^L nodes of B >> L cells, down to leaves of leafCells() cells: B / 4 clamped to [2, 8], so B = 32
+// has three levels (32, 16, 8) as in seed 000 - 73 nodes, 0.45% of an int16 brick; leaves of 4 cells
+// would skip a little more (about 5-10% fewer instructions per frame on the CT head) for 3.6%.
+// Nodes of one brick are stored level by level, x fastest inside a level; the brick's nodes are contiguous. A node stores
 // the ValueBins interval [lo, hi] of the samples its cells interpolate from (uint16 each: 4 bytes a
 // node, as in the paper). Classification against a transfer function is one summed-table lookup per
 // node, done on the fly (TransferTable::transparent), so a transfer-function change costs nothing here.
