@@ -19,9 +19,9 @@ class GradientCache {
   void resize(int brickSize) {
     side_ = brickSize + 1;
     const std::size_t n = std::size_t(side_) * side_ * side_;
-    if (gradients_.size() != n) {
-      gradients_.assign(n, glm::vec3(0.0f));
-      stamps_.assign(n, 0u);
+    if (gradients_.size() != n) {  // new vectors, so a smaller brick size also releases memory
+      std::vector<glm::vec3>(n, glm::vec3(0.0f)).swap(gradients_);
+      std::vector<std::uint32_t>(n, 0u).swap(stamps_);
       visit_ = 0;
     }
   }
