@@ -301,9 +301,12 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
   const T* data = static_cast<const T*>(P.data);
   const glm::ivec3 bc = P.layout->brickCoord(b);
   const glm::ivec3 brickOrigin = bc << P.shift;
-  const bool mixed = Mode == BlendMode::Composite && P.brickClass[b] == kBrickMixed;
-  const bool nodeSkipping = mixed && P.brickSkipping;
-  const bool cellTests = mixed && P.cellCache;
+  // Transparent bricks are only visited with skipping off; fully visible ones need no tests at all.
+  const bool composite = Mode == BlendMode::Composite;
+  const bool nodeSkipping = composite && P.brickSkipping && P.brickClass[b] == kBrickMixed;
+  const bool cellTests = composite && P.cellCache && P.brickClass[b] != kBrickVisible;
+  const bool cellOrNodeTests = nodeSkipping || cellTests;
+  const int leafLevel = P.octree->levels() - 1;
   const std::size_t brickBase = b * P.brickVoxels;
   const int B = P.brickSize;
   const transfer::TableEntry* table = P.table->entries();
@@ -321,6 +324,8 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
       RayState& r = P.rays[id];
       int lastCell = -1;  // cell whose invisibility was last decided
       bool lastInvisible = false;
+      int lastLeaf = -1;  // octree leaf (node index) last classified, and its class
+      bool leafTransparent = false, leafVisible = false;
       int loadedCell = -1;  // cell whose corner values (and gradients) are loaded: consecutive samples
       bool gradientsLoaded = false;  // of a ray often share a cell, so they share the fetches
       float v[8] = {};
@@ -336,24 +341,30 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
         const int cell = local.x + B * (local.y + B * local.z);
         bool newCell = false;
         if constexpr (Mode == BlendMode::Composite) {
-          if (nodeSkipping && cell != lastCell) {
-            glm::ivec3 lo, hi;
-            if (transparentNode(P, b, brickOrigin, local, lo, hi)) {
+          if (cellOrNodeTests && cell != lastCell) {
+            lastCell = cell;
+            lastInvisible = false;
+            // The octree leaf holding the cell, classified once per leaf the ray enters: transparent
+            // leaves are jumped over (with their largest transparent ancestor), fully visible ones
+            // need no cell test.
+            const glm::ivec3 lx = local >> P.leafShift;
+            const int leaf = P.octree->nodeIndex(leafLevel, lx.x, lx.y, lx.z);
+            if (leaf != lastLeaf) {
+              lastLeaf = leaf;
+              const volume::BinRange& lr = P.octree->node(b, leaf);
+              leafTransparent = P.table->transparent(lr.lo, lr.hi);
+              leafVisible = P.table->allVisible(lr.lo, lr.hi);
+            }
+            if (nodeSkipping && leafTransparent) {
+              glm::ivec3 lo, hi;
+              transparentNode(P, b, brickOrigin, local, lo, hi);
               const std::int64_t m = exitRegion(P, r, n, lo, hi);
               W.counters.skippedByNode += std::uint64_t(m - n);
-              lastCell = -1;
+              lastCell = lastLeaf = -1;
               n = m - 1;  // the loop's ++n lands on m
               continue;
             }
-          }
-          if (cellTests) {
-            if (cell == lastCell) {
-              if (lastInvisible) {
-                ++W.counters.skippedByCellCache;
-                continue;
-              }
-            } else {
-              lastCell = cell;
+            if (cellTests && !leafVisible) {
               lastInvisible = cellBits && CellCache::test(cellBits, cell);
               if (lastInvisible) {
                 ++W.counters.skippedByCellCache;
@@ -361,6 +372,9 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
               }
               newCell = true;
             }
+          } else if (lastInvisible) {
+            ++W.counters.skippedByCellCache;
+            continue;
           }
         }
         const std::size_t cellAddress = brickBase + std::size_t(cell);
