@@ -68,6 +68,21 @@ glm::dvec3 rotate(const glm::dvec3& v, const glm::dvec3& axis, double degrees) {
   return v * c + glm::cross(axis, v) * s + axis * glm::dot(axis, v) * (1.0 - c);
 }
 
+// The volume make() returns, with the time make() took as its preparation time.
+template <typename Make>
+BenchVolume timedVolume(std::string name, std::string preparation, const std::string& descriptionPrefix,
+                        Make make) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto v = std::make_shared<volume::Volume>(make());
+  BenchVolume b;
+  b.preparationMs = msSince(t0);
+  b.name = std::move(name);
+  b.preparation = std::move(preparation);
+  b.description = descriptionPrefix + describe(*v);
+  b.volume = std::move(v);
+  return b;
+}
+
 }  // namespace
 
 BenchVolume loadHead(const std::filesystem::path& dataDir) {
@@ -75,15 +90,7 @@ BenchVolume loadHead(const std::filesystem::path& dataDir) {
   if (!std::filesystem::exists(p))
     throw util::Error(p.string(), "",
                       "sample CT head missing: run scripts/fetch-sample-data.sh (or pass --data DIR)");
-  const auto t0 = std::chrono::steady_clock::now();
-  auto v = std::make_shared<volume::Volume>(io::readNrrd(p));
-  BenchVolume b;
-  b.preparationMs = msSince(t0);
-  b.name = "head";
-  b.preparation = "read NRRD";
-  b.description = "CT head, " + describe(*v);
-  b.volume = std::move(v);
-  return b;
+  return timedVolume("head", "read NRRD", "CT head, ", [&] { return io::readNrrd(p); });
 }
 
 volume::Volume resampleTrilinear(const volume::Volume& source, const glm::ivec3& dims, int threads) {
@@ -134,15 +141,9 @@ volume::Volume resampleTrilinear(const volume::Volume& source, const glm::ivec3&
 
 BenchVolume resampleVolume(const BenchVolume& source, const glm::ivec3& dims, const std::string& name,
                            int threads) {
-  const auto t0 = std::chrono::steady_clock::now();
-  auto v = std::make_shared<volume::Volume>(resampleTrilinear(*source.volume, dims, threads));
-  BenchVolume b;
-  b.preparationMs = msSince(t0);
-  b.name = name;
-  b.preparation = "trilinear resampling from " + source.name + " (" + std::to_string(threads) + " threads)";
-  b.description = source.name + " resampled, " + describe(*v);
-  b.volume = std::move(v);
-  return b;
+  return timedVolume(
+      name, "trilinear resampling from " + source.name + " (" + std::to_string(threads) + " threads)",
+      source.name + " resampled, ", [&] { return resampleTrilinear(*source.volume, dims, threads); });
 }
 
 BenchVolume marschnerLobb(int size) {
@@ -150,15 +151,8 @@ BenchVolume marschnerLobb(int size) {
   spec.name = "marschner-lobb";
   spec.dims = glm::ivec3(size);
   spec.type = volume::VoxelType::Float32;
-  const auto t0 = std::chrono::steady_clock::now();
-  auto v = std::make_shared<volume::Volume>(volume::makeFixture(spec));
-  BenchVolume b;
-  b.preparationMs = msSince(t0);
-  b.name = "ml";
-  b.preparation = "procedural fixture";
-  b.description = "Marschner-Lobb (fM 6, alpha 0.25), " + describe(*v);
-  b.volume = std::move(v);
-  return b;
+  return timedVolume("ml", "procedural fixture", "Marschner-Lobb (fM 6, alpha 0.25), ",
+                     [&] { return volume::makeFixture(spec); });
 }
 
 std::string Preset::blendName() const {

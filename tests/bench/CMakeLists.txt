@@ -15,6 +15,8 @@ add_custom_target(tessera-bench-build-info
 
 add_executable(tessera-bench
   BenchMain.cpp
+  BenchExperiments.cpp
+  BenchMachine.cpp
   BenchScenes.cpp
   BenchReport.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/TestScenes.cpp)
