@@ -19,31 +19,31 @@ class GradientCache {
   void resize(int brickSize) {
     side_ = brickSize + 1;
     const std::size_t n = std::size_t(side_) * side_ * side_;
-    if (gradients_.size() != n) {  // new vectors, so a smaller brick size also releases memory
-      std::vector<glm::vec3>(n, glm::vec3(0.0f)).swap(gradients_);
-      std::vector<std::uint32_t>(n, 0u).swap(stamps_);
+    if (entries_.size() != n) {  // a new vector, so a smaller brick size also releases memory
+      std::vector<Entry>(n).swap(entries_);
       visit_ = 0;
     }
   }
   void beginBrick() {
     if (++visit_ == 0) {
-      std::fill(stamps_.begin(), stamps_.end(), 0u);
+      for (Entry& e : entries_) e.stamp = 0;
       visit_ = 1;
     }
   }
   int index(int lx, int ly, int lz) const { return lx + side_ * (ly + side_ * lz); }
-  bool valid(int i) const { return stamps_[i] == visit_; }
-  const glm::vec3& get(int i) const { return gradients_[i]; }
-  void put(int i, const glm::vec3& g) {
-    gradients_[i] = g;
-    stamps_[i] = visit_;
-  }
-  std::size_t byteSize() const { return gradients_.size() * (sizeof(glm::vec3) + sizeof(std::uint32_t)); }
+  bool valid(int i) const { return entries_[i].stamp == visit_; }
+  const glm::vec3& get(int i) const { return entries_[i].gradient; }
+  void put(int i, const glm::vec3& g) { entries_[i] = {g, visit_}; }
+  std::size_t byteSize() const { return entries_.size() * sizeof(Entry); }
 
  private:
+  // Gradient and stamp side by side: one cache line holds both.
+  struct Entry {
+    glm::vec3 gradient{0.0f};
+    std::uint32_t stamp = 0;
+  };
   int side_ = 0;
-  std::vector<glm::vec3> gradients_;
-  std::vector<std::uint32_t> stamps_;
+  std::vector<Entry> entries_;
   std::uint32_t visit_ = 0;
 };
 

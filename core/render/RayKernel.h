@@ -330,6 +330,7 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
       bool gradientsLoaded = false;  // of a ray often share a cell, so they share the fetches
       float v[8] = {};
       glm::vec3 g[8]{};
+      const std::array<std::ptrdiff_t, 8>* off = nullptr;  // the loaded cell's corner offsets
       std::int64_t n = r.n;
       bool terminated = false;
       glm::ivec3 base{0};
@@ -378,9 +379,9 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
           }
         }
         const std::size_t cellAddress = brickBase + std::size_t(cell);
-        const auto& off = P.layout->cellOffsets(volume::BrickLayout::cellCase(local.x, local.y, local.z, P.mask));
         if (cell != loadedCell) {
-          for (int c = 0; c < 8; ++c) v[c] = float(data[cellAddress + off[c]]);
+          off = &P.layout->cellOffsets(volume::BrickLayout::cellCase(local.x, local.y, local.z, P.mask));
+          for (int c = 0; c < 8; ++c) v[c] = float(data[cellAddress + (*off)[c]]);
           loadedCell = cell;
           gradientsLoaded = false;
         }
@@ -441,12 +442,12 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
             glm::vec3 gi;
             if constexpr (Linear) {
               if (!gradientsLoaded) {
-                cellGradients<Estimator>(P, W, data, cellAddress, off, base, local, g);
+                cellGradients<Estimator>(P, W, data, cellAddress, *off, base, local, g);
                 gradientsLoaded = true;
               }
               gi = trilinearBlend(g, f);
             } else {
-              gi = cornerGradient<Estimator>(P, W, data, cellAddress, off, base, local, nearest);
+              gi = cornerGradient<Estimator>(P, W, data, cellAddress, *off, base, local, nearest);
             }
             const glm::vec3 gw = toWorld(P.gradientToWorld, gi);
             const float g2 = gw.x * gw.x + gw.y * gw.y + gw.z * gw.z;
