@@ -211,7 +211,8 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view) {
   P.gradientToWorld = glm::mat3(glm::transpose(Minv));
   const double minSpacing = std::min({geo.spacing.x, geo.spacing.y, geo.spacing.z});
   const double g0 = unshadedGradient(bricked->maxValue() - bricked->minValue(), minSpacing);
-  P.unshadedGradient2 = float(g0 * g0);
+  // Never 0 in float (a constant volume's range gives ~1e-72): a zero gradient must stay unlit.
+  P.unshadedGradient2 = std::max(float(g0 * g0), std::numeric_limits<float>::min());
   P.terminationThreshold = options.earlyTermination ? float(ap.terminationThreshold) : 2.0f;
   P.cellCache = options.cellCache && composite;
   P.gradientCache = options.gradientCache;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "tests/support/TestScenes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <mutex>
@@ -79,7 +80,8 @@ render::View orbitView(const volume::Geometry& g, double azimuth, double elevati
   render::View v;
   v.width = v.height = size;
   const glm::dvec3 c = g.centre();
-  const double r = 0.5 * g.diagonal();
+  // A box of one voxel (or a flat one) still gets a camera at a sensible distance.
+  const double r = std::max(0.5 * g.diagonal(), std::max({g.spacing.x, g.spacing.y, g.spacing.z}));
   const double az = glm::radians(azimuth), el = glm::radians(elevation);
   // Start anterior (eye at -y, LPS), +z up; azimuth about z, elevation towards +z.
   const glm::dvec3 dir(std::sin(az) * std::cos(el), -std::cos(az) * std::cos(el), std::sin(el));
