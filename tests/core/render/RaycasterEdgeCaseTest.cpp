@@ -183,3 +183,22 @@ TEST(EdgeCases, CameraInsideAndGrazing) {
 
 }  // namespace
 }  // namespace tessera::render
+
+namespace tessera::render {
+namespace {
+
+// Nearest-neighbour reconstruction (and its nearest-grid-point gradient), shaded, every blend mode.
+TEST(EdgeCases, NearestInterpolationEveryBlendMode) {
+  for (BlendMode m : {BlendMode::Composite, BlendMode::Maximum, BlendMode::Minimum, BlendMode::Average}) {
+    Edge e = sphereCase({33, 29, 31}, glm::dvec3(0.9, 1.0, 1.3), volume::VoxelType::Int16);
+    e.appearance.interpolation = Interpolation::Nearest;
+    e.appearance.blend = m;
+    if (m == BlendMode::Minimum) e.tf.opacity = {{0, 0.6}, {4095, 0.1}};  // the minimum is the empty outside
+    e.view = testing::orbitView(e.volume->geometry(), 70.0, 25.0, true, 48);
+    const Image im = check(e, "nearest, blend " + std::to_string(int(m)));
+    EXPECT_GT(totalAlpha(im), 10.0);
+  }
+}
+
+}  // namespace
+}  // namespace tessera::render
