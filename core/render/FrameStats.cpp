@@ -7,6 +7,7 @@ namespace tessera::render {
 
 FrameCounters& FrameCounters::operator+=(const FrameCounters& o) {
   rays += o.rays;
+  entryNodesProjected += o.entryNodesProjected;
   samples += o.samples;
   samplesShaded += o.samplesShaded;
   skippedByEntryPoint += o.skippedByEntryPoint;
@@ -29,7 +30,7 @@ std::string FrameStats::toString() const {
   s << "time ms: total " << t.totalMs << " (setup " << t.setupMs << ", entry points " << t.entryPointsMs
     << ", traversal " << t.traversalMs << ", finish " << t.finishMs << ")\n"
     << "threads " << threads << ", subsample " << subsample << "\n"
-    << "rays " << c.rays << ", samples " << c.samples << " (shaded " << c.samplesShaded << ")\n"
+     << "rays " << c.rays << ", entry-point nodes projected " << c.entryNodesProjected << ", samples " << c.samples << " (shaded " << c.samplesShaded << ")\n"
     << "skipped samples: entry point " << c.skippedByEntryPoint << ", bricks " << c.skippedByBrick << ", octree nodes " << c.skippedByNode
     << ", cell cache " << c.skippedByCellCache << "\n"
     << "cells marked invisible " << c.cellsMarkedInvisible << ", rays terminated early "

@@ -9,6 +9,7 @@ namespace tessera::render {
 
 struct FrameCounters {
   std::uint64_t rays = 0;               // rays that intersect the sampling box
+  std::uint64_t entryNodesProjected = 0;  // octree nodes drawn into the entry-point buffer
   std::uint64_t samples = 0;            // samples reconstructed and classified
   std::uint64_t samplesShaded = 0;      // samples that needed a gradient
   std::uint64_t skippedByEntryPoint = 0;  // lattice samples before the entry point

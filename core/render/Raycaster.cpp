@@ -239,6 +239,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view) {
   const bool entryPoints = options.entryPoints && composite && anyBox && !allTransparent;
   if (entryPoints) {
     entry.compute(*bricked, *table, brickClass, boxLo, boxHi, gen, k, rw, rh, *pool);
+    stats.counters.entryNodesProjected = entry.nodesProjected();
     stats.timings.entryPointsMs = stage.ms();
     stage.reset();
   }

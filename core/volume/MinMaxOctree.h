@@ -30,7 +30,6 @@ class MinMaxOctree {
   int levels() const { return levels_; }
   int leafCells() const { return leafCells_; }
   int nodesPerBrick() const { return nodesPerBrick_; }
-  static int nodesPerSide(int level) { return 1 << level; }
   int cellsPerNode(int level) const { return brickSize_ >> level; }
   int levelOffset(int level) const { return levelOffset_[level]; }
   int nodeIndex(int level, int x, int y, int z) const {
