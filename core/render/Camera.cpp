@@ -17,6 +17,8 @@ void Camera::validate() const {
     throw util::Error("<camera>", "viewAngle", "must lie in (0, 180) degrees");
   if (parallel && !(parallelScale > 0.0 && std::isfinite(parallelScale)))
     throw util::Error("<camera>", "parallelScale", "must be positive");
+  if (!std::isfinite(windowCenter.x) || !std::isfinite(windowCenter.y))
+    throw util::Error("<camera>", "windowCenter", "must be finite");
 }
 
 void Camera::basis(glm::dvec3& right, glm::dvec3& up, glm::dvec3& fwd) const {
@@ -30,7 +32,7 @@ Ray Camera::ray(double px, double py, int width, int height) const {
 }
 
 RayGenerator::RayGenerator(const Camera& c, int width, int height)
-    : eye_(c.position), width_(width), height_(height), parallel_(c.parallel) {
+    : eye_(c.position), centre_(c.windowCenter), width_(width), height_(height), parallel_(c.parallel) {
   c.basis(right_, up_, fwd_);
   const double aspect = double(width) / double(height);
   halfH_ = c.parallel ? c.parallelScale : std::tan(glm::radians(c.viewAngle) * 0.5);
@@ -46,7 +48,7 @@ glm::dvec3 RayGenerator::project(const glm::dvec3& world) const {
     u /= z;
     v /= z;
   }
-  return {(u / halfW_ + 1.0) * 0.5 * width_, (1.0 - v / halfH_) * 0.5 * height_, z};
+  return {(u / halfW_ + 1.0 - centre_.x) * 0.5 * width_, (1.0 - v / halfH_ + centre_.y) * 0.5 * height_, z};
 }
 
 }  // namespace tessera::render

@@ -7,6 +7,8 @@
 // through the pixel centre (x + 0.5, y + 0.5). Perspective rays start at the eye, parallel rays on the
 // plane through the eye perpendicular to the view direction; directions are unit length, so a ray's
 // parameter t is a distance in world units. The reference renderer and the engine both call ray().
+// windowCenter shifts the image window as VTK's vtkCamera::SetWindowCenter does: in units of the half
+// image extents, (1, 0) moves the window right by half its width (tiled rendering, off-centre views).
 #include <glm/glm.hpp>
 
 namespace tessera::render {
@@ -23,6 +25,7 @@ struct Camera {
   double viewAngle = 30.0;
   double parallelScale = 1.0;
   bool parallel = false;
+  glm::dvec2 windowCenter{0.0, 0.0};
 
   // Throws util::Error when the camera cannot define rays (position == focal point, view-up parallel
   // to the view direction, angle outside (0, 180), non-positive scale).
@@ -42,8 +45,8 @@ class RayGenerator {
  public:
   RayGenerator(const Camera& camera, int width, int height);
   Ray ray(double px, double py) const {
-    const double u = (2.0 * px / width_ - 1.0) * halfW_;
-    const double v = (1.0 - 2.0 * py / height_) * halfH_;
+    const double u = (2.0 * px / width_ - 1.0 + centre_.x) * halfW_;
+    const double v = (1.0 - 2.0 * py / height_ + centre_.y) * halfH_;
     if (parallel_) return {eye_ + right_ * u + up_ * v, fwd_};
     return {eye_, glm::normalize(fwd_ + right_ * u + up_ * v)};
   }
@@ -58,6 +61,7 @@ class RayGenerator {
 
  private:
   glm::dvec3 eye_, right_, up_, fwd_;
+  glm::dvec2 centre_;     // the camera's window centre
   double halfW_, halfH_;  // half extents of the screen at distance 1 (perspective) or in world units
   int width_, height_;
   bool parallel_;

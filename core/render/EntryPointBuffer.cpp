@@ -89,15 +89,16 @@ struct Projector {
 
 }  // namespace
 
-void EntryPointBuffer::compute(const volume::BrickedVolume& vol, const transfer::TransferTable& table,
+void EntryPointBuffer::compute(const volume::BrickedVolume& vol, const volume::Geometry& geo,
+                               const transfer::TransferTable& table,
                                const std::vector<std::uint8_t>& brickClass, const glm::dvec3& boxLo,
                                const glm::dvec3& boxHi, const RayGenerator& gen, int k, int width, int height,
                                util::ThreadPool& pool) {
   const std::size_t pixels = std::size_t(width) * height;
   perWorker_.resize(pool.size());
   for (auto& b : perWorker_) b.assign(pixels, kInf);
-  const Projector pr{vol,    table, gen, boxLo, boxHi, glm::dvec3(vol.geometry().dims - 1),
-                     vol.geometry().indexToWorldMatrix(), vol.geometry().origin, k, width, height};
+  const Projector pr{vol, table, gen, boxLo, boxHi, glm::dvec3(geo.dims - 1), geo.indexToWorldMatrix(), geo.origin,
+                     k,   width, height};
   std::vector<std::uint32_t> bricks;
   for (std::size_t b = 0; b < brickClass.size(); ++b)
     if (brickClass[b] != kBrickTransparent) bricks.push_back(std::uint32_t(b));

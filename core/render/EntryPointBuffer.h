@@ -29,8 +29,9 @@ namespace tessera::render {
 class EntryPointBuffer {
  public:
   // Render grid of width x height pixels; pixel (i, j) is the ray through full-image position
-  // ((i + 0.5) k, (j + 0.5) k) of gen's image.
-  void compute(const volume::BrickedVolume& volume, const transfer::TransferTable& table,
+  // ((i + 0.5) k, (j + 0.5) k) of gen's image. geometry is where the frame places the volume.
+  void compute(const volume::BrickedVolume& volume, const volume::Geometry& geometry,
+               const transfer::TransferTable& table,
                const std::vector<std::uint8_t>& brickClass, const glm::dvec3& boxLo,
                const glm::dvec3& boxHi, const RayGenerator& gen, int subsample, int width, int height,
                util::ThreadPool& pool);

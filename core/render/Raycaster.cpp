@@ -105,7 +105,7 @@ struct Raycaster::Impl {
     return specularPow.data();
   }
 
-  Image render(const Appearance& ap, const View& view);
+  Image render(const Appearance& ap, const View& view, const AbortCheck& abort);
 };
 
 Raycaster::Raycaster(const EngineOptions& options) : impl_(std::make_unique<Impl>()) { setOptions(options); }
@@ -161,9 +161,11 @@ MemoryStats Raycaster::memory() const {
   return m;
 }
 
-Image Raycaster::render(const Appearance& ap, const View& view) { return impl_->render(ap, view); }
+Image Raycaster::render(const Appearance& ap, const View& view, const AbortCheck& abort) {
+  return impl_->render(ap, view, abort);
+}
 
-Image Raycaster::Impl::render(const Appearance& ap, const View& view) {
+Image Raycaster::Impl::render(const Appearance& ap, const View& view, const AbortCheck& abort) {
   ap.validate();
   view.validate();
   if (!bricked) throw util::Error("<engine>", "render", "no volume set");
@@ -176,7 +178,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view) {
   const double dt = ap.sampleDistance;
   table->setStep(dt / ap.opacityUnitDistance);
 
-  const volume::Geometry& geo = bricked->geometry();
+  const volume::Geometry geo = placedGeometry(bricked->geometry(), view.volumeToWorld);
   const volume::BrickLayout& layout = bricked->layout();
   const int rw = (view.width + k - 1) / k, rh = (view.height + k - 1) / k;
   const std::size_t pixels = std::size_t(rw) * rh;
@@ -238,7 +240,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view) {
   const RayGenerator gen(view.camera, view.width, view.height);
   const bool entryPoints = options.entryPoints && composite && anyBox && !allTransparent;
   if (entryPoints) {
-    entry.compute(*bricked, *table, brickClass, boxLo, boxHi, gen, k, rw, rh, *pool);
+    entry.compute(*bricked, geo, *table, brickClass, boxLo, boxHi, gen, k, rw, rh, *pool);
     stats.counters.entryNodesProjected = entry.nodesProjected();
     stats.timings.entryPointsMs = stage.ms();
     stage.reset();
@@ -261,7 +263,10 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view) {
       const glm::dvec3 o = Minv * (ray.origin - O), d = Minv * ray.direction;
       double t0, t1;
       std::int64_t first, last;
-      if (!clipToBox(o, d, boxLo, boxHi, t0, t1) || !sampleRange(t0, t1, dt, first, last)) continue;
+      if (!clipToBox(o, d, boxLo, boxHi, t0, t1) || !clipToPlanes(ray.origin, ray.direction, view.clipPlanes, t0, t1))
+        continue;
+      t1 = std::min(t1, depthLimitAt(view, (i + 0.5) * k, (double(j) + 0.5) * k));
+      if (!sampleRange(t0, t1, dt, first, last)) continue;
       ++W.counters.rays;
       r.nBase = first;
       r.n = 0;
@@ -302,6 +307,12 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view) {
     std::vector<std::pair<std::size_t, std::uint32_t>> active;
     const std::size_t W = workers.size();
     for (int l = 0; l < order.listCount(); ++l) {
+      if (abort && abort()) {
+        // Drop what is queued so the next frame starts clean; the partial image is marked.
+        for (auto& q : queues) q.clear();
+        stats.aborted = true;
+        break;
+      }
       active.clear();
       for (std::size_t i = order.listStart(l); i < order.listStart(l + 1); ++i) {
         const std::uint32_t b = order.bricks()[i];

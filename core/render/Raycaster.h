@@ -25,6 +25,9 @@ namespace tessera::render {
 // Progress in [0, 1] for long work (bricking); return false to cancel (setVolume then throws
 // util::Error("cancelled") and keeps the previous volume).
 using ProgressCallback = std::function<bool(double)>;
+// Polled between block lists during render(); returning true stops the frame early: the image is then
+// incomplete and lastStats().aborted is set (a GUI drops it and renders again).
+using AbortCheck = std::function<bool()>;
 
 struct MemoryStats {
   std::size_t volumeBytes = 0;       // the linear source volume
@@ -51,7 +54,7 @@ class Raycaster {
   void setVolume(std::shared_ptr<const volume::Volume> volume, const ProgressCallback& progress = {});
   void setTransferFunction(const transfer::TransferFunction& tf);
 
-  Image render(const Appearance& appearance, const View& view);
+  Image render(const Appearance& appearance, const View& view, const AbortCheck& abort = {});
 
   const FrameStats& lastStats() const;
   MemoryStats memory() const;

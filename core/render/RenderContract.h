@@ -4,7 +4,10 @@
 //
 // Every renderer - the engine's kernels in float, the reference renderer in double - calls these, so
 // that they differ only by precision and by the engine's table lookups. Summary:
-//  * The rendered box spans voxel centres: index space [0, dims-1] (intersected with the crop box).
+//  * The volume's world placement is its geometry followed by View::volumeToWorld (placedGeometry).
+//  * The rendered box spans voxel centres: index space [0, dims-1] (intersected with the crop box);
+//    the ray is further clipped by View::clipPlanes in world space (clipToPlanes) and ends at the
+//    opaque-geometry depth View::depthLimit of its pixel (depthLimitAt): t_n <= limit.
 //  * Sample n of a ray sits at t_n = n * dt from the ray origin; a ray takes the samples with
 //    t_n in [tEnter, tExit] (sampleRange). Skipping never changes which n are taken.
 //  * Reconstruction: trilinear over the cell whose base is clamp(floor(p), 0, dims-2) (so positions on
@@ -29,6 +32,10 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <vector>
+
+#include "core/render/RenderSettings.h"
+#include "core/volume/Geometry.h"
 
 namespace tessera::render {
 
@@ -110,6 +117,49 @@ inline bool samplingBox(const glm::ivec3& dims, bool crop, const glm::dvec3& cro
     hi = glm::min(hi, cropMax);
   }
   return lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z;
+}
+
+// The geometry a frame renders: the volume's own geometry placed by the view's volumeToWorld matrix.
+// Axis lengths go into the spacing and the unit axes into the direction (which need not stay
+// orthonormal under shear), so the index-to-world matrix is volumeToWorld's linear part times the
+// geometry's, and the origin is mapped as a point.
+inline volume::Geometry placedGeometry(const volume::Geometry& g, const glm::dmat4& volumeToWorld) {
+  if (volumeToWorld == glm::dmat4(1.0)) return g;
+  const glm::dmat3 L = glm::dmat3(volumeToWorld) * g.indexToWorldMatrix();
+  volume::Geometry p = g;
+  for (int a = 0; a < 3; ++a) {
+    p.spacing[a] = glm::length(L[a]);
+    p.direction[a] = L[a] / p.spacing[a];
+  }
+  p.origin = glm::dvec3(volumeToWorld * glm::dvec4(g.origin, 1.0));
+  return p;
+}
+
+// Clips the ray parameter range [tEnter, tExit] by half-spaces dot(n, x - p) >= 0 (world space; t is
+// shared with the index-space ray). Returns false when nothing is left.
+inline bool clipToPlanes(const glm::dvec3& origin, const glm::dvec3& direction, const std::vector<ClipPlane>& planes,
+                         double& tEnter, double& tExit) {
+  for (const ClipPlane& c : planes) {
+    const double s0 = glm::dot(c.normal, origin - c.point), ds = glm::dot(c.normal, direction);
+    if (ds == 0.0) {
+      if (s0 < 0.0) return false;
+      continue;
+    }
+    const double t = -s0 / ds;
+    if (ds > 0.0) tEnter = std::max(tEnter, t);
+    else tExit = std::min(tExit, t);
+  }
+  return tEnter <= tExit;
+}
+
+// The opaque-geometry depth for the ray through continuous image position (px, py): the limit of the
+// pixel that contains it (clamped to the image), or +infinity without a depth limit.
+inline double depthLimitAt(const View& view, double px, double py) {
+  if (view.depthLimit.empty()) return std::numeric_limits<double>::infinity();
+  const int x = std::clamp(int(std::floor(px)), 0, view.width - 1);
+  const int y = std::clamp(int(std::floor(py)), 0, view.height - 1);
+  const double limit = view.depthLimit[std::size_t(y) * std::size_t(view.width) + std::size_t(x)];
+  return std::isnan(limit) ? std::numeric_limits<double>::infinity() : limit;
 }
 
 }  // namespace tessera::render

@@ -38,6 +38,17 @@ void View::validate() const {
     for (int a = 0; a < 3; ++a)
       require(finite(crop.min[a]) && finite(crop.max[a]) && crop.min[a] <= crop.max[a], "crop",
               "min must not exceed max on any axis");
+  const glm::dmat4& m = volumeToWorld;
+  bool affine = m[0][3] == 0.0 && m[1][3] == 0.0 && m[2][3] == 0.0 && m[3][3] == 1.0;
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) affine = affine && finite(m[c][r]);
+  const double det = glm::determinant(glm::dmat3(m));
+  require(affine && det != 0.0 && finite(det), "volumeToWorld", "must be a finite, invertible affine matrix");
+  for (const ClipPlane& p : clipPlanes)
+    require(finite(glm::length(p.point)) && glm::length(p.normal) > 0.0 && finite(glm::length(p.normal)),
+            "clipPlanes", "each plane needs a finite point and a non-zero finite normal");
+  require(depthLimit.empty() || depthLimit.size() == std::size_t(width) * std::size_t(height), "depthLimit",
+          "must be empty or hold width * height values");
 }
 
 void EngineOptions::validate() const {

@@ -7,6 +7,8 @@
 // the scene file and the benchmarks.
 #include <glm/glm.hpp>
 
+#include <vector>
+
 #include "core/render/Camera.h"
 
 namespace tessera::render {
@@ -42,11 +44,25 @@ struct Appearance {
   void validate() const;
 };
 
+// A half-space in world coordinates: samples with dot(normal, x - point) >= 0 are kept (VTK's
+// clipping-plane convention: the normal points into the part that stays).
+struct ClipPlane {
+  glm::dvec3 point{0.0};
+  glm::dvec3 normal{0.0, 0.0, 1.0};
+};
+
 struct View {
   Camera camera;
   int width = 512;
   int height = 512;
   CropBox crop;
+  // Where the volume sits beyond its own geometry (VTK's vtkVolume matrix: user matrix, position,
+  // orientation, scale): world = volumeToWorld * geometry's world. Affine and invertible.
+  glm::dmat4 volumeToWorld{1.0};
+  std::vector<ClipPlane> clipPlanes;
+  // Opaque geometry: empty, or width * height ray parameters (rows from the top) beyond which a pixel's
+  // ray takes no samples (t_n <= limit); +infinity where nothing is in the way. See RenderContract.h.
+  std::vector<float> depthLimit;
 
   void validate() const;
 };

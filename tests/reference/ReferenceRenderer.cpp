@@ -134,11 +134,12 @@ class Sampler {
 struct Frame {
   Frame(const volume::Geometry& g, const transfer::TransferFunction& t, const render::Appearance& a,
         const render::View& view)
-      : geometry(&g), tf(&t), appearance(&a), rays(view.camera, view.width, view.height) {}
+      : geometry(&g), tf(&t), appearance(&a), view(&view), rays(view.camera, view.width, view.height) {}
 
   const volume::Geometry* geometry;
   const transfer::TransferFunction* tf;
   const render::Appearance* appearance;
+  const render::View* view;
   render::RayGenerator rays;
   glm::dmat3 worldToIndex{1.0};     // inverse of the index-to-world matrix, for ray directions
   glm::dmat3 gradientToWorld{1.0};  // its transpose: index-space gradients to world space
@@ -234,7 +235,10 @@ Pixel renderPixel(const Frame& f, const Sampler<T>& sampler, int x, int y) {
   const dvec3 o = f.geometry->worldToIndex(ray.origin);
   const dvec3 d = f.worldToIndex * ray.direction;
   double tEnter = 0.0, tExit = 0.0;
-  if (!render::clipToBox(o, d, f.lo, f.hi, tEnter, tExit)) return px;
+  if (!render::clipToBox(o, d, f.lo, f.hi, tEnter, tExit) ||
+      !render::clipToPlanes(ray.origin, ray.direction, f.view->clipPlanes, tEnter, tExit))
+    return px;
+  tExit = std::min(tExit, render::depthLimitAt(*f.view, x + 0.5, y + 0.5));
   std::int64_t first = 0, last = -1;
   if (!render::sampleRange(tEnter, tExit, f.appearance->sampleDistance, first, last)) return px;
   if (f.appearance->blend == render::BlendMode::Composite)
@@ -270,7 +274,7 @@ render::Image renderReference(const volume::Volume& volume, const transfer::Tran
                       "must be >= 0 (0: one per hardware thread), got " + std::to_string(threads));
   if (volume.voxelCount() == 0 || volume.byteSize() != volume.voxelCount() * volume::voxelSize(volume.type()))
     throw util::Error("<reference>", "volume", "holds no voxels (nothing was loaded)");
-  const volume::Geometry& geometry = volume.geometry();
+  const volume::Geometry geometry = render::placedGeometry(volume.geometry(), view.volumeToWorld);
   const glm::dmat3 indexToWorld = geometry.indexToWorldMatrix();
   const double det = glm::determinant(indexToWorld);
   if (!(det != 0.0) || !std::isfinite(det))
