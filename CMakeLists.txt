@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 cmake_minimum_required(VERSION 3.20)
-project(Tessera VERSION 0.1.0 LANGUAGES CXX
+project(Tessera VERSION 0.1.0 LANGUAGES C CXX
         DESCRIPTION "Direct volume rendering of CT scans with a bricked CPU raycaster")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -24,6 +24,11 @@ endif()
 
 find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
+# VTK 9.1 (Debian 12): the mapper plugin (plugins/), its tests and VTK's own mappers as peers.
+include(GNUInstallDirs)
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel CommonMath FiltersSources
+  RenderingCore RenderingVolume RenderingOpenGL2 RenderingVolumeOpenGL2 InteractionStyle)
 
 # Before any add_subdirectory: enable_testing() is directory-scoped.
 if(TESSERA_BUILD_TESTS)
@@ -31,6 +36,7 @@ if(TESSERA_BUILD_TESTS)
 endif()
 
 add_subdirectory(core)
+add_subdirectory(plugins)
 add_subdirectory(app)
 # tests/ always provides the reference renderer (tessera-render --renderer reference uses it).
 add_subdirectory(tests)

@@ -22,6 +22,7 @@ if(TESSERA_BUILD_TESTS)
     TESSERA_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
     TESSERA_SAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/data-cache")
   gtest_discover_tests(tessera_core_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900)
+  add_subdirectory(plugins)
 endif()
 
 if(TESSERA_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)

@@ -343,7 +343,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   });
   for (const auto& w : workers) stats.counters += w.counters;
   Image out;
-  if (k == 1) {
+  if (k == 1 || !options.upsample) {
     out = std::move(low);
   } else {
     out = Image(view.width, view.height);

@@ -22,7 +22,8 @@
 
 namespace tessera::render {
 
-// Progress in [0, 1] for long work (bricking); return false to cancel (setVolume then throws
+// Progress in [0, 1] for long work (bricking), called on the thread that called setVolume; return
+// false to cancel (setVolume then throws
 // util::Error("cancelled") and keeps the previous volume).
 using ProgressCallback = std::function<bool(double)>;
 // Polled between block lists during render(); returning true stops the frame early: the image is then

@@ -78,6 +78,9 @@ struct EngineOptions {
   bool earlyTermination = true;
   int threads = 0;    // 0: one per hardware thread
   int subsample = 1;  // render every k-th pixel in x and y, upsample (interactive frames)
+  // false: a subsampled frame returns its ceil(w/k) x ceil(h/k) rays as they are (pixel (i, j) is the
+  // ray through ((i + 0.5) k, (j + 0.5) k)), for callers that scale the image on the GPU.
+  bool upsample = true;
 
   void validate() const;
 };

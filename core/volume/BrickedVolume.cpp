@@ -145,11 +145,13 @@ BrickedVolume::BrickedVolume(const Volume& src, int brickSize, util::ThreadPool&
   brickMin_.resize(layout_.brickCount());
   brickMax_.resize(layout_.brickCount());
 
+  // Progress goes out only from worker 0, the thread that called (so observers such as a GUI's
+  // progress bar are called on their own thread), at most about 100 times.
   std::atomic<std::size_t> done{0};
   std::atomic<bool> cancelled{false};
-  std::mutex progressMutex;
   const std::size_t total = layout_.brickCount();
   const std::size_t reportEvery = std::max<std::size_t>(1, total / 100);
+  std::size_t reported = 0;
   dispatchVoxelType(type_, [&](auto t) {
     using T = decltype(t);
     T* dst = reinterpret_cast<T*>(bytes_.data());
@@ -158,12 +160,13 @@ BrickedVolume::BrickedVolume(const Volume& src, int brickSize, util::ThreadPool&
       if (cancelled.load(std::memory_order_relaxed)) return;
       brickOne<T>(src, layout_, bins_, octree_, brick, dst, brickMin_[brick], brickMax_[brick], scratch[w]);
       const std::size_t n = done.fetch_add(1) + 1;
-      if (progress && (n % reportEvery == 0 || n == total)) {
-        std::lock_guard lock(progressMutex);
+      if (w == 0 && progress && n >= reported + reportEvery && n < total) {
+        reported = n;
         if (!progress(double(n) / double(total))) cancelled = true;
       }
     });
   });
+  if (!cancelled && progress && !progress(1.0)) cancelled = true;
   if (cancelled) throw util::Error("<bricking>", "", "cancelled");
 }
 

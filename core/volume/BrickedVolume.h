@@ -29,7 +29,8 @@ namespace tessera::volume {
 
 class BrickedVolume {
  public:
-  // Progress in [0, 1]; returning false cancels (build then throws util::Error "cancelled").
+  // Progress in [0, 1], called on the thread that builds (never on a worker); returning false cancels
+  // (the build then throws util::Error "cancelled").
   using Progress = std::function<bool(double)>;
 
   BrickedVolume() = default;

@@ -1,0 +1,221 @@
+// SPDX-License-Identifier: MIT
+#include "TesseraVtkConversion.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "core/util/Error.h"
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkVolumeMapper.h"
+#include "vtkVolumeProperty.h"
+
+namespace tessera::plugin {
+namespace {
+
+[[noreturn]] void fail(const std::string& what, const std::string& reason) {
+  throw util::Error("<vtk>", what, reason);
+}
+
+template <typename Src, typename Dst>
+void convertVoxels(const Src* src, Dst* dst, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) dst[i] = Dst(src[i]);
+}
+
+// Copies or converts the scalars into the volume's storage.
+void copyScalars(vtkDataArray* scalars, volume::Volume& v) {
+  const std::size_t n = v.voxelCount();
+  void* src = scalars->GetVoidPointer(0);
+  switch (v.type()) {
+    case volume::VoxelType::UInt8:
+    case volume::VoxelType::UInt16:
+      std::memcpy(v.bytes(), src, v.byteSize());
+      return;
+    case volume::VoxelType::Int16:
+      if (scalars->GetDataType() == VTK_SHORT) std::memcpy(v.bytes(), src, v.byteSize());
+      else convertVoxels(static_cast<const signed char*>(src), v.data<std::int16_t>(), n);
+      return;
+    case volume::VoxelType::Float32:
+      switch (scalars->GetDataType()) {
+        vtkTemplateMacro(convertVoxels(static_cast<const VTK_TT*>(src), v.data<float>(), n));
+      }
+      return;
+  }
+}
+
+volume::VoxelType voxelTypeFor(int vtkType) {
+  switch (vtkType) {
+    case VTK_UNSIGNED_CHAR: return volume::VoxelType::UInt8;
+    case VTK_SHORT:
+    case VTK_CHAR:
+    case VTK_SIGNED_CHAR: return volume::VoxelType::Int16;
+    case VTK_UNSIGNED_SHORT: return volume::VoxelType::UInt16;
+    default: return volume::VoxelType::Float32;
+  }
+}
+
+// Node-by-node copy when every segment is linear, otherwise VTK's own evaluation at fine steps.
+template <typename Eval>
+void resample(int nodes, bool linear, const double* xs, Eval eval) {
+  for (int i = 0; i < nodes; ++i) {
+    eval(xs[i]);
+    if (linear || i + 1 == nodes) continue;
+    for (int s = 1; s < kSamplesPerSegment; ++s) eval(xs[i] + (xs[i + 1] - xs[i]) * s / kSamplesPerSegment);
+  }
+}
+
+std::vector<transfer::OpacityPoint> opacityPoints(vtkPiecewiseFunction* f) {
+  std::vector<transfer::OpacityPoint> out;
+  if (!f || f->GetSize() == 0) return out;
+  const int n = f->GetSize();
+  std::vector<double> xs(std::size_t(n), 0.0);
+  bool linear = true;
+  for (int i = 0; i < n; ++i) {
+    double node[4];
+    f->GetNodeValue(i, node);
+    xs[std::size_t(i)] = node[0];
+    linear = linear && node[2] == 0.5 && node[3] == 0.0;
+  }
+  resample(n, linear, xs.data(), [&](double x) {
+    out.push_back({x, std::clamp(f->GetValue(x), 0.0, 1.0)});
+  });
+  if (!f->GetClamping()) {
+    out.insert(out.begin(), {std::nextafter(out.front().x, -HUGE_VAL), 0.0});
+    out.push_back({std::nextafter(out.back().x, HUGE_VAL), 0.0});
+  }
+  return out;
+}
+
+std::vector<transfer::ColorPoint> colorPoints(vtkColorTransferFunction* f) {
+  std::vector<transfer::ColorPoint> out;
+  if (!f || f->GetSize() == 0) return out;
+  const int n = f->GetSize();
+  std::vector<double> xs(std::size_t(n), 0.0);
+  bool linear = f->GetColorSpace() == VTK_CTF_RGB && f->GetScale() == VTK_CTF_LINEAR;
+  for (int i = 0; i < n; ++i) {
+    double node[6];
+    f->GetNodeValue(i, node);
+    xs[std::size_t(i)] = node[0];
+    linear = linear && node[4] == 0.5 && node[5] == 0.0;
+  }
+  resample(n, linear, xs.data(), [&](double x) {
+    double rgb[3];
+    f->GetColor(x, rgb);
+    out.push_back({x, {std::clamp(rgb[0], 0.0, 1.0), std::clamp(rgb[1], 0.0, 1.0), std::clamp(rgb[2], 0.0, 1.0)}});
+  });
+  if (!f->GetClamping()) {
+    out.insert(out.begin(), {std::nextafter(out.front().x, -HUGE_VAL), {0.0, 0.0, 0.0}});
+    out.push_back({std::nextafter(out.back().x, HUGE_VAL), {0.0, 0.0, 0.0}});
+  }
+  return out;
+}
+
+}  // namespace
+
+std::shared_ptr<volume::Volume> volumeFromImage(vtkImageData* image, vtkDataArray* scalars) {
+  if (!image) fail("input", "no vtkImageData input");
+  if (!scalars) fail("input", "the image has no point scalars (cell data is not supported)");
+  if (scalars->GetNumberOfComponents() != 1)
+    fail("input", "the scalars have " + std::to_string(scalars->GetNumberOfComponents()) +
+                      " components; the mapper renders one-component volumes");
+  int ext[6];
+  image->GetExtent(ext);
+  volume::Geometry g;
+  g.dims = glm::ivec3(ext[1] - ext[0] + 1, ext[3] - ext[2] + 1, ext[5] - ext[4] + 1);
+  if (g.dims.x < 1 || g.dims.y < 1 || g.dims.z < 1) fail("input", "the image's extent is empty");
+  if (vtkIdType(g.voxelCount()) != scalars->GetNumberOfTuples())
+    fail("input", "the scalars hold " + std::to_string(scalars->GetNumberOfTuples()) + " values for " +
+                      std::to_string(g.voxelCount()) + " points");
+  const double* sp = image->GetSpacing();
+  vtkMatrix3x3* dir = image->GetDirectionMatrix();
+  for (int a = 0; a < 3; ++a) {
+    if (!(sp[a] != 0.0) || !std::isfinite(sp[a])) fail("input", "the image's spacing must be finite and non-zero");
+    g.spacing[a] = std::abs(sp[a]);
+    const double sign = sp[a] < 0.0 ? -1.0 : 1.0;
+    for (int r = 0; r < 3; ++r) g.direction[a][r] = sign * dir->GetElement(r, a);
+  }
+  if (!(std::abs(glm::determinant(g.direction)) > 1e-12)) fail("input", "the image's direction matrix is singular");
+  image->TransformIndexToPhysicalPoint(ext[0], ext[2], ext[4], &g.origin[0]);
+  auto v = std::make_shared<volume::Volume>(voxelTypeFor(scalars->GetDataType()), g);
+  copyScalars(scalars, *v);
+  v->updateRange();
+  return v;
+}
+
+transfer::TransferFunction transferFunctionFrom(vtkVolumeProperty* p) {
+  transfer::TransferFunction tf;
+  if (!p) return tf;
+  if (p->GetColorChannels(0) == 1) {
+    for (const auto& g : opacityPoints(p->GetGrayTransferFunction(0))) tf.color.push_back({g.x, {g.alpha, g.alpha, g.alpha}});
+  } else {
+    tf.color = colorPoints(p->GetRGBTransferFunction(0));
+  }
+  tf.opacity = opacityPoints(p->GetScalarOpacity(0));
+  if (p->HasGradientOpacity(0) && !p->GetDisableGradientOpacity(0)) {
+    tf.gradientOpacity = opacityPoints(p->GetStoredGradientOpacity(0));
+    if (std::all_of(tf.gradientOpacity.begin(), tf.gradientOpacity.end(),
+                    [](const transfer::OpacityPoint& q) { return q.alpha == 1.0; }))
+      tf.gradientOpacity.clear();
+  }
+  tf.validate();
+  return tf;
+}
+
+render::Appearance appearanceFrom(vtkVolumeProperty* p, int blendMode, double sampleDistance) {
+  render::Appearance ap;
+  switch (blendMode) {
+    case vtkVolumeMapper::COMPOSITE_BLEND: ap.blend = render::BlendMode::Composite; break;
+    case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND: ap.blend = render::BlendMode::Maximum; break;
+    case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND: ap.blend = render::BlendMode::Minimum; break;
+    case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND: ap.blend = render::BlendMode::Average; break;
+    default:
+      fail("BlendMode", "blend mode " + std::to_string(blendMode) +
+                            " is not supported (composite, maximum, minimum and average intensity are)");
+  }
+  ap.sampleDistance = sampleDistance;
+  if (p) {
+    ap.shading.enabled = p->GetShade(0) != 0;
+    ap.shading.ambient = std::clamp(p->GetAmbient(0), 0.0, 1.0);
+    ap.shading.diffuse = std::clamp(p->GetDiffuse(0), 0.0, 1.0);
+    ap.shading.specular = std::clamp(p->GetSpecular(0), 0.0, 1.0);
+    ap.shading.specularPower = std::clamp(p->GetSpecularPower(0), 1.0, 128.0);
+    ap.interpolation = p->GetInterpolationType() == VTK_NEAREST_INTERPOLATION ? render::Interpolation::Nearest
+                                                                               : render::Interpolation::Linear;
+    ap.opacityUnitDistance = p->GetScalarOpacityUnitDistance(0);
+  }
+  ap.validate();
+  return ap;
+}
+
+render::Camera cameraFrom(vtkCamera* c, double aspect) {
+  render::Camera cam;
+  c->GetPosition(&cam.position[0]);
+  c->GetFocalPoint(&cam.focalPoint[0]);
+  c->GetViewUp(&cam.viewUp[0]);
+  cam.parallel = c->GetParallelProjection() != 0;
+  cam.parallelScale = c->GetParallelScale();
+  double angle = c->GetViewAngle();
+  if (c->GetUseHorizontalViewAngle())
+    angle = glm::degrees(2.0 * std::atan(std::tan(glm::radians(angle) * 0.5) / aspect));
+  cam.viewAngle = angle;
+  c->GetWindowCenter(&cam.windowCenter[0]);
+  cam.validate();
+  return cam;
+}
+
+glm::dmat4 toGlm(vtkMatrix4x4* m) {
+  glm::dmat4 out(1.0);
+  if (!m) return out;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) out[c][r] = m->GetElement(r, c);
+  return out;
+}
+
+}  // namespace tessera::plugin

@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// tessera::plugin - VTK objects to the engine's plain types (and nothing else: no rendering here).
+// Every function throws tessera::util::Error with a reason a user can read when the VTK object cannot
+// be represented (wrong component count, unsupported blend mode, ...).
+#include <glm/glm.hpp>
+
+#include <memory>
+
+#include "core/render/Camera.h"
+#include "core/render/RenderSettings.h"
+#include "core/transfer/TransferFunction.h"
+#include "core/volume/Volume.h"
+
+class vtkCamera;
+class vtkDataArray;
+class vtkImageData;
+class vtkMatrix4x4;
+class vtkVolumeProperty;
+
+namespace tessera::plugin {
+
+// The image's point scalars as an engine volume: extent, spacing (negative spacing flips the
+// direction column), origin of the first voxel of the extent, direction matrix. unsigned char, short,
+// unsigned short and float are copied as they are; (signed) char becomes short, anything else float.
+std::shared_ptr<volume::Volume> volumeFromImage(vtkImageData* image, vtkDataArray* scalars);
+
+// Colour (RGB or grey), scalar opacity and gradient opacity of component 0. Functions whose nodes are
+// all linear (midpoint 0.5, sharpness 0, RGB space, linear scale) are copied node by node; others are
+// resampled at kSamplesPerSegment points per segment with VTK's own evaluation. Clamping off becomes
+// zero outside the node range. A gradient opacity that is 1 everywhere is dropped (no gradients needed).
+transfer::TransferFunction transferFunctionFrom(vtkVolumeProperty* property);
+inline constexpr int kSamplesPerSegment = 64;
+
+// Shading, interpolation and opacity unit distance of component 0, the blend mode
+// (vtkVolumeMapper::*_BLEND) and the sample distance.
+render::Appearance appearanceFrom(vtkVolumeProperty* property, int blendMode, double sampleDistance);
+
+// The camera as the engine's: aspect is the viewport's (width / height), used to turn a horizontal
+// view angle into the vertical one. Window centre (tiled rendering) is kept.
+render::Camera cameraFrom(vtkCamera* camera, double aspect);
+
+glm::dmat4 toGlm(vtkMatrix4x4* m);
+
+}  // namespace tessera::plugin

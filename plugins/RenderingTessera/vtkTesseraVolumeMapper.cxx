@@ -1,0 +1,309 @@
+// SPDX-License-Identifier: MIT
+#include "vtkTesseraVolumeMapper.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "TesseraImageDisplay.h"
+#include "TesseraVtkConversion.h"
+#include "core/render/Raycaster.h"
+#include "core/render/RenderContract.h"
+#include "core/render/SubsampleController.h"
+#include "core/util/Error.h"
+#include "vtkCamera.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+using namespace tessera;
+
+vtkStandardNewMacro(vtkTesseraVolumeMapper);
+
+namespace {
+
+double nowMs() {
+  using namespace std::chrono;
+  return duration<double, std::milli>(steady_clock::now().time_since_epoch()).count();
+}
+
+// Window depth (0..1) of the nearest corner of the bounds, for the depth test of the drawn image.
+float nearestDepth(const double bounds[6], const glm::dmat4& worldToNdc) {
+  double zmin = 1.0;
+  for (int c = 0; c < 8; ++c) {
+    const glm::dvec4 p(bounds[c & 1], bounds[2 + ((c >> 1) & 1)], bounds[4 + ((c >> 2) & 1)], 1.0);
+    const glm::dvec4 q = worldToNdc * p;
+    if (!(q.w > 0.0)) return 1e-6f;  // a corner at or behind the eye: draw in front of everything
+    zmin = std::min(zmin, 0.5 * (q.z / q.w) + 0.5);
+  }
+  return float(std::clamp(zmin, 1e-6, 1.0));
+}
+
+}  // namespace
+
+struct vtkTesseraVolumeMapper::Internals {
+  render::EngineOptions options;
+  render::Raycaster engine;
+  std::shared_ptr<const volume::Volume> volume;
+  vtkImageData* builtInput = nullptr;
+  vtkDataArray* builtScalars = nullptr;
+  vtkMTimeType builtTime = 0;
+  vtkMTimeType propertyTime = 0;
+  vtkVolumeProperty* classifiedProperty = nullptr;
+  transfer::TransferFunction tf;
+  bool haveTf = false;
+  render::SubsampleController controller;
+  plugin::ImageDisplay display;
+  std::vector<float> zbuffer;
+  std::vector<unsigned char> pixels;
+  std::string lastError;
+
+  Internals() : engine(options) {}
+
+  // Per-pixel ray parameter of the opaque geometry already in the depth buffer (+inf where none);
+  // empty when nothing is there at all.
+  std::vector<float> depthLimits(vtkRenderWindow* win, int x0, int y0, int w, int h, const glm::dmat4& ndcToWorld,
+                                 const render::Camera& cam) {
+    zbuffer.resize(std::size_t(w) * h);
+    if (!win->GetZbufferData(x0, y0, x0 + w - 1, y0 + h - 1, zbuffer.data())) return {};
+    if (std::all_of(zbuffer.begin(), zbuffer.end(), [](float z) { return z >= 1.0f; })) return {};
+    std::vector<float> limits(zbuffer.size(), std::numeric_limits<float>::infinity());
+    glm::dvec3 right, up, fwd;
+    cam.basis(right, up, fwd);
+    for (int j = 0; j < h; ++j) {
+      const float* row = zbuffer.data() + std::size_t(j) * w;  // GL rows count from the bottom
+      float* out = limits.data() + std::size_t(h - 1 - j) * w;
+      for (int i = 0; i < w; ++i) {
+        if (row[i] >= 1.0f) continue;
+        const glm::dvec4 ndc(2.0 * (i + 0.5) / w - 1.0, 2.0 * (j + 0.5) / h - 1.0, 2.0 * row[i] - 1.0, 1.0);
+        const glm::dvec4 p = ndcToWorld * ndc;
+        const glm::dvec3 world = glm::dvec3(p) / p.w;
+        out[i] = float(cam.parallel ? glm::dot(world - cam.position, fwd) : glm::length(world - cam.position));
+      }
+    }
+    return limits;
+  }
+};
+
+vtkTesseraVolumeMapper::vtkTesseraVolumeMapper() : Impl(std::make_unique<Internals>()) {}
+vtkTesseraVolumeMapper::~vtkTesseraVolumeMapper() = default;
+
+void vtkTesseraVolumeMapper::SetNumberOfThreads(int threads) {
+  Impl->options.threads = std::max(threads, 0);
+  Impl->engine.setOptions(Impl->options);
+  this->Modified();
+}
+int vtkTesseraVolumeMapper::GetNumberOfThreads() const { return Impl->options.threads; }
+
+void vtkTesseraVolumeMapper::SetBrickSize(int size) {
+  render::EngineOptions o = Impl->options;
+  o.brickSize = size;
+  try {
+    o.validate();
+  } catch (const util::Error& e) {
+    vtkErrorMacro(<< e.what());
+    return;
+  }
+  if (o.brickSize != Impl->options.brickSize && Impl->volume) ++this->BrickBuildCount;
+  Impl->options = o;
+  Impl->engine.setOptions(o);
+  this->Modified();
+}
+int vtkTesseraVolumeMapper::GetBrickSize() const { return Impl->options.brickSize; }
+
+void vtkTesseraVolumeMapper::SetAccelerations(bool on) {
+  render::EngineOptions& o = Impl->options;
+  o.entryPoints = o.cellCache = o.brickSkipping = o.gradientCache = o.earlyTermination = on;
+  Impl->engine.setOptions(o);
+  this->Modified();
+}
+
+const char* vtkTesseraVolumeMapper::GetLastError() const { return Impl->lastError.c_str(); }
+
+double vtkTesseraVolumeMapper::GetEffectiveSampleDistance(vtkVolume* vol) {
+  if (!this->LockSampleDistanceToInputSpacing || !Impl->volume) return this->SampleDistance;
+  const glm::dmat4 m = vol ? plugin::toGlm(vol->GetMatrix()) : glm::dmat4(1.0);
+  const volume::Geometry g = render::placedGeometry(Impl->volume->geometry(), m);
+  return std::min({g.spacing.x, g.spacing.y, g.spacing.z});
+}
+
+void vtkTesseraVolumeMapper::ReleaseGraphicsResources(vtkWindow* win) {
+  Impl->display.releaseGraphicsResources(win);
+}
+
+void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
+  const double start = nowMs();
+  Internals& I = *Impl;
+  I.lastError.clear();
+  this->LastFrameAborted = false;
+  auto failed = [&](const std::string& why) {
+    I.lastError = why;
+    vtkErrorMacro(<< why);
+  };
+  if (!ren || !vol) return failed("Render needs a renderer and a volume");
+
+  // 1. Input: rebrick only when the data changed.
+  if (vtkAlgorithm* producer = this->GetInputAlgorithm()) producer->UpdateWholeExtent();
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
+  if (!input) return failed("the input is not a vtkImageData");
+  int cellFlag = 0;
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId,
+                                                        this->ArrayName, cellFlag);
+  if (scalars && cellFlag) return failed("cell scalars are not supported; give the mapper point scalars");
+  const vtkMTimeType dataTime = std::max(input->GetMTime(), scalars ? scalars->GetMTime() : 0);
+  bool rebuilt = false;
+  if (!I.volume || input != I.builtInput || scalars != I.builtScalars || dataTime != I.builtTime) {
+    try {
+      auto v = plugin::volumeFromImage(input, scalars);
+      this->AbortBuild = false;
+      this->InvokeEvent(vtkCommand::StartEvent, nullptr);
+      I.engine.setVolume(v, [this](double p) {
+        this->UpdateProgress(p);
+        return !this->AbortBuild;
+      });
+      this->InvokeEvent(vtkCommand::EndEvent, nullptr);
+      I.volume = std::move(v);
+      I.builtInput = input;
+      I.builtScalars = scalars;
+      I.builtTime = dataTime;
+      I.haveTf = false;
+      I.controller.reset();
+      ++this->BrickBuildCount;
+      rebuilt = true;
+    } catch (const util::Error& e) {
+      this->InvokeEvent(vtkCommand::EndEvent, nullptr);
+      // A cancelled or failed build keeps the previous volume (if any) on screen.
+      if (!I.volume) return failed(e.what());
+      I.lastError = e.what();
+      vtkWarningMacro(<< "keeping the previous volume: " << e.what());
+    }
+  }
+
+  // 2. Classification: only when the transfer functions really changed.
+  vtkVolumeProperty* property = vol->GetProperty();
+  try {
+    if (!I.haveTf || property != I.classifiedProperty || property->GetMTime() != I.propertyTime) {
+      transfer::TransferFunction tf = plugin::transferFunctionFrom(property);
+      I.classifiedProperty = property;
+      I.propertyTime = property->GetMTime();
+      if (!I.haveTf || !(tf == I.tf)) {
+        I.engine.setTransferFunction(tf);
+        I.tf = std::move(tf);
+        I.haveTf = true;
+        ++this->ClassificationCount;
+      }
+    }
+  } catch (const util::Error& e) {
+    return failed(e.what());
+  }
+
+  // 3. The view: viewport (tile) size, camera, volume matrix, cropping, clipping, depth buffer.
+  int w = 0, h = 0, x0 = 0, y0 = 0;
+  ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+  if (w < 1 || h < 1) return;
+  vtkCamera* vcam = ren->GetActiveCamera();
+  const double aspect = double(w) / double(h);
+  render::View view;
+  render::Appearance ap;
+  try {
+    view.camera = plugin::cameraFrom(vcam, aspect);
+    view.width = w;
+    view.height = h;
+    view.volumeToWorld = plugin::toGlm(vol->GetMatrix());
+    if (this->Cropping) {
+      if (this->CroppingRegionFlags != VTK_CROP_SUBVOLUME)
+        vtkWarningMacro(<< "only the sub-volume cropping mode is supported; using the sub-volume");
+      int ext[6];
+      input->GetExtent(ext);
+      const double* sp = input->GetSpacing();
+      const double* org = input->GetOrigin();
+      view.crop.enabled = true;
+      for (int a = 0; a < 3; ++a) {
+        double lo = (this->CroppingRegionPlanes[2 * a] - org[a]) / sp[a] - ext[2 * a];
+        double hi = (this->CroppingRegionPlanes[2 * a + 1] - org[a]) / sp[a] - ext[2 * a];
+        if (lo > hi) std::swap(lo, hi);
+        view.crop.min[a] = lo;
+        view.crop.max[a] = hi;
+      }
+    }
+    if (vtkPlaneCollection* planes = this->GetClippingPlanes()) {
+      for (int i = 0; i < planes->GetNumberOfItems(); ++i) {
+        render::ClipPlane c;
+        planes->GetItem(i)->GetOrigin(&c.point[0]);
+        planes->GetItem(i)->GetNormal(&c.normal[0]);
+        view.clipPlanes.push_back(c);
+      }
+    }
+    ap = plugin::appearanceFrom(property, this->BlendMode, this->GetEffectiveSampleDistance(vol));
+  } catch (const util::Error& e) {
+    return failed(e.what());
+  }
+  const glm::dmat4 worldToNdc = plugin::toGlm(vcam->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0));
+  vtkRenderWindow* win = ren->GetRenderWindow();
+  if (this->IntermixIntersectingGeometry)
+    view.depthLimit = I.depthLimits(win, x0, y0, w, h, glm::inverse(worldToNdc), view.camera);
+
+  // 4. Subsampling for the allotted time, then the frame.
+  int k = this->ImageSubsampling;
+  if (this->AutoAdjustImageSubsampling) {
+    I.controller.setMaxFactor(this->MaximumImageSubsampling);
+    k = I.controller.choose(1000.0 * vol->GetAllocatedRenderTime(), w, h);
+  }
+  if (I.options.subsample != k || I.options.upsample) {
+    I.options.subsample = k;
+    I.options.upsample = false;  // the display helper scales the small image on the GPU
+    I.engine.setOptions(I.options);
+  }
+  render::Image image;
+  try {
+    image = I.engine.render(ap, view, [win] { return win && win->CheckAbortStatus() != 0; });
+  } catch (const util::Error& e) {
+    return failed(e.what());
+  }
+  const double raycastMs = I.engine.lastStats().timings.totalMs;
+  if (I.engine.lastStats().aborted) {
+    this->LastFrameAborted = true;
+    return;
+  }
+
+  // 5. Draw: premultiplied 8-bit RGBA, rows from the bottom, texel for ray.
+  const int rw = image.width, rh = image.height;
+  I.pixels.resize(std::size_t(rw) * rh * 4);
+  for (int j = 0; j < rh; ++j) {
+    const float* src = image.rgba.data() + std::size_t(rh - 1 - j) * rw * 4;
+    unsigned char* dst = I.pixels.data() + std::size_t(j) * rw * 4;
+    for (int i = 0; i < rw * 4; ++i) dst[i] = static_cast<unsigned char>(std::clamp(src[i], 0.0f, 1.0f) * 255.0f + 0.5f);
+  }
+  I.display.draw(ren, w, h, I.pixels.data(), rw, rh, k, nearestDepth(vol->GetBounds(), worldToNdc));
+
+  this->LastImageSubsampling = k;
+  this->LastRaycastMs = raycastMs;
+  this->LastFrameMs = nowMs() - start;
+  if (!rebuilt) I.controller.record(k, w, h, raycastMs, std::max(0.0, this->LastFrameMs - raycastMs));
+}
+
+void vtkTesseraVolumeMapper::PrintSelf(ostream& os, vtkIndent indent) {
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SampleDistance: " << this->SampleDistance << "\n"
+     << indent << "LockSampleDistanceToInputSpacing: " << this->LockSampleDistanceToInputSpacing << "\n"
+     << indent << "AutoAdjustImageSubsampling: " << this->AutoAdjustImageSubsampling << "\n"
+     << indent << "ImageSubsampling: " << this->ImageSubsampling << "\n"
+     << indent << "MaximumImageSubsampling: " << this->MaximumImageSubsampling << "\n"
+     << indent << "IntermixIntersectingGeometry: " << this->IntermixIntersectingGeometry << "\n"
+     << indent << "BrickSize: " << Impl->options.brickSize << "\n"
+     << indent << "NumberOfThreads: " << Impl->options.threads << "\n"
+     << indent << "BrickBuildCount: " << this->BrickBuildCount << "\n"
+     << indent << "ClassificationCount: " << this->ClassificationCount << "\n";
+}

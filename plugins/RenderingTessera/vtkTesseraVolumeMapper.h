@@ -1,0 +1,148 @@
+// SPDX-License-Identifier: MIT
+/**
+ * @class   vtkTesseraVolumeMapper
+ * @brief   Tessera's bricked CPU raycaster as a vtkVolumeMapper.
+ *
+ * A thin adapter over the engine in core/ (tessera::render::Raycaster): it converts the input
+ * vtkImageData, the vtkVolumeProperty, the active vtkCamera and the renderer's state (viewport, tiles,
+ * depth buffer, allotted time) into the engine's volume, transfer function and view, renders, and
+ * draws the premultiplied image into the render window (one textured quad, texel for ray; see
+ * TesseraImageDisplay.h for why not vtkRayCastImageDisplayHelper).
+ *
+ * What it honours:
+ * - Input: one-component point scalars (the selected array) of unsigned char, short, unsigned short or
+ *   float, used as they are; signed char / char become short, other types are converted to float. Spacing,
+ *   origin, extent and direction matrix; the vtkVolume's matrix (user matrix, position, orientation,
+ *   scale). A data change (input or array Modified) rebricks; a property change only reclassifies.
+ * - vtkVolumeProperty: colour (RGB or grey) and scalar opacity functions (exactly when their nodes are
+ *   linear in RGB, resampled finely otherwise), gradient opacity (over the world-space gradient
+ *   magnitude, data units per world unit), shade, ambient / diffuse / specular / specular power,
+ *   nearest or linear interpolation, scalar opacity unit distance.
+ * - Blend modes composite, maximum, minimum and average intensity; cropping (sub-volume mode) and
+ *   clipping planes (world space, keeping the side the normal points to).
+ * - Opaque geometry: the depth buffer is read before the volume is drawn and every ray stops at it.
+ * - Interactive frames: with AutoAdjustImageSubsampling on, the image-subsampling factor is chosen so
+ *   that the frame fits the time the renderer allots to the volume, learnt from the frames actually
+ *   rendered; a still render (long allotted time) is full quality.
+ * - Progress: ProgressEvent while bricking; AbortBuild() (or returning from the ProgressEvent with
+ *   SetAbortBuild(true)) cancels a build, which keeps the previous volume. Frames stop early when the
+ *   render window's CheckAbortStatus() says so.
+ *
+ * Counters (GetBrickBuildCount, GetClassificationCount) let tests and applications check that only what
+ * changed was rebuilt.
+ */
+#ifndef vtkTesseraVolumeMapper_h
+#define vtkTesseraVolumeMapper_h
+
+#include <memory>
+
+#include "tesseraVTKModule.h"  // for export macro
+#include "vtkVolumeMapper.h"
+
+class vtkImageData;
+class vtkRenderWindow;
+
+class TESSERAVTK_EXPORT vtkTesseraVolumeMapper : public vtkVolumeMapper
+{
+public:
+  static vtkTesseraVolumeMapper* New();
+  vtkTypeMacro(vtkTesseraVolumeMapper, vtkVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Distance between samples along a ray, in world units (default 1). With
+   * LockSampleDistanceToInputSpacing on, the distance is the smallest world-space voxel spacing of the
+   * input (after the vtkVolume's scale) instead.
+   */
+  vtkSetClampMacro(SampleDistance, double, 1e-6, 1e6);
+  vtkGetMacro(SampleDistance, double);
+  vtkSetMacro(LockSampleDistanceToInputSpacing, bool);
+  vtkGetMacro(LockSampleDistanceToInputSpacing, bool);
+  vtkBooleanMacro(LockSampleDistanceToInputSpacing, bool);
+  /** The sample distance the next frame uses (after locking to the spacing). */
+  double GetEffectiveSampleDistance(vtkVolume* vol);
+  ///@}
+
+  ///@{
+  /**
+   * Image subsampling. With AutoAdjustImageSubsampling on (default) the factor follows the time the
+   * renderer allots to the volume, up to MaximumImageSubsampling (default 6); off, ImageSubsampling is
+   * used as given (1 = every pixel).
+   */
+  vtkSetMacro(AutoAdjustImageSubsampling, bool);
+  vtkGetMacro(AutoAdjustImageSubsampling, bool);
+  vtkBooleanMacro(AutoAdjustImageSubsampling, bool);
+  vtkSetClampMacro(ImageSubsampling, int, 1, 16);
+  vtkGetMacro(ImageSubsampling, int);
+  vtkSetClampMacro(MaximumImageSubsampling, int, 1, 16);
+  vtkGetMacro(MaximumImageSubsampling, int);
+  /** The factor the last frame used. */
+  vtkGetMacro(LastImageSubsampling, int);
+  ///@}
+
+  ///@{
+  /** Stop rays at the depth buffer (opaque geometry in the same renderer). On by default. */
+  vtkSetMacro(IntermixIntersectingGeometry, bool);
+  vtkGetMacro(IntermixIntersectingGeometry, bool);
+  vtkBooleanMacro(IntermixIntersectingGeometry, bool);
+  ///@}
+
+  ///@{
+  /** Engine settings: threads (0: one per hardware thread) and brick size (power of two). */
+  void SetNumberOfThreads(int threads);
+  int GetNumberOfThreads() const;
+  void SetBrickSize(int size);
+  int GetBrickSize() const;
+  /** Turns all of the engine's accelerations on or off (for exactness tests and benchmarks). */
+  void SetAccelerations(bool on);
+  ///@}
+
+  ///@{
+  /** Cancels a brick build in progress (call from a ProgressEvent observer). */
+  vtkSetMacro(AbortBuild, bool);
+  vtkGetMacro(AbortBuild, bool);
+  ///@}
+
+  ///@{
+  /** What was rebuilt, and how long the last frame took (ms: whole Render, raycast part). */
+  vtkGetMacro(BrickBuildCount, int);
+  vtkGetMacro(ClassificationCount, int);
+  vtkGetMacro(LastFrameMs, double);
+  vtkGetMacro(LastRaycastMs, double);
+  /** True when the last frame was stopped by the render window's abort check. */
+  vtkGetMacro(LastFrameAborted, bool);
+  /** The reason the last Render drew nothing (empty when it drew). */
+  const char* GetLastError() const;
+  ///@}
+
+  void Render(vtkRenderer* ren, vtkVolume* vol) override;
+  void ReleaseGraphicsResources(vtkWindow*) override;
+
+protected:
+  vtkTesseraVolumeMapper();
+  ~vtkTesseraVolumeMapper() override;
+
+  double SampleDistance = 1.0;
+  bool LockSampleDistanceToInputSpacing = false;
+  bool AutoAdjustImageSubsampling = true;
+  int ImageSubsampling = 1;
+  int MaximumImageSubsampling = 6;
+  int LastImageSubsampling = 1;
+  bool IntermixIntersectingGeometry = true;
+  bool AbortBuild = false;
+  int BrickBuildCount = 0;
+  int ClassificationCount = 0;
+  double LastFrameMs = 0.0;
+  double LastRaycastMs = 0.0;
+  bool LastFrameAborted = false;
+
+private:
+  vtkTesseraVolumeMapper(const vtkTesseraVolumeMapper&) = delete;
+  void operator=(const vtkTesseraVolumeMapper&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+};
+
+#endif

@@ -1,0 +1,18 @@
+# SPDX-License-Identifier: MIT
+# Tests of the VTK module (tests/plugins/<Class>Test.cpp tests plugins/RenderingTessera/<Class>.cxx):
+# real render windows on a private Xvfb display (with-xvfb.sh, also used for test discovery).
+add_library(tessera_vtk_test_support STATIC support/VtkScene.cpp ${PROJECT_SOURCE_DIR}/tests/support/TestScenes.cpp)
+target_include_directories(tessera_vtk_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tessera_vtk_test_support PUBLIC tessera_reference VTK::RenderingCore VTK::RenderingVolume
+                      VTK::CommonDataModel)
+target_compile_definitions(tessera_vtk_test_support PUBLIC TESSERA_SAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/data-cache")
+
+file(GLOB TESSERA_PLUGIN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*Test.cpp)
+add_executable(tessera_plugin_tests ${TESSERA_PLUGIN_TEST_SOURCES})
+target_link_libraries(tessera_plugin_tests PRIVATE tessera_vtk_test_support Tessera::RenderingTessera
+                      VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle VTK::FiltersSources
+                      VTK::RenderingCore GTest::gtest_main)
+vtk_module_autoinit(TARGETS tessera_plugin_tests
+                    MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
+set_target_properties(tessera_plugin_tests PROPERTIES CROSSCOMPILING_EMULATOR ${CMAKE_CURRENT_SOURCE_DIR}/with-xvfb.sh)
+gtest_discover_tests(tessera_plugin_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600 LABELS plugin)

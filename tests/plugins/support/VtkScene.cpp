@@ -1,0 +1,178 @@
+// SPDX-License-Identifier: MIT
+#include "tests/plugins/support/VtkScene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <limits>
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkImageData.h"
+#include "vtkMatrix3x3.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkVolume.h"
+#include "vtkVolumeMapper.h"
+#include "vtkVolumeProperty.h"
+
+namespace tessera::testing {
+
+vtkSmartPointer<vtkImageData> toVtkImage(const volume::Volume& v) {
+  auto img = vtkSmartPointer<vtkImageData>::New();
+  const volume::Geometry& g = v.geometry();
+  img->SetDimensions(g.dims.x, g.dims.y, g.dims.z);
+  img->SetSpacing(g.spacing.x, g.spacing.y, g.spacing.z);
+  img->SetOrigin(g.origin.x, g.origin.y, g.origin.z);
+  double d[9];
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) d[r * 3 + c] = g.direction[c][r];
+  img->SetDirectionMatrix(d);
+  int type = VTK_UNSIGNED_CHAR;
+  switch (v.type()) {
+    case volume::VoxelType::UInt8: type = VTK_UNSIGNED_CHAR; break;
+    case volume::VoxelType::Int16: type = VTK_SHORT; break;
+    case volume::VoxelType::UInt16: type = VTK_UNSIGNED_SHORT; break;
+    case volume::VoxelType::Float32: type = VTK_FLOAT; break;
+  }
+  img->AllocateScalars(type, 1);
+  std::memcpy(img->GetScalarPointer(), v.bytes(), v.byteSize());
+  return img;
+}
+
+vtkSmartPointer<vtkVolumeProperty> toVtkProperty(const transfer::TransferFunction& tf, const render::Appearance& ap) {
+  auto p = vtkSmartPointer<vtkVolumeProperty>::New();
+  auto color = vtkSmartPointer<vtkColorTransferFunction>::New();
+  for (const auto& c : tf.color) color->AddRGBPoint(c.x, c.rgb[0], c.rgb[1], c.rgb[2]);
+  if (tf.color.empty()) color->AddRGBPoint(0.0, 1.0, 1.0, 1.0);
+  auto opacity = vtkSmartPointer<vtkPiecewiseFunction>::New();
+  for (const auto& o : tf.opacity) opacity->AddPoint(o.x, o.alpha);
+  p->SetColor(color);
+  p->SetScalarOpacity(opacity);
+  if (tf.usesGradientOpacity()) {
+    auto g = vtkSmartPointer<vtkPiecewiseFunction>::New();
+    for (const auto& o : tf.gradientOpacity) g->AddPoint(o.x, o.alpha);
+    p->SetGradientOpacity(g);
+  }
+  p->SetShade(ap.shading.enabled);
+  p->SetAmbient(ap.shading.ambient);
+  p->SetDiffuse(ap.shading.diffuse);
+  p->SetSpecular(ap.shading.specular);
+  p->SetSpecularPower(ap.shading.specularPower);
+  p->SetInterpolationType(ap.interpolation == render::Interpolation::Linear ? VTK_LINEAR_INTERPOLATION
+                                                                            : VTK_NEAREST_INTERPOLATION);
+  p->SetScalarOpacityUnitDistance(ap.opacityUnitDistance);
+  return p;
+}
+
+void applyCamera(const render::Camera& c, vtkCamera* cam) {
+  cam->SetPosition(c.position.x, c.position.y, c.position.z);
+  cam->SetFocalPoint(c.focalPoint.x, c.focalPoint.y, c.focalPoint.z);
+  cam->SetViewUp(c.viewUp.x, c.viewUp.y, c.viewUp.z);
+  cam->SetViewAngle(c.viewAngle);
+  cam->SetParallelScale(c.parallelScale);
+  cam->SetParallelProjection(c.parallel);
+  cam->SetWindowCenter(c.windowCenter.x, c.windowCenter.y);
+}
+
+int toVtkBlend(render::BlendMode b) {
+  switch (b) {
+    case render::BlendMode::Composite: return vtkVolumeMapper::COMPOSITE_BLEND;
+    case render::BlendMode::Maximum: return vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND;
+    case render::BlendMode::Minimum: return vtkVolumeMapper::MINIMUM_INTENSITY_BLEND;
+    case render::BlendMode::Average: return vtkVolumeMapper::AVERAGE_INTENSITY_BLEND;
+  }
+  return vtkVolumeMapper::COMPOSITE_BLEND;
+}
+
+VtkScene::VtkScene(vtkVolumeMapper* m, const std::shared_ptr<const volume::Volume>& v,
+                   const transfer::TransferFunction& tf, const render::Appearance& ap, const render::View& view)
+    : window(vtkSmartPointer<vtkRenderWindow>::New()), renderer(vtkSmartPointer<vtkRenderer>::New()),
+      volume(vtkSmartPointer<vtkVolume>::New()), mapper(m) {
+  window->SetMultiSamples(0);
+  window->AddRenderer(renderer);
+  renderer->SetBackground(0.0, 0.0, 0.0);
+  mapper->SetInputData(toVtkImage(*v));
+  mapper->SetBlendMode(toVtkBlend(ap.blend));
+  if (view.crop.enabled) {
+    const volume::Geometry& g = v->geometry();
+    double planes[6];
+    for (int a = 0; a < 3; ++a) {
+      planes[2 * a] = g.origin[a] + view.crop.min[a] * g.spacing[a];
+      planes[2 * a + 1] = g.origin[a] + view.crop.max[a] * g.spacing[a];
+    }
+    mapper->SetCropping(1);
+    mapper->SetCroppingRegionPlanes(planes);
+    mapper->SetCroppingRegionFlagsToSubVolume();
+  }
+  volume->SetMapper(mapper);
+  volume->SetProperty(toVtkProperty(tf, ap));
+  renderer->AddVolume(volume);
+  setView(view);
+}
+
+void VtkScene::setView(const render::View& view) {
+  window->SetSize(view.width, view.height);
+  applyCamera(view.camera, renderer->GetActiveCamera());
+  renderer->ResetCameraClippingRange();
+}
+
+render::Image VtkScene::renderAndCapture() {
+  window->Render();
+  const int* size = window->GetSize();
+  return captureWindow(window, 0, 0, size[0], size[1]);
+}
+
+render::Image captureWindow(vtkRenderWindow* win, int x0, int y0, int w, int h) {
+  auto data = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  win->GetRGBACharPixelData(x0, y0, x0 + w - 1, y0 + h - 1, 0, data);
+  render::Image img(w, h);
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      const unsigned char* src = data->GetPointer(0) + (std::size_t(j) * w + i) * 4;
+      float* dst = img.pixel(i, h - 1 - j);
+      for (int c = 0; c < 3; ++c) dst[c] = src[c] / 255.0f;
+      dst[3] = (src[0] | src[1] | src[2]) ? 1.0f : 0.0f;
+    }
+  return img;
+}
+
+ColorError compareColor(const render::Image& a, const render::Image& b, double threshold) {
+  ColorError e;
+  if (a.width != b.width || a.height != b.height) {
+    e.maxAbs = std::numeric_limits<double>::infinity();
+    return e;
+  }
+  double sum = 0.0;
+  const std::size_t n = std::size_t(a.width) * a.height;
+  for (std::size_t p = 0; p < n; ++p) {
+    double worst = 0.0;
+    for (int c = 0; c < 3; ++c) {
+      const double d = std::abs(double(std::clamp(a.rgba[p * 4 + c], 0.0f, 1.0f)) -
+                                double(std::clamp(b.rgba[p * 4 + c], 0.0f, 1.0f)));
+      worst = std::max(worst, d);
+      sum += d * d;
+    }
+    e.maxAbs = std::max(e.maxAbs, worst);
+    if (worst > threshold) ++e.pixelsOver;
+  }
+  e.rmse = std::sqrt(sum / double(3 * n));
+  e.psnr = e.rmse > 0.0 ? 20.0 * std::log10(1.0 / e.rmse) : std::numeric_limits<double>::infinity();
+  return e;
+}
+
+void saveForInspection(const render::Image& img, const std::string& name) {
+  const char* dir = std::getenv("TESSERA_TEST_IMAGES");
+  if (!dir || !*dir) return;
+  std::ofstream out(std::string(dir) + "/" + name + ".ppm", std::ios::binary);
+  out << "P6\n" << img.width << " " << img.height << "\n255\n";
+  for (std::size_t p = 0; p < std::size_t(img.width) * img.height; ++p)
+    for (int c = 0; c < 3; ++c) out.put(char(std::lround(std::clamp(img.rgba[p * 4 + c], 0.0f, 1.0f) * 255.0f)));
+}
+
+}  // namespace tessera::testing
