@@ -125,10 +125,17 @@ int vtkTesseraVolumeMapper::GetBrickSize() const { return Impl->options.brickSiz
 
 void vtkTesseraVolumeMapper::SetAccelerations(bool on) {
   render::EngineOptions& o = Impl->options;
-  o.entryPoints = o.cellCache = o.brickSkipping = o.gradientCache = o.earlyTermination = on;
+  o.entryPoints = o.cellCache = o.brickSkipping = o.gradientCache = on;
   Impl->engine.setOptions(o);
   this->Modified();
 }
+
+void vtkTesseraVolumeMapper::SetEarlyRayTermination(bool on) {
+  Impl->options.earlyTermination = on;
+  Impl->engine.setOptions(Impl->options);
+  this->Modified();
+}
+bool vtkTesseraVolumeMapper::GetEarlyRayTermination() const { return Impl->options.earlyTermination; }
 
 const char* vtkTesseraVolumeMapper::GetLastError() const { return Impl->lastError.c_str(); }
 

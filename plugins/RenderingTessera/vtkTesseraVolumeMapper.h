@@ -94,8 +94,14 @@ public:
   int GetNumberOfThreads() const;
   void SetBrickSize(int size);
   int GetBrickSize() const;
-  /** Turns all of the engine's accelerations on or off (for exactness tests and benchmarks). */
+  /**
+   * Turns the engine's exact accelerations on or off together (entry points, cell cache, brick and
+   * node skipping, gradient cache): the image does not change (exactness tests, benchmarks).
+   */
   void SetAccelerations(bool on);
+  /** Early ray termination at 99% opacity (on by default): changes a pixel by less than 1%. */
+  void SetEarlyRayTermination(bool on);
+  bool GetEarlyRayTermination() const;
   ///@}
 
   ///@{

@@ -1,109 +1,22 @@
 // SPDX-License-Identifier: MIT
-// vtkTesseraVolumeMapper in real render windows (Xvfb, Mesa llvmpipe), against the reference renderer
-// on the same scene. The window holds 8-bit colour, so "the same image" means: every pixel within
-// kMaxStep (two 8-bit steps: the drawn image and the window are both quantised) and PSNR >= kPsnrBound.
-// Measured on the CT head: max abs 0.5 step, PSNR 65-66 dB. Tests with other bounds say why.
-#include <gtest/gtest.h>
-
-#include <algorithm>
+// vtkTesseraVolumeMapper in real render windows (Xvfb, Mesa llvmpipe) against the reference renderer on
+// the same scene: appearance (shading, interpolation, blend modes, cropping, clipping, placement) and
+// the measured difference to vtkFixedPointVolumeRayCastMapper. Bounds: support/MapperChecks.h.
 #include <cmath>
-#include <numeric>
-#include <vector>
 
-#include "core/render/Raycaster.h"
 #include "core/render/RenderContract.h"
-#include "tests/plugins/support/VtkScene.h"
-#include "tests/reference/ReferenceRenderer.h"
-#include "tests/support/TestScenes.h"
-#include "vtkActor.h"
-#include "vtkCallbackCommand.h"
-#include "vtkCamera.h"
-#include "vtkCommand.h"
+#include "tests/plugins/support/MapperChecks.h"
 #include "vtkFixedPointVolumeRayCastMapper.h"
-#include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
-#include "vtkNew.h"
 #include "vtkPlane.h"
-#include "vtkPlaneCollection.h"
-#include "vtkPlaneSource.h"
-#include "vtkPolyDataMapper.h"
-#include "vtkProperty.h"
-#include "vtkRenderWindow.h"
-#include "vtkRenderer.h"
-#include "vtkTesseraVolumeMapper.h"
-#include "vtkTesseraVolumeMapperSelector.h"
-#include "vtkTransform.h"
 #include "vtkVolume.h"
-#include "vtkVolumeProperty.h"
-#include "vtkWindowToImageFilter.h"
-#include "vtkPointData.h"
-#include "vtkUnsignedCharArray.h"
 
 namespace tessera::testing {
 namespace {
 
-using render::Appearance;
-using render::View;
-
-constexpr double kPsnrBound = 55.0;     // dB over the whole image, RGB over black
-constexpr double kMaxStep = 2.0 / 255;  // per pixel
-constexpr double kOverFraction = 0.0;   // share of pixels allowed above kMaxStep
-
-struct Scene {
-  std::shared_ptr<const volume::Volume> volume;
-  transfer::TransferFunction tf;
-  Appearance ap;
-  View view;
-};
-
-Scene headScene(bool shaded, bool parallel, int size = 192) {
-  Scene s;
-  s.volume = ctHead();
-  s.tf = boneTF();
-  s.ap = appearance(shaded, 1.0);
-  s.view = orbitView(s.volume->geometry(), 30.0, 15.0, parallel, size);
-  return s;
-}
-
-vtkTesseraVolumeMapper* newMapper() {
-  auto* m = vtkTesseraVolumeMapper::New();
-  m->SetSampleDistance(1.0);
-  m->SetAutoAdjustImageSubsampling(false);
-  return m;
-}
-
-render::Image reference(const Scene& s) { return reference::renderReference(*s.volume, s.tf, s.ap, s.view); }
-
-// The reference composited over black, as the window shows it.
-render::Image overBlack(render::Image img) {
-  for (std::size_t p = 0; p < img.rgba.size() / 4; ++p) img.rgba[p * 4 + 3] = 1.0f;
-  return img;
-}
-
-void expectClose(const render::Image& window, const render::Image& ref, const char* what,
-                 double psnr = kPsnrBound, double maxStep = kMaxStep, double overFraction = kOverFraction) {
-  const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  saveForInspection(window, name + "-window");
-  saveForInspection(overBlack(ref), name + "-reference");
-  const ColorError e = compareColor(window, overBlack(ref), maxStep);
-  const double over = double(e.pixelsOver) / double(std::size_t(ref.width) * ref.height);
-  EXPECT_GE(e.psnr, psnr) << what << ": PSNR " << e.psnr << " dB, max abs " << e.maxAbs;
-  EXPECT_LE(over, overFraction) << what << ": " << e.pixelsOver << " pixels over " << maxStep * 255
-                                << " steps (max abs " << e.maxAbs * 255 << " steps)";
-  std::cout << "[ measured ] " << what << ": PSNR " << e.psnr << " dB, RMSE " << e.rmse << ", max abs "
-            << e.maxAbs << ", over " << over * 100 << "%\n";
-}
-
-double litFraction(const render::Image& img) {
-  std::size_t lit = 0;
-  for (std::size_t p = 0; p < img.rgba.size() / 4; ++p)
-    if (img.rgba[p * 4] + img.rgba[p * 4 + 1] + img.rgba[p * 4 + 2] > 0.02f) ++lit;
-  return double(lit) / double(img.rgba.size() / 4);
-}
-
 TEST(vtkTesseraVolumeMapper, MatchesTheReferenceShadedPerspective) {
   const Scene s = headScene(true, false);
-  VtkScene vs(vtkSmartPointer<vtkTesseraVolumeMapper>::Take(newMapper()), s.volume, s.tf, s.ap, s.view);
+  VtkScene vs(exactMapper(), s.volume, s.tf, s.ap, s.view);
   const render::Image img = vs.renderAndCapture();
   EXPECT_GT(litFraction(img), 0.1) << "the head must be visible";
   expectClose(img, reference(s), "bone, shaded, perspective");
@@ -112,8 +25,135 @@ TEST(vtkTesseraVolumeMapper, MatchesTheReferenceShadedPerspective) {
 TEST(vtkTesseraVolumeMapper, MatchesTheReferenceUnshadedParallel) {
   Scene s = headScene(false, true);
   s.tf = softTissueTF();
-  VtkScene vs(vtkSmartPointer<vtkTesseraVolumeMapper>::Take(newMapper()), s.volume, s.tf, s.ap, s.view);
+  VtkScene vs(exactMapper(), s.volume, s.tf, s.ap, s.view);
   expectClose(vs.renderAndCapture(), reference(s), "soft tissue, unshaded, parallel");
+}
+
+// The fixed-point mapper differs by design: 15-bit fixed-point compositing, normals quantised to a
+// table, its own opacity correction and ray start. The difference is recorded here, and ours must be
+// the closer of the two to the reference.
+// VTK 9.1's fixed-point mapper ignores direction matrices, so both get the head with its y axis
+// flipped into an identity direction (same voxels in the same places).
+TEST(vtkTesseraVolumeMapper, CloserToTheReferenceThanTheFixedPointMapper) {
+  Scene s = headScene(true, false);
+  s.volume = withIdentityDirection(*s.volume);
+  const render::Image ref = reference(s);
+  VtkScene ours(exactMapper(), s.volume, s.tf, s.ap, s.view);
+  auto fp = vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New();
+  fp->SetSampleDistance(1.0f);
+  fp->SetAutoAdjustSampleDistances(0);
+  fp->SetImageSampleDistance(1.0f);
+  VtkScene theirs(fp, s.volume, s.tf, s.ap, s.view);
+  const render::Image oursImage = ours.renderAndCapture();
+  saveForInspection(oursImage, testName() + "-tessera");
+  const ColorError a = compareColor(oursImage, overBlack(ref));
+  const render::Image fpImage = theirs.renderAndCapture();
+  saveForInspection(fpImage, testName() + "-fixedpoint");
+  const ColorError b = compareColor(fpImage, overBlack(ref));
+  std::cout << "[ measured ] vs reference: Tessera PSNR " << a.psnr << " dB (max " << a.maxAbs * 255
+            << " steps), fixed point PSNR " << b.psnr << " dB (max " << b.maxAbs * 255 << " steps)\n";
+  EXPECT_GT(litFraction(fpImage), 0.1) << "the fixed-point mapper must show the head too";
+  EXPECT_GT(a.psnr, b.psnr + 10.0);
+}
+
+TEST(vtkTesseraVolumeMapper, NearestAndLinearInterpolationEachMatch) {
+  Scene s = headScene(true, true);
+  s.ap.interpolation = render::Interpolation::Nearest;
+  VtkScene nearest(exactMapper(), s.volume, s.tf, s.ap, s.view);
+  const render::Image n = nearest.renderAndCapture();
+  expectClose(n, reference(s), "nearest");
+  s.ap.interpolation = render::Interpolation::Linear;
+  VtkScene linear(exactMapper(), s.volume, s.tf, s.ap, s.view);
+  const render::Image l = linear.renderAndCapture();
+  expectClose(l, reference(s), "linear");
+  EXPECT_LT(compareColor(n, l).psnr, 40.0) << "nearest and linear must differ visibly";
+}
+
+TEST(vtkTesseraVolumeMapper, EveryBlendModeMatches) {
+  for (const render::BlendMode mode :
+       {render::BlendMode::Maximum, render::BlendMode::Minimum, render::BlendMode::Average}) {
+    Scene s = headScene(false, true, 128);
+    s.tf = xrayRampTF(-1000.0, 2000.0);
+    s.ap.blend = mode;
+    VtkScene vs(exactMapper(), s.volume, s.tf, s.ap, s.view);
+    const render::Image img = vs.renderAndCapture();
+    expectClose(img, reference(s), "blend " + std::to_string(int(mode)));
+    if (mode != render::BlendMode::Minimum) EXPECT_GT(litFraction(img), 0.1);
+  }
+}
+
+TEST(vtkTesseraVolumeMapper, CroppingSubVolumeMatches) {
+  Scene s = headScene(true, false);
+  const glm::ivec3 d = s.volume->dims();
+  s.view.crop.enabled = true;
+  s.view.crop.min = glm::dvec3(0.0, 0.0, 0.0);
+  s.view.crop.max = glm::dvec3(d.x * 0.55, d.y - 1, d.z * 0.8);
+  VtkScene vs(exactMapper(), s.volume, s.tf, s.ap, s.view);
+  const render::Image img = vs.renderAndCapture();
+  expectClose(img, reference(s), "cropped");
+  Scene whole = s;
+  whole.view.crop.enabled = false;
+  EXPECT_LT(compareColor(img, overBlack(reference(whole))).psnr, 30.0) << "cropping must remove part of the head";
+}
+
+TEST(vtkTesseraVolumeMapper, ClippingPlanesMatch) {
+  Scene s = headScene(true, false);
+  const glm::dvec3 c = s.volume->geometry().centre();
+  s.view.clipPlanes = {{c, glm::normalize(glm::dvec3(1.0, 0.3, 0.2))}, {c + glm::dvec3(0, 0, 40), {0, 0, -1}}};
+  auto mapper = exactMapper();
+  for (const auto& p : s.view.clipPlanes) {
+    auto plane = vtkSmartPointer<vtkPlane>::New();
+    plane->SetOrigin(p.point.x, p.point.y, p.point.z);
+    plane->SetNormal(p.normal.x, p.normal.y, p.normal.z);
+    mapper->AddClippingPlane(plane);
+  }
+  VtkScene vs(mapper, s.volume, s.tf, s.ap, s.view);
+  const render::Image img = vs.renderAndCapture();
+  EXPECT_GT(litFraction(img), 0.05);
+  expectClose(img, reference(s), "two clipping planes");
+}
+
+// A rotated, scaled and moved vtkVolume: its matrix is the engine's volumeToWorld.
+TEST(vtkTesseraVolumeMapper, RotatedAndScaledVolumeMatches) {
+  Scene s = headScene(true, false);
+  VtkScene vs(exactMapper(), s.volume, s.tf, s.ap, s.view);
+  vs.volume->SetOrigin(s.volume->geometry().centre().x, s.volume->geometry().centre().y,
+                       s.volume->geometry().centre().z);
+  vs.volume->SetOrientation(10.0, 25.0, -15.0);
+  vs.volume->SetScale(1.1, 0.9, 1.2);
+  vs.volume->SetPosition(8.0, -5.0, 3.0);
+  vtkMatrix4x4* m = vs.volume->GetMatrix();
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) s.view.volumeToWorld[c][r] = m->GetElement(r, c);
+  const render::Image img = vs.renderAndCapture();
+  expectClose(img, reference(s), "rotated, scaled, moved volume");
+  Scene plain = s;
+  plain.view.volumeToWorld = glm::dmat4(1.0);
+  EXPECT_LT(compareColor(img, overBlack(reference(plain))).psnr, 30.0) << "the transform must show";
+}
+
+// A DICOM-like oblique direction matrix on the image data itself.
+TEST(vtkTesseraVolumeMapper, ObliqueDirectionMatrixMatches) {
+  Scene s = headScene(true, false);
+  auto oblique = std::make_shared<volume::Volume>(*s.volume);
+  const double a = glm::radians(20.0), b = glm::radians(-12.0);
+  const glm::dmat3 rz(std::cos(a), std::sin(a), 0, -std::sin(a), std::cos(a), 0, 0, 0, 1);
+  const glm::dmat3 rx(1, 0, 0, 0, std::cos(b), std::sin(b), 0, -std::sin(b), std::cos(b));
+  oblique->geometry().direction = rz * rx * s.volume->geometry().direction;
+  s.volume = oblique;
+  s.view = orbitView(oblique->geometry(), 30.0, 15.0, false, 160);
+  VtkScene vs(exactMapper(), s.volume, s.tf, s.ap, s.view);
+  expectClose(vs.renderAndCapture(), reference(s), "oblique direction matrix");
+}
+
+TEST(vtkTesseraVolumeMapper, AccelerationsOffGiveTheSameWindow) {
+  const Scene s = headScene(true, false);
+  auto on = exactMapper();
+  auto off = exactMapper();
+  off->SetAccelerations(false);
+  VtkScene a(on, s.volume, s.tf, s.ap, s.view), b(off, s.volume, s.tf, s.ap, s.view);
+  const ColorError e = compareColor(a.renderAndCapture(), b.renderAndCapture(), 1.0 / 255);
+  EXPECT_EQ(e.pixelsOver, 0u) << "max abs " << e.maxAbs * 255 << " steps";
 }
 
 }  // namespace

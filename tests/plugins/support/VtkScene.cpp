@@ -7,6 +7,7 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <stdexcept>
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -43,6 +44,32 @@ vtkSmartPointer<vtkImageData> toVtkImage(const volume::Volume& v) {
   img->AllocateScalars(type, 1);
   std::memcpy(img->GetScalarPointer(), v.bytes(), v.byteSize());
   return img;
+}
+
+std::shared_ptr<volume::Volume> withIdentityDirection(const volume::Volume& v) {
+  const volume::Geometry& g = v.geometry();
+  glm::ivec3 flip(0);
+  for (int a = 0; a < 3; ++a)
+    for (int r = 0; r < 3; ++r) {
+      const double e = g.direction[a][r];
+      if (r == a && std::abs(e) == 1.0) flip[a] = e < 0.0;
+      else if (r != a && e != 0.0) throw std::invalid_argument("withIdentityDirection: direction is not diagonal");
+    }
+  volume::Geometry out = g;
+  out.direction = glm::dmat3(1.0);
+  out.origin = g.indexToWorld(glm::dvec3(flip) * glm::dvec3(g.dims - 1));
+  auto result = std::make_shared<volume::Volume>(v.type(), out);
+  const std::size_t bytes = volume::voxelSize(v.type());
+  for (int k = 0; k < g.dims.z; ++k)
+    for (int j = 0; j < g.dims.y; ++j)
+      for (int i = 0; i < g.dims.x; ++i) {
+        const int si = flip.x ? g.dims.x - 1 - i : i, sj = flip.y ? g.dims.y - 1 - j : j;
+        const int sk = flip.z ? g.dims.z - 1 - k : k;
+        std::memcpy(result->bytes() + result->linearIndex(i, j, k) * bytes, v.bytes() + v.linearIndex(si, sj, sk) * bytes,
+                    bytes);
+      }
+  result->updateRange();
+  return result;
 }
 
 vtkSmartPointer<vtkVolumeProperty> toVtkProperty(const transfer::TransferFunction& tf, const render::Appearance& ap) {

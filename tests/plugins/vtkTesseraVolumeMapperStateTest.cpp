@@ -1,0 +1,157 @@
+// SPDX-License-Identifier: MIT
+// What vtkTesseraVolumeMapper rebuilds and when: transfer-function edits reclassify without rebricking,
+// data changes rebrick, interactive frames subsample to fit the allotted time, bricking reports
+// progress and can be cancelled (keeping the previous volume), bad input is refused with a message.
+#include <algorithm>
+#include <vector>
+
+#include "tests/plugins/support/MapperChecks.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkCommand.h"
+#include "vtkImageData.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+namespace tessera::testing {
+namespace {
+
+vtkTesseraVolumeMapper* mapperOf(VtkScene& vs) { return vtkTesseraVolumeMapper::SafeDownCast(vs.mapper); }
+
+TEST(vtkTesseraVolumeMapperState, TransferFunctionEditReclassifiesAndKeepsTheBricks) {
+  Scene s = headScene(true, false, 128);
+  VtkScene vs(exactMapper(), s.volume, s.tf, s.ap, s.view);
+  const render::Image first = vs.renderAndCapture();
+  EXPECT_EQ(mapperOf(vs)->GetBrickBuildCount(), 1);
+  EXPECT_EQ(mapperOf(vs)->GetClassificationCount(), 1);
+
+  // A new opacity curve: new image, same bricks.
+  s.tf = softTissueTF();
+  vs.volume->SetProperty(toVtkProperty(s.tf, s.ap));
+  const render::Image second = vs.renderAndCapture();
+  EXPECT_EQ(mapperOf(vs)->GetBrickBuildCount(), 1);
+  EXPECT_EQ(mapperOf(vs)->GetClassificationCount(), 2);
+  EXPECT_LT(compareColor(first, second).psnr, 30.0);
+  expectClose(second, reference(s), "after the edit");
+
+  // Editing a point of the live function (Modified on the function itself) reclassifies too.
+  vs.volume->GetProperty()->GetScalarOpacity()->AddPoint(300.0, 0.9);
+  vs.renderAndCapture();
+  EXPECT_EQ(mapperOf(vs)->GetClassificationCount(), 3);
+
+  // Shading is not classification: no reclassification, no rebrick.
+  vs.volume->GetProperty()->ShadeOff();
+  vs.renderAndCapture();
+  EXPECT_EQ(mapperOf(vs)->GetClassificationCount(), 3);
+  EXPECT_EQ(mapperOf(vs)->GetBrickBuildCount(), 1);
+
+  // Camera motion alone rebuilds nothing.
+  vs.renderer->GetActiveCamera()->Azimuth(20.0);
+  vs.renderAndCapture();
+  EXPECT_EQ(mapperOf(vs)->GetClassificationCount(), 3);
+  EXPECT_EQ(mapperOf(vs)->GetBrickBuildCount(), 1);
+
+  // New voxel values (Modified on the data) rebrick.
+  vtkImageData* img = vtkImageData::SafeDownCast(vs.mapper->GetInput());
+  static_cast<short*>(img->GetScalarPointer())[0] = 2000;
+  img->Modified();
+  vs.renderAndCapture();
+  EXPECT_EQ(mapperOf(vs)->GetBrickBuildCount(), 2);
+}
+
+// With a small allotted time the mapper subsamples, and the frames it then renders fit the time.
+TEST(vtkTesseraVolumeMapperState, InteractiveFramesFitTheAllottedTime) {
+  Scene s = headScene(true, false, 400);
+  auto mapper = exactMapper();
+  mapper->SetAutoAdjustImageSubsampling(true);
+  VtkScene vs(mapper, s.volume, s.tf, s.ap, s.view);
+  vs.window->SetDesiredUpdateRate(0.0001);  // still: full quality
+  vs.window->Render();
+  vs.window->Render();
+  EXPECT_EQ(mapper->GetLastImageSubsampling(), 1);
+  const double fullMs = mapper->GetLastFrameMs();
+  const double budgetMs = std::max(fullMs / 4.0, 5.0);
+  vs.window->SetDesiredUpdateRate(1000.0 / budgetMs);
+  std::vector<double> frames;
+  int maxFactor = 1;
+  for (int i = 0; i < 12; ++i) {
+    vs.renderer->GetActiveCamera()->Azimuth(3.0);
+    vs.window->Render();
+    maxFactor = std::max(maxFactor, mapper->GetLastImageSubsampling());
+    if (i >= 2) frames.push_back(mapper->GetLastFrameMs());
+  }
+  std::sort(frames.begin(), frames.end());
+  const double median = frames[frames.size() / 2];
+  std::cout << "[ measured ] full " << fullMs << " ms, budget " << budgetMs << " ms, interactive median " << median
+            << " ms, factor up to " << maxFactor << "\n";
+  EXPECT_GT(maxFactor, 1);
+  EXPECT_LE(median, 1.25 * budgetMs) << "the frame rate target must hold";
+  vs.window->SetDesiredUpdateRate(0.0001);
+  vs.window->Render();
+  EXPECT_EQ(mapper->GetLastImageSubsampling(), 1) << "a still render is full quality";
+}
+
+struct ProgressLog {
+  std::vector<double> values;
+  bool cancel = false;
+};
+
+void onProgress(vtkObject* caller, unsigned long, void* clientData, void* callData) {
+  auto* log = static_cast<ProgressLog*>(clientData);
+  log->values.push_back(*static_cast<double*>(callData));
+  if (log->cancel) vtkTesseraVolumeMapper::SafeDownCast(caller)->SetAbortBuild(true);
+}
+
+TEST(vtkTesseraVolumeMapperState, BrickingReportsProgressAndCanBeCancelled) {
+  Scene s = headScene(true, false, 96);
+  VtkScene vs(exactMapper(), s.volume, s.tf, s.ap, s.view);
+  ProgressLog log;
+  auto observer = vtkSmartPointer<vtkCallbackCommand>::New();
+  observer->SetCallback(onProgress);
+  observer->SetClientData(&log);
+  vs.mapper->AddObserver(vtkCommand::ProgressEvent, observer);
+  const render::Image before = vs.renderAndCapture();
+  ASSERT_GE(log.values.size(), 2u);
+  EXPECT_TRUE(std::is_sorted(log.values.begin(), log.values.end()));
+  EXPECT_DOUBLE_EQ(log.values.back(), 1.0);
+
+  // Cancel the next build: the previous volume stays, the reason is kept.
+  log.values.clear();
+  log.cancel = true;
+  vtkImageData* img = vtkImageData::SafeDownCast(vs.mapper->GetInput());
+  std::fill_n(static_cast<short*>(img->GetScalarPointer()), img->GetNumberOfPoints(), short(-1000));
+  img->Modified();
+  const render::Image after = vs.renderAndCapture();
+  EXPECT_FALSE(log.values.empty());
+  EXPECT_EQ(mapperOf(vs)->GetBrickBuildCount(), 1);
+  EXPECT_NE(std::string(mapperOf(vs)->GetLastError()).find("cancelled"), std::string::npos)
+      << mapperOf(vs)->GetLastError();
+  EXPECT_EQ(compareColor(before, after).pixelsOver, 0u) << "the previous volume must still be drawn";
+}
+
+TEST(vtkTesseraVolumeMapperState, BadInputIsRefusedWithAMessage) {
+  Scene s = headScene(false, false, 32);
+  VtkScene vs(exactMapper(), s.volume, s.tf, s.ap, s.view);
+  auto rgb = vtkSmartPointer<vtkImageData>::New();
+  rgb->SetDimensions(8, 8, 8);
+  rgb->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  vs.mapper->SetInputData(rgb);
+  vs.window->Render();
+  EXPECT_NE(std::string(mapperOf(vs)->GetLastError()).find("3 components"), std::string::npos)
+      << mapperOf(vs)->GetLastError();
+
+  vs.mapper->SetInputData(toVtkImage(*s.volume));
+  vs.mapper->SetBlendMode(vtkVolumeMapper::ADDITIVE_BLEND);
+  vs.window->Render();
+  EXPECT_NE(std::string(mapperOf(vs)->GetLastError()).find("not supported"), std::string::npos)
+      << mapperOf(vs)->GetLastError();
+  vs.mapper->SetBlendModeToComposite();
+  vs.window->Render();
+  EXPECT_STREQ(mapperOf(vs)->GetLastError(), "");
+}
+
+}  // namespace
+}  // namespace tessera::testing
