@@ -14,5 +14,13 @@ vtk_module_build(
   PACKAGE TesseraVTK
   VERSION ${PROJECT_VERSION}
   HEADERS_DESTINATION include/tessera
-  CMAKE_DESTINATION lib/cmake/tessera
+  CMAKE_DESTINATION lib/cmake/TesseraVTK
   LICENSE_DESTINATION share/doc/tessera)
+
+# A package configuration so that other projects can find_package(TesseraVTK) (plugins/README.md).
+include(CMakePackageConfigHelpers)
+configure_file(TesseraVTKConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/TesseraVTKConfig.cmake @ONLY)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/TesseraVTKConfigVersion.cmake
+                                 VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/TesseraVTKConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/TesseraVTKConfigVersion.cmake
+        DESTINATION lib/cmake/TesseraVTK)

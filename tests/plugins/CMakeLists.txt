@@ -16,3 +16,9 @@ vtk_module_autoinit(TARGETS tessera_plugin_tests
                     MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
 set_target_properties(tessera_plugin_tests PROPERTIES CROSSCOMPILING_EMULATOR ${CMAKE_CURRENT_SOURCE_DIR}/with-xvfb.sh)
 gtest_discover_tests(tessera_plugin_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600 LABELS plugin)
+
+# Another VTK program finds the installed module with find_package(TesseraVTK) and renders with it.
+add_test(NAME Plugin_externalConsumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_BINARY_DIR}/external-consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/ExternalConsumer.cmake)
+set_tests_properties(Plugin_externalConsumer PROPERTIES TIMEOUT 600 LABELS plugin)
