@@ -26,9 +26,18 @@ find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
 # VTK 9.1 (Debian 12): the mapper plugin (plugins/), its tests and VTK's own mappers as peers.
 include(GNUInstallDirs)
+option(TESSERA_WRAP_PYTHON "Wrap the VTK module for Python (Debian's python3-vtk9)" ON)
+set(TESSERA_VTK_PYTHON_COMPONENTS)
+if(TESSERA_WRAP_PYTHON)
+  # The Python that python3-vtk9 is built for (Debian 12: /usr/bin/python3, 3.11), not one on PATH.
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python for the VTK wrapping")
+  find_package(Python3 3.11 REQUIRED COMPONENTS Interpreter Development)
+  set(TESSERA_VTK_PYTHON_COMPONENTS WrappingPythonCore Python)
+endif()
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath FiltersSources
-  RenderingCore RenderingVolume RenderingOpenGL2 RenderingVolumeOpenGL2 InteractionStyle)
+  RenderingCore RenderingVolume RenderingOpenGL2 RenderingVolumeOpenGL2 InteractionStyle
+  ${TESSERA_VTK_PYTHON_COMPONENTS})
 
 # Before any add_subdirectory: enable_testing() is directory-scoped.
 if(TESSERA_BUILD_TESTS)

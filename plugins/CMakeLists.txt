@@ -24,3 +24,23 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/TesseraVTKConfigVer
                                  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/TesseraVTKConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/TesseraVTKConfigVersion.cmake
         DESTINATION lib/cmake/TesseraVTK)
+
+# Python: the module wrapped for Debian's python3-vtk9 (import tessera_vtk after vtkmodules).
+# (TESSERA_WRAP_PYTHON and the Python / VTK packages it needs are in the top-level CMakeLists.txt.)
+if(TESSERA_WRAP_PYTHON)
+  set(TESSERA_PYTHON_DIR lib/python3/dist-packages)
+  vtk_module_wrap_python(
+    MODULES ${TESSERA_VTK_MODULES}
+    TARGET Tessera::PythonModules
+    PYTHON_PACKAGE tessera_vtk
+    MODULE_DESTINATION ${TESSERA_PYTHON_DIR}
+    INSTALL_EXPORT TesseraVTKPython
+    CMAKE_DESTINATION lib/cmake/TesseraVTK
+    BUILD_STATIC OFF
+    DEPENDS VTK::RenderingVolume)
+  # The package's __init__.py: import VTK first (its modules are the wrapped base classes).
+  file(WRITE ${CMAKE_BINARY_DIR}/${TESSERA_PYTHON_DIR}/tessera_vtk/__init__.py
+       "import vtkmodules.vtkRenderingVolume  # base classes first\nfrom .tesseraVTK import *\n")
+  install(FILES ${CMAKE_BINARY_DIR}/${TESSERA_PYTHON_DIR}/tessera_vtk/__init__.py
+          DESTINATION ${TESSERA_PYTHON_DIR}/tessera_vtk)
+endif()

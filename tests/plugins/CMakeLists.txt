@@ -22,3 +22,12 @@ add_test(NAME Plugin_externalConsumer
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_BINARY_DIR}/external-consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/ExternalConsumer.cmake)
 set_tests_properties(Plugin_externalConsumer PROPERTIES TIMEOUT 600 LABELS plugin)
+
+# The wrapped module from Debian's python3-vtk9.
+if(TESSERA_WRAP_PYTHON)
+  add_test(NAME Plugin_python
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/with-xvfb.sh ${Python3_EXECUTABLE}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python_mapper_test.py)
+  set_tests_properties(Plugin_python PROPERTIES LABELS plugin TIMEOUT 300 ENVIRONMENT
+                       "PYTHONPATH=${CMAKE_BINARY_DIR}/lib/python3/dist-packages;LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/lib")
+endif()

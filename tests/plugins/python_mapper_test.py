@@ -1,0 +1,55 @@
+# SPDX-License-Identifier: MIT
+"""Renders a synthetic sphere with Tessera's mapper from Python (Debian's python3-vtk9 plus the wrapped
+module tessera_vtk) and checks that it is visible and that the selector names the mapper."""
+import sys
+
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
+import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
+from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
+from vtkmodules.vtkImagingSources import vtkImageEllipsoidSource
+from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderWindow, vtkRenderer, vtkVolume,
+                                         vtkVolumeProperty)
+from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+
+import tessera_vtk
+
+source = vtkImageEllipsoidSource()
+source.SetWholeExtent(0, 63, 0, 63, 0, 63)
+source.SetCenter(32, 32, 32)
+source.SetRadius(22, 18, 26)
+source.SetInValue(200)
+source.SetOutValue(0)
+source.SetOutputScalarTypeToUnsignedChar()
+
+Selector = tessera_vtk.vtkTesseraVolumeMapperSelector
+mapper = Selector.CreateMapper(Selector.Tessera)
+mapper.SetInputConnection(source.GetOutputPort())
+color = vtkColorTransferFunction()
+color.AddRGBPoint(0, 0, 0, 0)
+color.AddRGBPoint(255, 1.0, 0.8, 0.6)
+opacity = vtkPiecewiseFunction()
+opacity.AddPoint(0, 0.0)
+opacity.AddPoint(100, 0.0)
+opacity.AddPoint(200, 0.8)
+prop = vtkVolumeProperty()
+prop.SetColor(color)
+prop.SetScalarOpacity(opacity)
+prop.ShadeOn()
+prop.SetInterpolationTypeToLinear()
+volume = vtkVolume()
+volume.SetMapper(mapper)
+volume.SetProperty(prop)
+renderer = vtkRenderer()
+renderer.AddVolume(volume)
+window = vtkRenderWindow()
+window.SetSize(96, 96)
+window.AddRenderer(renderer)
+renderer.ResetCamera()
+window.Render()
+
+pixels = vtkUnsignedCharArray()
+window.GetRGBACharPixelData(0, 0, 95, 95, 0, pixels)
+lit = sum(1 for p in range(96 * 96) if pixels.GetValue(4 * p) > 10)
+name = Selector.NameOfKind(Selector.KindOf(mapper))
+print(f"{name} mapper lit {lit} of {96 * 96} pixels, bricks built {mapper.GetBrickBuildCount()}")
+sys.exit(0 if name == "tessera" and lit > 96 * 96 // 20 and mapper.GetBrickBuildCount() == 1 else 1)
