@@ -36,3 +36,6 @@ if(TESSERA_BUILD_TESTS)
                    --out ${CMAKE_BINARY_DIR}/bench-smoke --check-output)
   set_tests_properties(Bench_quickSmoke PROPERTIES TIMEOUT 600 LABELS bench)
 endif()
+
+# tessera-vtk-bench: the VTK mappers side by side (vtk/CMakeLists.txt).
+add_subdirectory(vtk)
