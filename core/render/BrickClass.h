@@ -9,4 +9,11 @@
 
 namespace tessera::render {
 inline constexpr std::uint8_t kBrickMixed = 0, kBrickTransparent = 1, kBrickVisible = 2;
+// Octree leaves, classified once per transfer function (Raycaster::classify): kLeafMixed,
+// kLeafVisible, or kLeafTransparent + L where L is the level of the largest transparent node holding
+// the leaf (0: the whole brick), so the kernel jumps over it without climbing the octree per ray.
+inline constexpr std::uint8_t kLeafMixed = 0;
+inline constexpr std::uint8_t kLeafVisible = 1;
+inline constexpr std::uint8_t kLeafTransparent = 2;
+
 }  // namespace tessera::render

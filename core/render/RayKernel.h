@@ -84,7 +84,9 @@ struct KernelParams {
   const float* brickMax = nullptr;
 
   const volume::MinMaxOctree* octree = nullptr;  // node skipping inside bricks (with brickSkipping)
+  const std::uint8_t* leafClass = nullptr;        // per brick, leafSide^3 leaf classes (BrickClass.h)
   int leafShift = 0;                              // log2 of the octree's leaf size in cells
+  int leafSide = 1;                               // leaves per brick axis
 
   RayState* rays = nullptr;
   CellCache* cells = nullptr;
@@ -146,15 +148,12 @@ inline std::int64_t exitRegion(const KernelParams& P, const RayState& r, std::in
     const glm::ivec3 b = cellBase(P, samplePosition(P, r, k));
     return b.x >= lo.x && b.y >= lo.y && b.z >= lo.z && b.x <= hi.x && b.y <= hi.y && b.z <= hi.z;
   };
-  // The estimate sits a sample before the exit; only if rounding put it past the exit walk back.
+  // The samples inside form one run from n (the box is convex and float positions are monotone in k),
+  // so starting at the estimate, walk back while the previous sample is outside and forward while this
+  // one is inside: usually one test each way.
   std::int64_t m = r.nLast + 1;
-  if (tExit < double(r.nLast)) {
-    m = std::max<std::int64_t>(n + 1, std::int64_t(std::floor(tExit)) - 1);
-    if (!inside(m - 1))
-      while (m - 1 > n && !inside(m - 1)) --m;
-  } else if (m - 1 > n && !inside(m - 1)) {
-    while (m - 1 > n && !inside(m - 1)) --m;
-  }
+  if (tExit < double(r.nLast)) m = std::max<std::int64_t>(n + 1, std::int64_t(std::ceil(tExit)));
+  while (m - 1 > n && !inside(m - 1)) --m;
   while (m <= r.nLast && inside(m)) ++m;
   return m;
 }
@@ -164,26 +163,13 @@ inline std::int64_t exitBrick(const KernelParams& P, const RayState& r, std::int
   return exitRegion(P, r, n, lo, lo + P.mask);
 }
 
-// If the octree leaf holding cell `local` of brick b is transparent, the cell box of the largest
-// transparent node containing it; false otherwise.
-inline bool transparentNode(const KernelParams& P, std::size_t b, const glm::ivec3& brickOrigin,
-                            const glm::ivec3& local, glm::ivec3& lo, glm::ivec3& hi) {
-  const volume::MinMaxOctree& oct = *P.octree;
-  int level = oct.levels() - 1;
-  glm::ivec3 c = local >> P.leafShift;
-  auto transparent = [&](int l, const glm::ivec3& x) {
-    const volume::BinRange& r = oct.node(b, oct.nodeIndex(l, x.x, x.y, x.z));
-    return P.table->transparent(r.lo, r.hi);
-  };
-  if (!transparent(level, c)) return false;
-  while (level > 0 && transparent(level - 1, c >> 1)) {
-    --level;
-    c >>= 1;
-  }
-  const int cells = oct.cellsPerNode(level);
-  lo = brickOrigin + c * cells;
+// The cell box of the largest transparent octree node holding cell `local` of brick b, from its
+// leaf's class (kLeafTransparent + level).
+inline void transparentNode(const KernelParams& P, const glm::ivec3& brickOrigin, const glm::ivec3& local,
+                            std::uint8_t leafClass, glm::ivec3& lo, glm::ivec3& hi) {
+  const int cells = P.octree->cellsPerNode(leafClass - kLeafTransparent);
+  lo = brickOrigin + (local / cells) * cells;
   hi = lo + (cells - 1);
-  return true;
 }
 
 // Queues ray id at brick b for worker w, first passing through any bricks it may skip.
@@ -306,7 +292,7 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
   const bool nodeSkipping = composite && P.brickSkipping && P.brickClass[b] == kBrickMixed;
   const bool cellTests = composite && P.cellCache && P.brickClass[b] != kBrickVisible;
   const bool cellOrNodeTests = nodeSkipping || cellTests;
-  const int leafLevel = P.octree->levels() - 1;
+  const std::uint8_t* leafClass = P.leafClass + b * std::size_t(P.leafSide * P.leafSide * P.leafSide);
   const std::size_t brickBase = b * P.brickVoxels;
   const int B = P.brickSize;
   const transfer::TableEntry* table = P.table->entries();
@@ -324,8 +310,8 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
       RayState& r = P.rays[id];
       int lastCell = -1;  // cell whose invisibility was last decided
       bool lastInvisible = false;
-      int lastLeaf = -1;  // octree leaf (node index) last classified, and its class
-      bool leafTransparent = false, leafVisible = false;
+      int lastLeaf = -1;  // octree leaf last entered, and its class
+      std::uint8_t leafCls = kLeafMixed;
       int loadedCell = -1;  // cell whose corner values (and gradients) are loaded: consecutive samples
       bool gradientsLoaded = false;  // of a ray often share a cell, so they share the fetches
       float v[8] = {};
@@ -349,23 +335,21 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
             // leaves are jumped over (with their largest transparent ancestor), fully visible ones
             // need no cell test.
             const glm::ivec3 lx = local >> P.leafShift;
-            const int leaf = P.octree->nodeIndex(leafLevel, lx.x, lx.y, lx.z);
+            const int leaf = lx.x + P.leafSide * (lx.y + P.leafSide * lx.z);
             if (leaf != lastLeaf) {
               lastLeaf = leaf;
-              const volume::BinRange& lr = P.octree->node(b, leaf);
-              leafTransparent = P.table->transparent(lr.lo, lr.hi);
-              leafVisible = P.table->allVisible(lr.lo, lr.hi);
+              leafCls = leafClass[leaf];
             }
-            if (nodeSkipping && leafTransparent) {
+            if (nodeSkipping && leafCls >= kLeafTransparent) {
               glm::ivec3 lo, hi;
-              transparentNode(P, b, brickOrigin, local, lo, hi);
+              transparentNode(P, brickOrigin, local, leafCls, lo, hi);
               const std::int64_t m = exitRegion(P, r, n, lo, hi);
               W.counters.skippedByNode += std::uint64_t(m - n);
               lastCell = lastLeaf = -1;
               n = m - 1;  // the loop's ++n lands on m
               continue;
             }
-            if (cellTests && !leafVisible) {
+            if (cellTests && leafCls != kLeafVisible) {
               lastInvisible = cellBits && CellCache::test(cellBits, cell);
               if (lastInvisible) {
                 ++W.counters.skippedByCellCache;

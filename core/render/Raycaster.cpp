@@ -53,6 +53,7 @@ struct Raycaster::Impl {
   transfer::TransferFunction tf;
   std::unique_ptr<transfer::TransferTable> table;
   std::vector<std::uint8_t> brickClass;
+  std::vector<std::uint8_t> leafClass;  // per brick, per octree leaf (BrickClass.h)
   CellCache cells;
   std::vector<WorkerState> workers;
   std::vector<RayState, util::HugePageAllocator<RayState>> rays;
@@ -92,8 +93,41 @@ struct Raycaster::Impl {
       brickClass[b] = table->transparent(oct.root(b).lo, oct.root(b).hi)   ? kBrickTransparent
                       : table->allVisible(oct.root(b).lo, oct.root(b).hi) ? kBrickVisible
                                                                           : kBrickMixed;
+    classifyLeaves();
     cells.invalidate();
     classificationMs = t.ms();
+  }
+
+  // Leaf classes with the level of the largest transparent node holding each leaf; only mixed bricks
+  // need lookups (a transparent brick's leaves are transparent at level 0, a visible one's visible).
+  void classifyLeaves() {
+    const volume::MinMaxOctree& oct = bricked->octree();
+    const int leafLevel = oct.levels() - 1, side = 1 << leafLevel, leaves = side * side * side;
+    leafClass.resize(brickClass.size() * std::size_t(leaves));
+    for (std::size_t b = 0; b < brickClass.size(); ++b) {
+      std::uint8_t* out = leafClass.data() + b * std::size_t(leaves);
+      if (brickClass[b] != kBrickMixed) {
+        std::fill_n(out, leaves, brickClass[b] == kBrickVisible ? kLeafVisible : kLeafTransparent);
+        continue;
+      }
+      auto transparent = [&](int level, const glm::ivec3& c) {
+        const volume::BinRange& r = oct.node(b, oct.nodeIndex(level, c.x, c.y, c.z));
+        return table->transparent(r.lo, r.hi);
+      };
+      for (int z = 0; z < side; ++z)
+        for (int y = 0; y < side; ++y)
+          for (int x = 0; x < side; ++x) {
+            const glm::ivec3 c(x, y, z);
+            const volume::BinRange& r = oct.node(b, oct.nodeIndex(leafLevel, x, y, z));
+            std::uint8_t cls = table->allVisible(r.lo, r.hi) ? kLeafVisible : kLeafMixed;
+            if (table->transparent(r.lo, r.hi)) {
+              int level = leafLevel;
+              while (level > 0 && transparent(level - 1, c >> (leafLevel - level + 1))) --level;
+              cls = std::uint8_t(kLeafTransparent + level);
+            }
+            out[x + side * (y + side * z)] = cls;
+          }
+    }
   }
 
   const float* specularTable(double power) {
@@ -151,7 +185,7 @@ MemoryStats Raycaster::memory() const {
   if (I.volume) m.volumeBytes = I.volume->byteSize();
   if (I.bricked) {
     m.brickBytes = I.bricked->byteSize();
-    m.octreeBytes = I.bricked->octree().byteSize() + I.brickClass.size() +
+    m.octreeBytes = I.bricked->octree().byteSize() + I.brickClass.size() + I.leafClass.size() +
                     2 * I.bricked->brickMin().size() * sizeof(float);
   }
   m.cellCacheBytes = I.cells.byteSize();
@@ -224,8 +258,10 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   P.brickMin = bricked->brickMin().data();
   P.brickMax = bricked->brickMax().data();
   P.octree = &bricked->octree();
+  P.leafClass = leafClass.data();
   P.leafShift = 0;
   while ((1 << P.leafShift) < bricked->octree().leafCells()) ++P.leafShift;
+  P.leafSide = 1 << (bricked->octree().levels() - 1);
   P.cells = &cells;
   P.queues = queues.data();
   P.workers = int(workers.size());
