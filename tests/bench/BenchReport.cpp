@@ -23,17 +23,6 @@ std::string cleanText(std::string_view text) {
   return s;
 }
 
-std::vector<std::string> splitFields(const std::string& line) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = line.find(',', start);
-    out.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
 
 bool parsesAsFiniteNumber(const std::string& s) {
   double v = 0.0;
@@ -69,6 +58,19 @@ std::string projectionName(bool parallel) {
 }
 
 }  // namespace
+
+// Splits a CSV line at commas (the writers never quote: they replace separators in text).
+std::vector<std::string> splitFields(const std::string& line) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = line.find(',', start);
+    out.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
 
 Stats summarize(std::vector<double> values) {
   Stats s;

@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: MIT
+#include "tests/bench/vtk/VtkBenchConfig.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace tessera::vtkbench {
+
+Job parseJob(const std::string& spec) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t colon = spec.find(':', start);
+    parts.push_back(spec.substr(start, colon == std::string::npos ? std::string::npos : colon - start));
+    if (colon == std::string::npos) break;
+    start = colon + 1;
+  }
+  if (parts.size() != 4)
+    throw std::invalid_argument("--job wants scene:preset:projection:mapper, got " + spec);
+  return Job{parts[0], parts[1], parts[2], parts[3]};
+}
+
+std::vector<Job> plannedJobs(const Config& c) {
+  std::vector<Job> jobs;
+  for (const auto& scene : c.scenes)
+    for (const auto& preset : c.presets)
+      for (const auto& projection : c.projections)
+        for (const auto& mapper : c.mappers) jobs.push_back(Job{scene, preset, projection, mapper});
+  return jobs;
+}
+
+int accuracySize(const Config& c) {
+  return c.accuracySize > 0 ? std::min(c.accuracySize, c.size) : 0;
+}
+
+}  // namespace tessera::vtkbench
