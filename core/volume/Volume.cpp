@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "core/volume/Volume.h"
 
+#include <cstring>
+
 #include <cmath>
 #include <limits>
 #include <string>
@@ -9,7 +11,11 @@
 
 namespace tessera::volume {
 
-Volume::Volume(VoxelType type, const Geometry& geometry) : type_(type), geometry_(geometry) {
+Volume::Volume(VoxelType type, const Geometry& geometry) : Volume(type, geometry, Uninitialized{}) {
+  std::memset(bytes_.data(), 0, bytes_.size());
+}
+
+Volume::Volume(VoxelType type, const Geometry& geometry, Uninitialized) : type_(type), geometry_(geometry) {
   const auto& d = geometry.dims;
   if (d.x <= 0 || d.y <= 0 || d.z <= 0)
     throw util::Error("<volume>", "dimensions",
@@ -18,7 +24,27 @@ Volume::Volume(VoxelType type, const Geometry& geometry) : type_(type), geometry
   for (int a = 0; a < 3; ++a)
     if (!(geometry.spacing[a] > 0.0) || !std::isfinite(geometry.spacing[a]))
       throw util::Error("<volume>", "spacing", "must be positive and finite on every axis");
-  bytes_.assign(geometry.voxelCount() * voxelSize(type), std::byte{0});
+  size_ = geometry.voxelCount() * voxelSize(type);
+  bytes_ = util::LargeBuffer(size_);
+}
+
+Volume Volume::wrap(VoxelType type, const Geometry& geometry, std::shared_ptr<void> owner, std::byte* data) {
+  Volume v(type, geometry, Uninitialized{});  // validates; its buffer is released below
+  v.bytes_ = util::LargeBuffer();
+  v.owner_ = std::move(owner);
+  v.external_ = data;
+  return v;
+}
+
+Volume::Volume(const Volume& other)
+    : type_(other.type_), geometry_(other.geometry_), bytes_(other.size_), size_(other.size_), min_(other.min_),
+      max_(other.max_), nonFinite_(other.nonFinite_) {
+  if (size_) std::memcpy(bytes_.data(), other.bytes(), size_);
+}
+
+Volume& Volume::operator=(const Volume& other) {
+  if (this != &other) *this = Volume(other);
+  return *this;
 }
 
 double Volume::value(int i, int j, int k) const {

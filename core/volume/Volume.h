@@ -8,8 +8,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <vector>
 
+#include "core/util/LargeBuffer.h"
 #include "core/volume/Geometry.h"
 #include "core/volume/VoxelType.h"
 
@@ -19,24 +21,38 @@ class Volume {
  public:
   Volume() = default;
   // Allocates dims' voxels of the given type, all zero. Throws util::Error on non-positive dims.
+  // The storage is a LargeBuffer (huge pages): first touch of hundreds of MiB in 4 KiB pages costs
+  // more than the copy into it (725 ms vs 16 ms for 216 MiB on the 2-core VM).
   Volume(VoxelType type, const Geometry& geometry);
+  // The same without zeroing, for callers that write every voxel at once (loaders, converters).
+  struct Uninitialized {};
+  Volume(VoxelType type, const Geometry& geometry, Uninitialized);
+  // Wraps voxels owned elsewhere (a VTK array, a memory map) without copying; `owner` keeps them
+  // alive. The bytes must hold dims' voxels of the type and must not change while the volume is used.
+  static Volume wrap(VoxelType type, const Geometry& geometry, std::shared_ptr<void> owner, std::byte* data);
+  bool wrapsExternalMemory() const { return external_ != nullptr; }
+  // Copies are deep (a copy of a wrapped volume owns its voxels).
+  Volume(const Volume& other);
+  Volume& operator=(const Volume& other);
+  Volume(Volume&&) noexcept = default;
+  Volume& operator=(Volume&&) noexcept = default;
 
   VoxelType type() const { return type_; }
   const Geometry& geometry() const { return geometry_; }
   Geometry& geometry() { return geometry_; }
   const glm::ivec3& dims() const { return geometry_.dims; }
   std::size_t voxelCount() const { return geometry_.voxelCount(); }
-  std::size_t byteSize() const { return bytes_.size(); }
+  std::size_t byteSize() const { return size_; }
 
-  std::byte* bytes() { return bytes_.data(); }
-  const std::byte* bytes() const { return bytes_.data(); }
+  std::byte* bytes() { return external_ ? external_ : bytes_.data(); }
+  const std::byte* bytes() const { return external_ ? external_ : bytes_.data(); }
   template <typename T>
   T* data() {
-    return reinterpret_cast<T*>(bytes_.data());
+    return reinterpret_cast<T*>(bytes());
   }
   template <typename T>
   const T* data() const {
-    return reinterpret_cast<const T*>(bytes_.data());
+    return reinterpret_cast<const T*>(bytes());
   }
 
   std::size_t linearIndex(int i, int j, int k) const {
@@ -55,7 +71,10 @@ class Volume {
  private:
   VoxelType type_ = VoxelType::UInt8;
   Geometry geometry_;
-  std::vector<std::byte> bytes_;
+  util::LargeBuffer bytes_;
+  std::shared_ptr<void> owner_;      // keeps wrapped memory alive
+  std::byte* external_ = nullptr;    // wrapped memory, or null when bytes_ holds the voxels
+  std::size_t size_ = 0;
   double min_ = 0.0, max_ = 0.0;
   bool nonFinite_ = false;
 };

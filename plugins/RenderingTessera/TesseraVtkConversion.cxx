@@ -14,6 +14,7 @@
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkSmartPointer.h"
 #include "vtkVolumeMapper.h"
 #include "vtkVolumeProperty.h"
 
@@ -47,6 +48,20 @@ void copyScalars(vtkDataArray* scalars, volume::Volume& v) {
         vtkTemplateMacro(convertVoxels(static_cast<const VTK_TT*>(src), v.data<float>(), n));
       }
       return;
+  }
+}
+
+volume::VoxelType voxelTypeFor(int vtkType);
+
+// The array's memory is the engine's layout already: one contiguous block of the same scalar type.
+bool wrappable(vtkDataArray* scalars, volume::VoxelType type) {
+  if (!scalars->HasStandardMemoryLayout()) return false;
+  switch (scalars->GetDataType()) {
+    case VTK_UNSIGNED_CHAR: return type == volume::VoxelType::UInt8;
+    case VTK_SHORT: return type == volume::VoxelType::Int16;
+    case VTK_UNSIGNED_SHORT: return type == volume::VoxelType::UInt16;
+    case VTK_FLOAT: return type == volume::VoxelType::Float32;
+    default: return false;
   }
 }
 
@@ -143,8 +158,17 @@ std::shared_ptr<volume::Volume> volumeFromImage(vtkImageData* image, vtkDataArra
   }
   if (!(std::abs(glm::determinant(g.direction)) > 1e-12)) fail("input", "the image's direction matrix is singular");
   image->TransformIndexToPhysicalPoint(ext[0], ext[2], ext[4], &g.origin[0]);
-  auto v = std::make_shared<volume::Volume>(voxelTypeFor(scalars->GetDataType()), g);
-  copyScalars(scalars, *v);
+  const volume::VoxelType type = voxelTypeFor(scalars->GetDataType());
+  std::shared_ptr<volume::Volume> v;
+  if (wrappable(scalars, type)) {
+    // The engine reads VTK's own array (kept alive by the volume): no copy of hundreds of MiB.
+    auto owner = std::make_shared<vtkSmartPointer<vtkDataArray>>(scalars);
+    v = std::make_shared<volume::Volume>(
+        volume::Volume::wrap(type, g, owner, static_cast<std::byte*>(scalars->GetVoidPointer(0))));
+  } else {
+    v = std::make_shared<volume::Volume>(type, g, volume::Volume::Uninitialized{});
+    copyScalars(scalars, *v);
+  }
   v->updateRange();
   return v;
 }

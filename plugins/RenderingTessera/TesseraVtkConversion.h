@@ -22,7 +22,8 @@ namespace tessera::plugin {
 
 // The image's point scalars as an engine volume: extent, spacing (negative spacing flips the
 // direction column), origin of the first voxel of the extent, direction matrix. unsigned char, short,
-// unsigned short and float are copied as they are; (signed) char becomes short, anything else float.
+// unsigned short and float in a standard (contiguous) array are used in place, without a copy (the
+// volume keeps the array alive); (signed) char becomes short, anything else float.
 std::shared_ptr<volume::Volume> volumeFromImage(vtkImageData* image, vtkDataArray* scalars);
 
 // Colour (RGB or grey), scalar opacity and gradient opacity of component 0. Functions whose nodes are

@@ -173,7 +173,9 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
   bool rebuilt = false;
   if (!I.volume || input != I.builtInput || scalars != I.builtScalars || dataTime != I.builtTime) {
     try {
+      const double convertStart = nowMs();
       auto v = plugin::volumeFromImage(input, scalars);
+      this->LastConversionMs = nowMs() - convertStart;
       this->AbortBuild = false;
       this->InvokeEvent(vtkCommand::StartEvent, nullptr);
       I.engine.setVolume(v, [this](double p) {
@@ -181,6 +183,7 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
         return !this->AbortBuild;
       });
       this->InvokeEvent(vtkCommand::EndEvent, nullptr);
+      this->LastBrickingMs = I.engine.lastBrickingMs();
       I.volume = std::move(v);
       I.builtInput = input;
       I.builtScalars = scalars;

@@ -116,6 +116,9 @@ public:
   vtkGetMacro(ClassificationCount, int);
   vtkGetMacro(LastFrameMs, double);
   vtkGetMacro(LastRaycastMs, double);
+  /** The last data change: ms to convert the input to the engine's volume, and to brick it. */
+  vtkGetMacro(LastConversionMs, double);
+  vtkGetMacro(LastBrickingMs, double);
   /** True when the last frame was stopped by the render window's abort check. */
   vtkGetMacro(LastFrameAborted, bool);
   /** The reason the last Render drew nothing (empty when it drew). */
@@ -141,6 +144,8 @@ protected:
   int ClassificationCount = 0;
   double LastFrameMs = 0.0;
   double LastRaycastMs = 0.0;
+  double LastConversionMs = 0.0;
+  double LastBrickingMs = 0.0;
   bool LastFrameAborted = false;
 
 private:
