@@ -3,6 +3,8 @@
 // the contract, progress and cancellation work.
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include <cmath>
 #include <limits>
 
@@ -90,22 +92,31 @@ TEST(BrickedVolume, NonFiniteVoxelsFollowTheContract) {
   for (int i = 0; i < 64; ++i) EXPECT_TRUE(std::isfinite(bv.value(i % 4, (i / 4) % 4, i / 16)));
 }
 
-TEST(BrickedVolume, ReportsProgressAndCancels) {
+// Progress comes only from the thread that builds (a GUI's observers run on their own thread), never
+// decreases and ends at 1; how many reports arrive depends on how many bricks that thread happens to
+// take, so only "at least the final one" is asserted.
+TEST(BrickedVolume, ReportsProgressOnTheCallingThreadAndCancels) {
   FixtureSpec s;
   s.dims = {64, 64, 64};
   const Volume v = makeFixture(s);
   util::ThreadPool pool(2);
+  const std::thread::id caller = std::this_thread::get_id();
   double last = 0.0;
-  int calls = 0;
+  int calls = 0, otherThread = 0;
+  bool decreasing = false;
   const BrickedVolume bv(v, 8, pool, [&](double f) {
     EXPECT_GE(f, 0.0);
     EXPECT_LE(f, 1.0);
-    last = std::max(last, f);
+    decreasing = decreasing || f < last;
+    last = f;
     ++calls;
+    if (std::this_thread::get_id() != caller) ++otherThread;
     return true;
   });
-  EXPECT_GT(calls, 10);
+  EXPECT_GE(calls, 1);
   EXPECT_EQ(last, 1.0);
+  EXPECT_FALSE(decreasing);
+  EXPECT_EQ(otherThread, 0);
   EXPECT_THROW(BrickedVolume(v, 8, pool, [](double f) { return f < 0.2; }), util::Error);
 }
 
