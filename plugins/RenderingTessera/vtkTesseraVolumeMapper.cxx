@@ -61,6 +61,11 @@ struct vtkTesseraVolumeMapper::Internals {
   vtkDataArray* builtScalars = nullptr;
   vtkMTimeType builtTime = 0;
   vtkMTimeType propertyTime = 0;
+  // The data whose build last failed or was cancelled: not retried until it changes again.
+  vtkImageData* failedInput = nullptr;
+  vtkDataArray* failedScalars = nullptr;
+  vtkMTimeType failedTime = 0;
+  std::string failedReason;
   vtkVolumeProperty* classifiedProperty = nullptr;
   transfer::TransferFunction tf;
   bool haveTf = false;
@@ -171,7 +176,12 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
   if (scalars && cellFlag) return failed("cell scalars are not supported; give the mapper point scalars");
   const vtkMTimeType dataTime = std::max(input->GetMTime(), scalars ? scalars->GetMTime() : 0);
   bool rebuilt = false;
-  if (!I.volume || input != I.builtInput || scalars != I.builtScalars || dataTime != I.builtTime) {
+  const bool changed = !I.volume || input != I.builtInput || scalars != I.builtScalars || dataTime != I.builtTime;
+  const bool failedBefore = input == I.failedInput && scalars == I.failedScalars && dataTime == I.failedTime;
+  if (changed && failedBefore) {
+    if (!I.volume) return failed(I.failedReason);
+    I.lastError = I.failedReason;
+  } else if (changed) {
     try {
       const double convertStart = nowMs();
       auto v = plugin::volumeFromImage(input, scalars);
@@ -194,6 +204,10 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
       rebuilt = true;
     } catch (const util::Error& e) {
       this->InvokeEvent(vtkCommand::EndEvent, nullptr);
+      I.failedInput = input;
+      I.failedScalars = scalars;
+      I.failedTime = dataTime;
+      I.failedReason = e.what();
       // A cancelled or failed build keeps the previous volume (if any) on screen.
       if (!I.volume) return failed(e.what());
       I.lastError = e.what();

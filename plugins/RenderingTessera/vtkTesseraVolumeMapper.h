@@ -25,8 +25,9 @@
  *   that the frame fits the time the renderer allots to the volume, learnt from the frames actually
  *   rendered; a still render (long allotted time) is full quality.
  * - Progress: ProgressEvent while bricking; AbortBuild() (or returning from the ProgressEvent with
- *   SetAbortBuild(true)) cancels a build, which keeps the previous volume. Frames stop early when the
- *   render window's CheckAbortStatus() says so.
+ *   SetAbortBuild(true)) cancels a build, which keeps the previous volume; a cancelled or failed build is
+ *   not retried until the data changes again (Modified). Frames stop early when the render window's
+ *   CheckAbortStatus() says so.
  *
  * Counters (GetBrickBuildCount, GetClassificationCount) let tests and applications check that only what
  * changed was rebuilt.

@@ -130,6 +130,17 @@ TEST(vtkTesseraVolumeMapperState, BrickingReportsProgressAndCanBeCancelled) {
   EXPECT_NE(std::string(mapperOf(vs)->GetLastError()).find("cancelled"), std::string::npos)
       << mapperOf(vs)->GetLastError();
   EXPECT_EQ(compareColor(before, after).pixelsOver, 0u) << "the previous volume must still be drawn";
+
+  // The cancelled data is not rebuilt on the next frame (the user said no); a new change is.
+  log.values.clear();
+  log.cancel = false;
+  vs.renderAndCapture();
+  EXPECT_TRUE(log.values.empty());
+  EXPECT_EQ(mapperOf(vs)->GetBrickBuildCount(), 1);
+  img->Modified();
+  const render::Image rebuilt = vs.renderAndCapture();
+  EXPECT_EQ(mapperOf(vs)->GetBrickBuildCount(), 2);
+  EXPECT_LT(litFraction(rebuilt), 0.01) << "all voxels are air now";
 }
 
 TEST(vtkTesseraVolumeMapperState, BadInputIsRefusedWithAMessage) {
