@@ -358,10 +358,10 @@ void parseShading(const Reader& r, const Json& v, render::Shading& s) {
 void parseCamera(const Reader& r, const Json& v, Scene& scene) {
   const std::string path = "camera";
   r.checkKeys(v, path,
-              {"position", "focalPoint", "viewUp", "viewAngle", "parallelScale", "parallel", "fit", "zoom",
-               "azimuth", "elevation"});
+              {"position", "focalPoint", "viewUp", "viewAngle", "parallelScale", "parallel", "windowCenter", "fit",
+               "zoom", "azimuth", "elevation"});
   if (v.find("fit")) {
-    for (const std::string_view key : {"position", "focalPoint", "viewUp", "parallelScale"})
+    for (const std::string_view key : {"position", "focalPoint", "viewUp", "parallelScale", "windowCenter"})
       if (v.find(key))
         r.fail(join(path, key), "cannot be combined with \"fit\" (a camera is either explicit or fitted)");
     CameraFit fit;
@@ -394,6 +394,10 @@ void parseCamera(const Reader& r, const Json& v, Scene& scene) {
   optional(v, path, "parallelScale",
            [&](const Json& x, const std::string& p) { c.parallelScale = r.number(x, p); });
   optional(v, path, "parallel", [&](const Json& x, const std::string& p) { c.parallel = r.boolean(x, p); });
+  optional(v, path, "windowCenter", [&](const Json& x, const std::string& p) {
+    const auto n = r.numbers(x, p, 2, "[x, y]");
+    c.windowCenter = {n[0], n[1]};
+  });
   scene.cameraFit.reset();
 }
 
@@ -425,6 +429,7 @@ std::string appearancePath(const std::string& where) {
 std::string viewPath(const util::Error& e) {
   if (e.source() == "<camera>") return "camera." + e.where();
   if (e.where() == "width" || e.where() == "height") return "image." + e.where();
+  if (e.where() == "volumeToWorld") return "volumeTransform";
   return e.where();
 }
 
@@ -443,7 +448,8 @@ Scene parseScene(std::string_view text, const std::string& sourceName, const fs:
   if (!root.isObject()) r.fail("", "expected an object at the top level, found " + describeValue(root));
   r.checkKeys(root, "",
               {"version", "volume", "transfer", "shading", "interpolation", "blend", "sampleDistance",
-               "opacityUnitDistance", "terminationThreshold", "camera", "image", "crop", "engine"});
+               "opacityUnitDistance", "terminationThreshold", "camera", "image", "crop", "clipPlanes",
+               "volumeTransform", "engine"});
 
   Scene s;
   optional(root, "", "version", [&](const Json& x, const std::string& p) {
@@ -487,6 +493,22 @@ Scene parseScene(std::string_view text, const std::string& sourceName, const fs:
     s.view.crop.enabled = true;
     s.view.crop.min = r.vec3(required(r, x, p, "min"), join(p, "min"));
     s.view.crop.max = r.vec3(required(r, x, p, "max"), join(p, "max"));
+  });
+  optional(root, "", "clipPlanes", [&](const Json& x, const std::string& p) {
+    if (!x.isArray()) r.fail(p, "expected an array of {\"point\": [x, y, z], \"normal\": [x, y, z]}");
+    for (std::size_t i = 0; i < x.asArray().size(); ++i) {
+      const Json& plane = x.asArray()[i];
+      const std::string q = p + "[" + std::to_string(i) + "]";
+      if (!plane.isObject()) r.fail(q, "expected an object {\"point\": [x, y, z], \"normal\": [x, y, z]}");
+      r.checkKeys(plane, q, {"point", "normal"});
+      s.view.clipPlanes.push_back(
+          {r.vec3(required(r, plane, q, "point"), join(q, "point")), r.vec3(required(r, plane, q, "normal"), join(q, "normal"))});
+    }
+  });
+  optional(root, "", "volumeTransform", [&](const Json& x, const std::string& p) {
+    const auto n = r.numbers(x, p, 16, "(a 4x4 matrix, row by row)");
+    for (int row = 0; row < 4; ++row)
+      for (int col = 0; col < 4; ++col) s.view.volumeToWorld[col][row] = n[std::size_t(row * 4 + col)];
   });
   optional(root, "", "engine", [&](const Json& x, const std::string&) { parseEngine(r, x, s.engine); });
 
@@ -623,6 +645,7 @@ std::string writeScene(const Scene& s) {
     camera.set("viewAngle", c.viewAngle);
     camera.set("parallelScale", c.parallelScale);
     camera.set("parallel", c.parallel);
+    if (c.windowCenter != glm::dvec2(0.0)) camera.set("windowCenter", Json(Json::Array{c.windowCenter.x, c.windowCenter.y}));
   }
   root.set("camera", std::move(camera));
 
@@ -635,6 +658,22 @@ std::string writeScene(const Scene& s) {
     crop.set("min", vec3Json(s.view.crop.min));
     crop.set("max", vec3Json(s.view.crop.max));
     root.set("crop", std::move(crop));
+  }
+  if (!s.view.clipPlanes.empty()) {
+    Json planes = Json(Json::Array{});
+    for (const render::ClipPlane& c : s.view.clipPlanes) {
+      Json plane = Json::object();
+      plane.set("point", vec3Json(c.point));
+      plane.set("normal", vec3Json(c.normal));
+      planes.push(std::move(plane));
+    }
+    root.set("clipPlanes", std::move(planes));
+  }
+  if (s.view.volumeToWorld != glm::dmat4(1.0)) {
+    Json m = Json(Json::Array{});
+    for (int row = 0; row < 4; ++row)
+      for (int col = 0; col < 4; ++col) m.push(Json(s.view.volumeToWorld[col][row]));
+    root.set("volumeTransform", std::move(m));
   }
 
   const render::EngineOptions& e = s.engine;

@@ -111,6 +111,13 @@ void expectSameScene(const Scene& a, const Scene& b) {
   EXPECT_EQ(va.crop.enabled, vb.crop.enabled);
   EXPECT_EQ(va.crop.min, vb.crop.min);
   EXPECT_EQ(va.crop.max, vb.crop.max);
+  EXPECT_EQ(va.camera.windowCenter, vb.camera.windowCenter);
+  EXPECT_EQ(va.volumeToWorld, vb.volumeToWorld);
+  ASSERT_EQ(va.clipPlanes.size(), vb.clipPlanes.size());
+  for (std::size_t i = 0; i < va.clipPlanes.size(); ++i) {
+    EXPECT_EQ(va.clipPlanes[i].point, vb.clipPlanes[i].point);
+    EXPECT_EQ(va.clipPlanes[i].normal, vb.clipPlanes[i].normal);
+  }
   ASSERT_EQ(a.cameraFit.has_value(), b.cameraFit.has_value());
   if (a.cameraFit) {
     EXPECT_EQ(a.cameraFit->view, b.cameraFit->view);
@@ -227,6 +234,35 @@ TEST_F(SceneFile, RoundTrip_awkwardNumbers) {
   s.view.camera.viewAngle = 29.999999999999996;
   const Scene back = parseScene(writeScene(s), "w.json", dir_);
   expectSameScene(s, back);
+}
+
+// What a VTK render window adds to a view: clip planes, the volume's placement matrix, the window centre.
+TEST_F(SceneFile, ClipPlanesVolumeTransformAndWindowCentre) {
+  const Scene s = parse(withFixture(R"("camera": {"position": [0, -300, 0], "focalPoint": [0, 0, 0], "viewUp": [0, 0, 1],
+                                                  "windowCenter": [0.25, -0.5]},
+                                       "clipPlanes": [{"point": [1, 2, 3], "normal": [0, 0, -1]},
+                                                      {"point": [0, 0, 0], "normal": [1, 1, 0]}],
+                                       "volumeTransform": [0, -1, 0, 10,  1, 0, 0, 20,  0, 0, 2, 30,  0, 0, 0, 1])"));
+  EXPECT_EQ(s.view.camera.windowCenter, glm::dvec2(0.25, -0.5));
+  ASSERT_EQ(s.view.clipPlanes.size(), 2u);
+  EXPECT_EQ(s.view.clipPlanes[0].point, glm::dvec3(1, 2, 3));
+  EXPECT_EQ(s.view.clipPlanes[1].normal, glm::dvec3(1, 1, 0));
+  // Row by row: the translation is the last column; x maps to +y.
+  EXPECT_EQ(glm::dvec3(s.view.volumeToWorld * glm::dvec4(1, 0, 0, 1)), glm::dvec3(10, 21, 30));
+  const Scene back = parseScene(writeScene(s), "w.json", dir_);
+  expectSameScene(s, back);
+  // The defaults are not written.
+  EXPECT_EQ(writeScene(parse(withFixture("\"image\": {\"width\": 8}"))).find("clipPlanes"), std::string::npos);
+}
+
+TEST_F(SceneFile, ClipPlanesVolumeTransformAndWindowCentre_badValues) {
+  expectError(withFixture(R"("clipPlanes": [{"point": [0, 0, 0], "normal": [0, 0, 0]}])"), {"clipPlanes", "normal"});
+  expectError(withFixture(R"("clipPlanes": [{"point": [0, 0, 0]}])"), {"clipPlanes[0]", "normal"});
+  expectError(withFixture(R"("clipPlanes": {"point": [0, 0, 0]})"), {"clipPlanes", "array"});
+  expectError(withFixture(R"("volumeTransform": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 1, 1])"),
+              {"volumeTransform", "affine"});
+  expectError(withFixture(R"("volumeTransform": [1, 0, 0])"), {"volumeTransform", "16 numbers"});
+  expectError(withFixture(R"("camera": {"fit": "anterior", "windowCenter": [0, 0]})"), {"windowCenter", "fit"});
 }
 
 TEST_F(SceneFile, Paths_resolveAgainstTheSceneFolder) {
