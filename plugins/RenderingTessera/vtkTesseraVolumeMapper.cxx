@@ -22,6 +22,8 @@
 #include "vtkObjectFactory.h"
 #include "vtkPlane.h"
 #include "vtkPlaneCollection.h"
+#include "vtkProp3D.h"
+#include "vtkPropCollection.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
@@ -49,6 +51,17 @@ float nearestDepth(const double bounds[6], const glm::dmat4& worldToNdc) {
     zmin = std::min(zmin, 0.5 * (q.z / q.w) + 0.5);
   }
   return float(std::clamp(zmin, 1e-6, 1.0));
+}
+
+// Whether anything but volumes can have written depth: visible 3D props other than vtkVolume. Without
+// them the depth buffer is not read back (a read-back costs milliseconds per frame).
+bool hasOpaqueGeometry(vtkRenderer* ren) {
+  vtkPropCollection* props = ren->GetViewProps();
+  vtkCollectionSimpleIterator it;
+  props->InitTraversal(it);
+  while (vtkProp* p = props->GetNextProp(it))
+    if (p->GetVisibility() && vtkProp3D::SafeDownCast(p) && !vtkVolume::SafeDownCast(p)) return true;
+  return false;
 }
 
 }  // namespace
@@ -276,7 +289,7 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
   }
   const glm::dmat4 worldToNdc = plugin::toGlm(vcam->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0));
   vtkRenderWindow* win = ren->GetRenderWindow();
-  if (this->IntermixIntersectingGeometry)
+  if (this->IntermixIntersectingGeometry && hasOpaqueGeometry(ren))
     view.depthLimit = I.depthLimits(win, x0, y0, w, h, glm::inverse(worldToNdc), view.camera);
 
   // 4. Subsampling for the allotted time, then the frame.
