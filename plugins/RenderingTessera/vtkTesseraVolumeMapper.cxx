@@ -304,11 +304,14 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
     I.engine.setOptions(I.options);
   }
   render::Image image;
+  this->InvokeEvent(vtkCommand::VolumeMapperRenderStartEvent, nullptr);
   try {
     image = I.engine.render(ap, view, [win] { return win && win->CheckAbortStatus() != 0; });
   } catch (const util::Error& e) {
+    this->InvokeEvent(vtkCommand::VolumeMapperRenderEndEvent, nullptr);
     return failed(e.what());
   }
+  this->InvokeEvent(vtkCommand::VolumeMapperRenderEndEvent, nullptr);
   const double raycastMs = I.engine.lastStats().timings.totalMs;
   if (I.engine.lastStats().aborted) {
     this->LastFrameAborted = true;

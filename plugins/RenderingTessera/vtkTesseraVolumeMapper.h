@@ -26,8 +26,10 @@
  *   rendered; a still render (long allotted time) is full quality.
  * - Progress: ProgressEvent while bricking; AbortBuild() (or returning from the ProgressEvent with
  *   SetAbortBuild(true)) cancels a build, which keeps the previous volume; a cancelled or failed build is
- *   not retried until the data changes again (Modified). Frames stop early when the render window's
- *   CheckAbortStatus() says so.
+ *   not retried until the data changes again (Modified). VolumeMapperRenderStartEvent and
+ *   VolumeMapperRenderEndEvent bracket each raycast; it stops early when the render window's
+ *   CheckAbortStatus() says so (VTK throttles its AbortCheckEvent to 5 per second; AbortRender set by
+ *   anyone counts at once).
  *
  * Counters (GetBrickBuildCount, GetClassificationCount) let tests and applications check that only what
  * changed was rebuilt.

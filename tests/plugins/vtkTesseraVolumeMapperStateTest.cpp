@@ -143,6 +143,50 @@ TEST(vtkTesseraVolumeMapperState, BrickingReportsProgressAndCanBeCancelled) {
   EXPECT_LT(litFraction(rebuilt), 0.01) << "all voxels are air now";
 }
 
+void abortFromInside(vtkObject*, unsigned long, void* clientData, void*) {
+  static_cast<vtkRenderWindow*>(clientData)->SetAbortRender(1);
+}
+
+// The render window's abort flag (an interactor sets it from AbortCheckEvent when new events wait)
+// stops a frame inside the mapper, which polls it between block lists; here it is raised as the
+// raycast starts. The next frame without an abort request is whole again.
+TEST(vtkTesseraVolumeMapperState, RenderWindowAbortStopsTheFrame) {
+  Scene s = headScene(true, false, 128);
+  VtkScene vs(exactMapper(), s.volume, s.tf, s.ap, s.view);
+  const render::Image whole = vs.renderAndCapture();
+  EXPECT_FALSE(mapperOf(vs)->GetLastFrameAborted());
+  auto observer = vtkSmartPointer<vtkCallbackCommand>::New();
+  observer->SetCallback(abortFromInside);
+  observer->SetClientData(vs.window.GetPointer());
+  const unsigned long tag = vs.mapper->AddObserver(vtkCommand::VolumeMapperRenderStartEvent, observer);
+  vs.window->Render();
+  EXPECT_TRUE(mapperOf(vs)->GetLastFrameAborted());
+  vs.mapper->RemoveObserver(tag);
+  vs.window->SetAbortRender(0);
+  const render::Image again = vs.renderAndCapture();
+  EXPECT_FALSE(mapperOf(vs)->GetLastFrameAborted());
+  EXPECT_EQ(compareColor(whole, again).pixelsOver, 0u);
+}
+
+// Locked to the spacing, the sample distance is the smallest world spacing (after the vtkVolume's
+// scale) and the image is the reference's at that distance.
+TEST(vtkTesseraVolumeMapperState, SampleDistanceLockedToTheSpacing) {
+  Scene s = headScene(true, false, 128);
+  auto mapper = exactMapper();
+  mapper->SetSampleDistance(3.0);
+  mapper->LockSampleDistanceToInputSpacingOn();
+  VtkScene vs(mapper, s.volume, s.tf, s.ap, s.view);
+  const render::Image img = vs.renderAndCapture();
+  const glm::dvec3 sp = s.volume->geometry().spacing;
+  EXPECT_DOUBLE_EQ(mapper->GetEffectiveSampleDistance(vs.volume), std::min({sp.x, sp.y, sp.z}));
+  s.ap.sampleDistance = std::min({sp.x, sp.y, sp.z});
+  expectClose(img, reference(s), "locked to the spacing");
+  vs.volume->SetScale(2.0);
+  EXPECT_DOUBLE_EQ(mapper->GetEffectiveSampleDistance(vs.volume), 2.0 * std::min({sp.x, sp.y, sp.z}));
+  mapper->LockSampleDistanceToInputSpacingOff();
+  EXPECT_DOUBLE_EQ(mapper->GetEffectiveSampleDistance(vs.volume), 3.0);
+}
+
 TEST(vtkTesseraVolumeMapperState, BadInputIsRefusedWithAMessage) {
   Scene s = headScene(false, false, 32);
   VtkScene vs(exactMapper(), s.volume, s.tf, s.ap, s.view);
