@@ -4,7 +4,8 @@ if(NOT TARGET OpenImageIO::OpenImageIO)
   find_package(OpenImageIO CONFIG REQUIRED)
 endif()
 add_executable(tessera-render RenderMain.cpp)
-target_link_libraries(tessera-render PRIVATE tessera_core tessera_reference tessera_image OpenImageIO::OpenImageIO)
+target_link_libraries(tessera-render PRIVATE tessera_core tessera_reference tessera_image tessera_loaders
+                      OpenImageIO::OpenImageIO)
 target_compile_definitions(tessera-render PRIVATE TESSERA_VERSION="${PROJECT_VERSION}")
 
 if(TESSERA_BUILD_TESTS)
@@ -18,6 +19,10 @@ if(TESSERA_BUILD_TESTS)
   add_test(NAME tessera_render.engine_png
            COMMAND ${_run} "-DARGS=${_scenes}/sphere-small.json|-o|${_out}/sphere-engine.png|--stats"
                    "-DFILES=${_out}/sphere-engine.png" -DEXIT=0 "-DSTDOUT=${_out}/sphere-engine\\.png" ${_script})
+  # A gzip NRRD from ../shared/data through the application's loader.
+  add_test(NAME tessera_render.gzip_nrrd
+           COMMAND ${_run} "-DARGS=${_scenes}/lung-gzip-nrrd.json|-o|${_out}/lung.png|--stats"
+                   "-DFILES=${_out}/lung.png" -DEXIT=0 "-DSTDOUT=512x512x48 int16" ${_script})
   add_test(NAME tessera_render.engine_exr_depth
            COMMAND ${_run}
                    "-DARGS=${_scenes}/sphere-small.json|-o|${_out}/sphere-engine.exr|--depth|${_out}/sphere-depth.pfm"

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "app/image/ImageWriter.h"
+#include "app/io/VolumeLoader.h"
 #include "core/io/Scene.h"
 #include "core/render/Raycaster.h"
 #include "core/util/Error.h"
@@ -296,7 +297,9 @@ int run(const Arguments& args) {
   if (args.height) scene.view.height = *args.height;
   applyEngineOverrides(args, scene.engine);
   const std::shared_ptr<const volume::Volume> volume =
-      std::make_shared<const volume::Volume>(io::loadSceneVolume(scene));
+      std::make_shared<const volume::Volume>(io::loadSceneVolume(scene, [](const std::filesystem::path& p) {
+        return loaders::readNrrdAnyEncoding(p);  // raw and gzip
+      }));
   const double loadMs = msSince(loadStart);
 
   if (args.stats) {

@@ -273,7 +273,7 @@ std::string vectorText(const glm::dvec3& v) {
 
 }  // namespace
 
-volume::Volume readNrrd(const std::filesystem::path& path) {
+NrrdLayout readNrrdHeader(const std::filesystem::path& path) {
   HeaderReader h(path);
   const std::optional<std::uint64_t> headerEnd = h.read();
   const auto require = [&](const char* name) -> const Field& {
@@ -317,13 +317,14 @@ volume::Volume readNrrd(const std::filesystem::path& path) {
 
   // encoding and byte order
   const Field& encField = require("encoding");
+  NrrdLayout layout;
+  layout.encodingLine = encField.line;
+  layout.encoding = encField.value == "gz" ? "gzip" : encField.value;
   if (encField.value != "raw") {
     static constexpr std::array<std::string_view, 9> known = {"gzip", "gz",   "bzip2", "bz2", "ascii",
                                                               "txt",  "text", "hex",   "zstd"};
-    if (std::find(known.begin(), known.end(), encField.value) != known.end())
-      h.fail(encField.line,
-             "encoding '" + encField.value + "' is not supported by the core reader (raw only)");
-    h.fail(encField.line, "unknown encoding '" + encField.value + "'");
+    if (std::find(known.begin(), known.end(), encField.value) == known.end())
+      h.fail(encField.line, "unknown encoding '" + encField.value + "'");
   }
   bool bigEndian = false;
   if (const Field* f = h.get("endian")) {
@@ -422,6 +423,10 @@ volume::Volume readNrrd(const std::filesystem::path& path) {
       h.fail(*f, "byte skip", "expected an integer >= -1, found '" + f->value + "'");
     byteSkip = *n;
   }
+  // Line skip counts lines of the file; byte skip counts bytes of the (decoded) data, and -1 (data at
+  // the end of the file) only makes sense for raw data.
+  if (byteSkip == -1 && layout.encoding != "raw")
+    h.fail(*h.get("byte skip"), "byte skip", "-1 is only allowed with raw encoding");
   if (lineSkip > 0 && byteSkip != -1) {
     std::ifstream in(dataFile, std::ios::binary);
     if (!in) throw util::Error(path.string(), where, "cannot open the data");
@@ -434,8 +439,31 @@ volume::Volume readNrrd(const std::filesystem::path& path) {
     }
     offset = std::uint64_t(in.tellg());
   }
-  if (byteSkip > 0) offset += std::uint64_t(byteSkip);
-  return readVoxels(dataFile, offset, byteSkip == -1, type, g, bigEndian, path.string(), where);
+  layout.type = type;
+  layout.geometry = g;
+  layout.bigEndian = bigEndian;
+  layout.dataFile = dataFile;
+  layout.where = where;
+  layout.offset = offset;
+  layout.byteSkip = byteSkip;
+  return layout;
+}
+
+volume::Volume readNrrd(const std::filesystem::path& path) {
+  const NrrdLayout l = readNrrdHeader(path);
+  if (l.encoding != "raw")
+    throw util::Error(path.string(), "line " + std::to_string(l.encodingLine),
+                      "encoding '" + l.encoding + "' is not supported by the core reader (raw only; "
+                      "tessera's application loaders read gzip)");
+  const std::uint64_t offset = l.offset + (l.byteSkip > 0 ? std::uint64_t(l.byteSkip) : 0);
+  return readVoxels(l.dataFile, offset, l.byteSkip == -1, l.type, l.geometry, l.bigEndian, path.string(), l.where);
+}
+
+void byteSwapVoxels(volume::Volume& v) {
+  const std::size_t size = volume::voxelSize(v.type());
+  if (size == 1) return;
+  std::byte* p = v.bytes();
+  for (std::size_t i = 0; i < v.voxelCount(); ++i, p += size) std::reverse(p, p + size);
 }
 
 void writeNrrd(const std::filesystem::path& path, const volume::Volume& vol, bool detached) {

@@ -16,13 +16,34 @@
 // Writes: NRRD0004, raw little-endian, "space: left-posterior-superior", space directions and origin
 // in shortest round-trip decimal, attached; or, with detached, the header at path and the voxels in
 // the same name with extension ".raw".
+#include <cstdint>
 #include <filesystem>
+#include <string>
 
 #include "core/volume/Volume.h"
 
 namespace tessera::io {
 
+// What a NRRD header says about its voxels, for readers that add encodings (gzip lives in app/io: core
+// links no zlib). Every check of readNrrd's list is made except the encoding's.
+struct NrrdLayout {
+  volume::VoxelType type = volume::VoxelType::UInt8;
+  volume::Geometry geometry;
+  bool bigEndian = false;
+  std::string encoding;  // "raw", "gzip" ("gz" is reported as "gzip"), "bzip2", "ascii", ...
+  int encodingLine = 0;
+  std::filesystem::path dataFile;  // the file holding the data (the header's own for attached data)
+  std::string where;               // "data" or "data file NAME", for messages
+  std::uint64_t offset = 0;        // where the (encoded) data start in dataFile, line skip applied
+  long long byteSkip = 0;          // bytes of the decoded data to skip; -1: raw data at the file's end
+};
+
+NrrdLayout readNrrdHeader(const std::filesystem::path& path);
+
 volume::Volume readNrrd(const std::filesystem::path& path);
+
+// Reverses the bytes of every voxel (big-endian data).
+void byteSwapVoxels(volume::Volume& volume);
 
 void writeNrrd(const std::filesystem::path& path, const volume::Volume& volume, bool detached = false);
 

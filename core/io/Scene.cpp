@@ -690,11 +690,11 @@ std::string writeScene(const Scene& s) {
   return root.dump();
 }
 
-volume::Volume loadSceneVolume(Scene& scene) {
+volume::Volume loadSceneVolume(Scene& scene, const VolumeFileReader& nrrdReader) {
   const VolumeSource& src = scene.volume;
   volume::Volume vol;
   if (src.format == "nrrd") {
-    vol = readNrrd(src.path);
+    vol = nrrdReader ? nrrdReader(src.path) : readNrrd(src.path);
   } else if (src.format == "raw") {
     volume::Geometry g;
     g.dims = src.dims;

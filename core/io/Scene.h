@@ -7,6 +7,7 @@
 // and the JSON path of the offending value (e.g. "scene.json: camera.viewAngle: must lie in (0, 180)").
 // Relative volume paths are resolved against the scene file's folder.
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -62,6 +63,9 @@ std::string writeScene(const Scene& scene);
 
 // Loads the scene's volume (NRRD, raw or fixture) and, if the scene asked for a fitted camera, sets
 // view.camera from the volume's geometry.
-volume::Volume loadSceneVolume(Scene& scene);
+// Reads a volume file of the given format; loadSceneVolume uses core's readers unless one is given
+// (the application passes its NRRD reader, which adds gzip).
+using VolumeFileReader = std::function<volume::Volume(const std::filesystem::path&)>;
+volume::Volume loadSceneVolume(Scene& scene, const VolumeFileReader& nrrdReader = {});
 
 }  // namespace tessera::io

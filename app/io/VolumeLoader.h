@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// tessera::loaders - application-level volume loaders: the formats and encodings that need libraries
+// core/ may not link (zlib here; VTK readers and a DICOM toolkit to come, issue 4).
+//
+// loadVolumeFile picks the reader from the file name:
+//   .nrrd / .nhdr   NRRD with raw (core's reader) or gzip encoding (zlib, streamed with progress)
+// Every failure is a util::Error naming the file and the reason (what was expected, what was found);
+// nothing is returned half-loaded, and a cancelled load throws util::Error("cancelled").
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "core/volume/Volume.h"
+
+namespace tessera::loaders {
+
+// Progress in [0, 1]; returning false cancels the load.
+using Progress = std::function<bool(double)>;
+
+struct LoadedVolume {
+  std::shared_ptr<volume::Volume> volume;
+  std::string format;  // "nrrd (raw)", "nrrd (gzip)"
+};
+
+LoadedVolume loadVolumeFile(const std::filesystem::path& path, const Progress& progress = {});
+
+// NRRD in any encoding Tessera reads (raw, gzip); `encoding`, when given, receives the header's.
+volume::Volume readNrrdAnyEncoding(const std::filesystem::path& path, const Progress& progress = {},
+                                   std::string* encoding = nullptr);
+
+}  // namespace tessera::loaders
