@@ -35,7 +35,7 @@ if(TESSERA_WRAP_PYTHON)
   set(TESSERA_VTK_PYTHON_COMPONENTS WrappingPythonCore Python)
 endif()
 find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel CommonMath FiltersSources
+  CommonCore CommonDataModel CommonExecutionModel CommonMath FiltersSources IOImage
   RenderingCore RenderingVolume RenderingOpenGL2 RenderingVolumeOpenGL2 InteractionStyle
   ${TESSERA_VTK_PYTHON_COMPONENTS})
 

@@ -18,6 +18,7 @@ if(TESSERA_BUILD_TESTS)
   add_executable(tessera_app_tests ${TESSERA_APP_TEST_SOURCES})
   target_include_directories(tessera_app_tests PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(tessera_app_tests PRIVATE tessera_image tessera_loaders OpenImageIO::OpenImageIO ZLIB::ZLIB
+                        VTK::IOImage VTK::CommonDataModel
                         GTest::gtest_main)
   target_compile_definitions(tessera_app_tests PRIVATE TESSERA_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
   gtest_discover_tests(tessera_app_tests DISCOVERY_TIMEOUT 120)

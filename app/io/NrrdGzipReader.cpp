@@ -115,7 +115,11 @@ LoadedVolume loadVolumeFile(const std::filesystem::path& path, const Progress& p
     auto v = std::make_shared<volume::Volume>(readNrrdAnyEncoding(path, progress, &encoding));
     return {std::move(v), "nrrd (" + encoding + ")"};
   }
-  throw util::Error(path.string(), "", "unknown file type '" + ext + "' (Tessera loads .nrrd and .nhdr here)");
+  const std::string name = path.filename().string();
+  if (ext == ".nii" || (ext == ".gz" && name.size() > 7 && name.compare(name.size() - 7, 7, ".nii.gz") == 0))
+    return {std::make_shared<volume::Volume>(readNifti(path, progress)), "nifti"};
+  throw util::Error(path.string(), "",
+                    "unknown file type '" + ext + "' (Tessera loads .nrrd, .nhdr, .nii and .nii.gz here)");
 }
 
 }  // namespace tessera::loaders

@@ -5,6 +5,7 @@
 //
 // loadVolumeFile picks the reader from the file name:
 //   .nrrd / .nhdr   NRRD with raw (core's reader) or gzip encoding (zlib, streamed with progress)
+//   .nii / .nii.gz  NIfTI-1 through VTK's reader: sform or qform to LPS, rescale slope / intercept
 // Every failure is a util::Error naming the file and the reason (what was expected, what was found);
 // nothing is returned half-loaded, and a cancelled load throws util::Error("cancelled").
 #include <filesystem>
@@ -21,7 +22,7 @@ using Progress = std::function<bool(double)>;
 
 struct LoadedVolume {
   std::shared_ptr<volume::Volume> volume;
-  std::string format;  // "nrrd (raw)", "nrrd (gzip)"
+  std::string format;  // "nrrd (raw)", "nrrd (gzip)", "nifti"
 };
 
 LoadedVolume loadVolumeFile(const std::filesystem::path& path, const Progress& progress = {});
@@ -29,5 +30,8 @@ LoadedVolume loadVolumeFile(const std::filesystem::path& path, const Progress& p
 // NRRD in any encoding Tessera reads (raw, gzip); `encoding`, when given, receives the header's.
 volume::Volume readNrrdAnyEncoding(const std::filesystem::path& path, const Progress& progress = {},
                                    std::string* encoding = nullptr);
+
+// NIfTI-1 (.nii, .nii.gz). Time series, vector and RGB images are refused naming what they are.
+volume::Volume readNifti(const std::filesystem::path& path, const Progress& progress = {});
 
 }  // namespace tessera::loaders

@@ -11,6 +11,7 @@
 #include "core/render/RenderSettings.h"
 #include "core/transfer/TransferFunction.h"
 #include "core/volume/Volume.h"
+#include "tesseraVTKModule.h"  // for export macro (app/io's VTK-based loaders use volumeFromImage too)
 
 class vtkCamera;
 class vtkDataArray;
@@ -24,7 +25,7 @@ namespace tessera::plugin {
 // direction column), origin of the first voxel of the extent, direction matrix. unsigned char, short,
 // unsigned short and float in a standard (contiguous) array are used in place, without a copy (the
 // volume keeps the array alive); (signed) char becomes short, anything else float.
-std::shared_ptr<volume::Volume> volumeFromImage(vtkImageData* image, vtkDataArray* scalars);
+TESSERAVTK_EXPORT std::shared_ptr<volume::Volume> volumeFromImage(vtkImageData* image, vtkDataArray* scalars);
 
 // Colour (RGB or grey), scalar opacity and gradient opacity of component 0. Functions whose nodes are
 // all linear (midpoint 0.5, sharpness 0, RGB space, linear scale) are copied node by node; others are
