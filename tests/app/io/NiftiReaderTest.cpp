@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "app/io/VolumeLoader.h"
+#include "tests/app/io/LoaderChecks.h"
 #include "core/util/Error.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
@@ -91,17 +92,6 @@ class NiftiBroken : public ::testing::Test {
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
-  void expectRefused(const fs::path& p, const std::string& part) {
-    try {
-      loadVolumeFile(p);
-      ADD_FAILURE() << "accepted " << p;
-    } catch (const util::Error& e) {
-      const std::string what = e.what();
-      EXPECT_NE(what.find(p.string()), std::string::npos) << what;
-      EXPECT_NE(what.find(part), std::string::npos) << "'" << part << "' not in: " << what;
-      std::cout << "[ refused  ] " << what << "\n";
-    }
-  }
   fs::path dir_;
 };
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/io/VolumeLoader.h"
+#include "tests/app/io/LoaderChecks.h"
 #include "core/io/NrrdVolumeIO.h"
 #include "core/util/Error.h"
 #include "core/volume/Fixtures.h"
@@ -75,14 +76,7 @@ class NrrdGzip : public ::testing::Test {
   }
 
   void expectRefused(const fs::path& p, const std::string& part) {
-    try {
-      readNrrdAnyEncoding(p);
-      ADD_FAILURE() << "accepted " << p;
-    } catch (const util::Error& e) {
-      const std::string what = e.what();
-      EXPECT_NE(what.find(p.string()), std::string::npos) << what;
-      EXPECT_NE(what.find(part), std::string::npos) << "'" << part << "' not in: " << what;
-    }
+    loaders::expectRefused(p, part, [](const fs::path& q) { return readNrrdAnyEncoding(q); });
   }
 
   fs::path dir_;
