@@ -5,11 +5,13 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <bit>
 #include <fstream>
 #include <vector>
 
 #include "app/io/VolumeLoader.h"
 #include "core/io/NrrdVolumeIO.h"
+#include "core/io/RawVolumeIO.h"
 #include "core/util/Error.h"
 
 namespace tessera::loaders {
@@ -102,7 +104,8 @@ volume::Volume readNrrdAnyEncoding(const std::filesystem::path& path, const Prog
     throw util::Error(source, l.where,
                       "expected " + std::to_string(v.byteSize()) + " bytes of voxels after decoding, found " +
                           std::to_string(got) + (got < v.byteSize() ? " (truncated)" : " (too many)"));
-  if (l.bigEndian) io::byteSwapVoxels(v);
+  if (l.bigEndian != (std::endian::native == std::endian::big))
+    io::swapBytes(v.bytes(), v.voxelCount(), volume::voxelSize(v.type()));
   v.updateRange();
   return v;
 }

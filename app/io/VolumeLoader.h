@@ -8,6 +8,7 @@
 //   .nii / .nii.gz  NIfTI-1 through VTK's reader: sform or qform to LPS, rescale slope / intercept
 // Every failure is a util::Error naming the file and the reason (what was expected, what was found);
 // nothing is returned half-loaded, and a cancelled load throws util::Error("cancelled").
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -30,6 +31,19 @@ LoadedVolume loadVolumeFile(const std::filesystem::path& path, const Progress& p
 // NRRD in any encoding Tessera reads (raw, gzip); `encoding`, when given, receives the header's.
 volume::Volume readNrrdAnyEncoding(const std::filesystem::path& path, const Progress& progress = {},
                                    std::string* encoding = nullptr);
+
+// A headerless voxel file: what a raw-file dialog asks for. The file size must be headerOffset +
+// voxels x type size exactly (refused with both sizes otherwise). Types: u8, i8, u16, i16, u32, i32,
+// f32, f64 (i8 is stored as i16, u32 / i32 / f64 as f32).
+struct RawSpec {
+  glm::ivec3 dims{1, 1, 1};
+  std::string type = "i16";
+  bool bigEndian = false;
+  std::uint64_t headerOffset = 0;
+  glm::dvec3 spacing{1.0};
+  glm::dvec3 origin{0.0};
+};
+volume::Volume readRawFile(const std::filesystem::path& path, const RawSpec& spec, const Progress& progress = {});
 
 // NIfTI-1 (.nii, .nii.gz). Time series, vector and RGB images are refused naming what they are.
 volume::Volume readNifti(const std::filesystem::path& path, const Progress& progress = {});

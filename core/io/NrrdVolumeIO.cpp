@@ -459,12 +459,6 @@ volume::Volume readNrrd(const std::filesystem::path& path) {
   return readVoxels(l.dataFile, offset, l.byteSkip == -1, l.type, l.geometry, l.bigEndian, path.string(), l.where);
 }
 
-void byteSwapVoxels(volume::Volume& v) {
-  const std::size_t size = volume::voxelSize(v.type());
-  if (size == 1) return;
-  std::byte* p = v.bytes();
-  for (std::size_t i = 0; i < v.voxelCount(); ++i, p += size) std::reverse(p, p + size);
-}
 
 void writeNrrd(const std::filesystem::path& path, const volume::Volume& vol, bool detached) {
   const std::string source = path.string();

@@ -42,9 +42,6 @@ NrrdLayout readNrrdHeader(const std::filesystem::path& path);
 
 volume::Volume readNrrd(const std::filesystem::path& path);
 
-// Reverses the bytes of every voxel (big-endian data).
-void byteSwapVoxels(volume::Volume& volume);
-
 void writeNrrd(const std::filesystem::path& path, const volume::Volume& volume, bool detached = false);
 
 }  // namespace tessera::io

@@ -31,12 +31,9 @@ void swapBytes(std::byte* data, std::size_t count, std::size_t valueSize) {
   for (std::size_t i = 0; i < count; ++i) std::reverse(data + i * valueSize, data + (i + 1) * valueSize);
 }
 
-volume::Volume readVoxels(const std::filesystem::path& dataFile, std::uint64_t offset, bool offsetFromEnd,
-                          volume::VoxelType type, const volume::Geometry& geometry, bool bigEndian,
-                          const std::string& source, const std::string& where) {
-  const std::uint64_t voxels = checkedVoxelCount(geometry.dims, source, where);
-  const std::uint64_t dataBytes = voxels * volume::voxelSize(type);
-
+std::uint64_t checkedDataOffset(const std::filesystem::path& dataFile, std::uint64_t offset, bool offsetFromEnd,
+                                std::uint64_t dataBytes, std::uint64_t voxels, std::size_t valueSize,
+                                const std::string& source, const std::string& where) {
   std::error_code ec;
   const auto status = std::filesystem::status(dataFile, ec);
   if (ec || !std::filesystem::exists(status))
@@ -51,25 +48,40 @@ volume::Volume readVoxels(const std::filesystem::path& dataFile, std::uint64_t o
     if (fileBytes < dataBytes)
       throw util::Error(source, where,
                         "expected at least " + std::to_string(dataBytes) + " bytes of voxel data (" +
-                            std::to_string(voxels) + " voxels x " + std::to_string(volume::voxelSize(type)) +
+                            std::to_string(voxels) + " voxels x " + std::to_string(valueSize) +
                             " bytes), the file has " + std::to_string(fileBytes));
-    offset = fileBytes - dataBytes;
-  } else if (offset > fileBytes || fileBytes - offset != dataBytes) {
-    throw util::Error(source, where,
-                      "expected " + std::to_string(offset + dataBytes) + " bytes (offset " +
-                          std::to_string(offset) + " + " + std::to_string(voxels) + " voxels x " +
-                          std::to_string(volume::voxelSize(type)) + " bytes), the file has " +
-                          std::to_string(fileBytes) + " bytes");
+    return fileBytes - dataBytes;
   }
+  if (offset > fileBytes || fileBytes - offset != dataBytes)
+    throw util::Error(source, where,
+                      "expected " + std::to_string(offset + dataBytes) + " bytes (offset " + std::to_string(offset) +
+                          " + " + std::to_string(voxels) + " voxels x " + std::to_string(valueSize) +
+                          " bytes), the file has " + std::to_string(fileBytes) + " bytes");
+  return offset;
+}
 
-  volume::Volume vol(type, geometry);
+volume::Volume readVoxels(const std::filesystem::path& dataFile, std::uint64_t offset, bool offsetFromEnd,
+                          volume::VoxelType type, const volume::Geometry& geometry, bool bigEndian,
+                          const std::string& source, const std::string& where, const ReadProgress& progress) {
+  const std::uint64_t voxels = checkedVoxelCount(geometry.dims, source, where);
+  const std::uint64_t dataBytes = voxels * volume::voxelSize(type);
+  offset = checkedDataOffset(dataFile, offset, offsetFromEnd, dataBytes, voxels, volume::voxelSize(type), source,
+                             where);
+
+  // Every byte is read below: no zero-filling first (first touch of a big volume is costly).
+  volume::Volume vol(type, geometry, volume::Volume::Uninitialized{});
   std::ifstream in(dataFile, std::ios::binary);
   if (!in) throw util::Error(source, where, "cannot open " + dataFile.string());
   in.seekg(std::streamoff(offset));
-  in.read(reinterpret_cast<char*>(vol.bytes()), std::streamsize(dataBytes));
-  if (!in || std::uint64_t(in.gcount()) != dataBytes)
-    throw util::Error(source, where,
-                      "read error in " + dataFile.string() + " (the file changed while reading?)");
+  constexpr std::uint64_t kChunk = std::uint64_t(16) << 20;
+  for (std::uint64_t done = 0; done < dataBytes;) {
+    const std::uint64_t n = std::min(kChunk, dataBytes - done);
+    in.read(reinterpret_cast<char*>(vol.bytes() + done), std::streamsize(n));
+    if (!in || std::uint64_t(in.gcount()) != n)
+      throw util::Error(source, where, "read error in " + dataFile.string() + " (the file changed while reading?)");
+    done += n;
+    if (progress && !progress(double(done) / double(dataBytes))) throw util::Error(source, "", "cancelled");
+  }
   if (bigEndian != (std::endian::native == std::endian::big))
     swapBytes(vol.bytes(), std::size_t(voxels), volume::voxelSize(type));
   vol.updateRange();
@@ -77,8 +89,9 @@ volume::Volume readVoxels(const std::filesystem::path& dataFile, std::uint64_t o
 }
 
 volume::Volume readRaw(const std::filesystem::path& path, volume::VoxelType type,
-                       const volume::Geometry& geometry, bool bigEndian, std::uint64_t offset) {
-  return readVoxels(path, offset, false, type, geometry, bigEndian, path.string(), "");
+                       const volume::Geometry& geometry, bool bigEndian, std::uint64_t offset,
+                       const ReadProgress& progress) {
+  return readVoxels(path, offset, false, type, geometry, bigEndian, path.string(), "", progress);
 }
 
 }  // namespace tessera::io
