@@ -5,12 +5,26 @@
 
 #include <filesystem>
 #include <iostream>
+#include <unistd.h>
 #include <string>
 
 #include "app/io/VolumeLoader.h"
 #include "core/util/Error.h"
 
 namespace tessera::loaders {
+
+// A fixture with a fresh temporary folder per test (removed afterwards).
+class LoaderTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("tessera-loader-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::filesystem::path dir_;
+};
 
 // Loads p with `load` (default: loadVolumeFile) and expects a refusal naming p and containing part.
 template <typename Load>

@@ -85,15 +85,7 @@ TEST(NiftiReader, QformBecomesLpsGeometry) {
   EXPECT_EQ(v.value(1, 2, 3), double(1 + 6 * (2 + 5 * 3)));
 }
 
-class NiftiBroken : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("tessera-nifti-" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
+using NiftiBroken = LoaderTest;
 
 TEST_F(NiftiBroken, TruncatedAndForeignFilesAreRefused) {
   // The fuel volume cut to half: the header is intact, the voxels are not all there.

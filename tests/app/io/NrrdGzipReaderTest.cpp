@@ -36,12 +36,10 @@ std::string gzip(const std::string& data) {
   return out;
 }
 
-class NrrdGzip : public ::testing::Test {
+class NrrdGzip : public LoaderTest {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("tessera-gzip-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
+    LoaderTest::SetUp();
     volume::FixtureSpec s;
     s.name = "marschner-lobb";
     s.dims = {13, 11, 7};
@@ -49,8 +47,6 @@ class NrrdGzip : public ::testing::Test {
     s.spacing = {0.5, 0.75, 2.0};
     vol_ = volume::makeFixture(s);
   }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // A gzip NRRD of vol_: the header of core's writer with the encoding changed and the voxels
   // compressed (big endian on request); `mangle` may edit the compressed bytes.
   fs::path writeGzip(const std::string& name, bool bigEndian = false,
@@ -79,7 +75,6 @@ class NrrdGzip : public ::testing::Test {
     loaders::expectRefused(p, part, [](const fs::path& q) { return readNrrdAnyEncoding(q); });
   }
 
-  fs::path dir_;
   volume::Volume vol_;
 };
 

@@ -17,14 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class RawFile : public ::testing::Test {
+class RawFile : public LoaderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("tessera-raw-" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // 4x3x2 voxels valued i * 7 - 50 (as T), after `header` bytes, in the given byte order.
   template <typename T>
   fs::path write(const std::string& name, bool big, std::size_t header = 0) {
@@ -60,7 +54,6 @@ class RawFile : public ::testing::Test {
         ASSERT_EQ(v.value(i % 4, (i / 4) % 3, i / 12), double(S(T(i * 7 - 50)))) << type << (big ? " big" : " little");
     }
   }
-  fs::path dir_;
 };
 
 TEST_F(RawFile, EveryTypeInBothByteOrders) {
