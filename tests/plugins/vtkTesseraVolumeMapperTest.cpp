@@ -78,7 +78,9 @@ TEST(vtkTesseraVolumeMapper, EveryBlendModeMatches) {
     VtkScene vs(exactMapper(), s.volume, s.tf, s.ap, s.view);
     const render::Image img = vs.renderAndCapture();
     expectClose(img, reference(s), "blend " + std::to_string(int(mode)));
-    if (mode != render::BlendMode::Minimum) EXPECT_GT(litFraction(img), 0.1);
+    if (mode != render::BlendMode::Minimum) {
+      EXPECT_GT(litFraction(img), 0.1);
+    }
   }
 }
 

@@ -25,8 +25,10 @@ TEST(SubsampleController, PicksTheSmallestFactorThatFits) {
   EXPECT_EQ(c.choose(60.0, 1000, 1000), 3);
   EXPECT_EQ(c.choose(35.0, 1000, 1000), 4);
   EXPECT_EQ(c.choose(1.0, 1000, 1000), 8) << "nothing fits: the largest factor";
-  for (int k = 1; k <= 8; ++k)
-    if (c.choose(60.0, 1000, 1000) == k) EXPECT_LE(c.predictMs(k, 1000, 1000), SubsampleController::kSafety * 60.0);
+  // The choice fits the budget with its margin, and the next finer factor would not.
+  const int k = c.choose(60.0, 1000, 1000);
+  EXPECT_LE(c.predictMs(k, 1000, 1000), SubsampleController::kSafety * 60.0);
+  EXPECT_GT(c.predictMs(k - 1, 1000, 1000), SubsampleController::kSafety * 60.0);
 }
 
 TEST(SubsampleController, BelievesSlowFramesAtOnceAndFastOnesHalfway) {
