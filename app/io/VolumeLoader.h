@@ -45,6 +45,11 @@ struct RawSpec {
 };
 volume::Volume readRawFile(const std::filesystem::path& path, const RawSpec& spec, const Progress& progress = {});
 
+// An image stack: a folder of greyscale slices (natural name order: slice2 before slice10) or one
+// multi-page TIFF. Slices must share size and pixel type; spacing is the caller's.
+volume::Volume readImageStack(const std::filesystem::path& path, const glm::dvec3& spacing,
+                              const Progress& progress = {});
+
 // NIfTI-1 (.nii, .nii.gz). Time series, vector and RGB images are refused naming what they are.
 volume::Volume readNifti(const std::filesystem::path& path, const Progress& progress = {});
 
