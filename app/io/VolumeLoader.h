@@ -6,6 +6,7 @@
 // loadVolumeFile picks the reader from the file name:
 //   .nrrd / .nhdr   NRRD with raw (core's reader) or gzip encoding (zlib, streamed with progress)
 //   .nii / .nii.gz  NIfTI-1 through VTK's reader: sform or qform to LPS, rescale slope / intercept
+//   .mha / .mhd     MetaImage (own header parser; raw or zlib-compressed voxels)
 // Every failure is a util::Error naming the file and the reason (what was expected, what was found);
 // nothing is returned half-loaded, and a cancelled load throws util::Error("cancelled").
 #include <cstdint>
@@ -23,7 +24,7 @@ using Progress = std::function<bool(double)>;
 
 struct LoadedVolume {
   std::shared_ptr<volume::Volume> volume;
-  std::string format;  // "nrrd (raw)", "nrrd (gzip)", "nifti"
+  std::string format;  // "nrrd (raw)", "nrrd (gzip)", "nifti", "metaimage"
 };
 
 LoadedVolume loadVolumeFile(const std::filesystem::path& path, const Progress& progress = {});
@@ -49,6 +50,10 @@ volume::Volume readRawFile(const std::filesystem::path& path, const RawSpec& spe
 // multi-page TIFF. Slices must share size and pixel type; spacing is the caller's.
 volume::Volume readImageStack(const std::filesystem::path& path, const glm::dvec3& spacing,
                               const Progress& progress = {});
+
+// MetaImage (.mha / .mhd): every element type, either byte order, zlib-compressed data for the
+// engine's own types; TransformMatrix rows are the index axes' directions (ITK's convention).
+volume::Volume readMetaImage(const std::filesystem::path& path, const Progress& progress = {});
 
 // NIfTI-1 (.nii, .nii.gz). Time series, vector and RGB images are refused naming what they are.
 volume::Volume readNifti(const std::filesystem::path& path, const Progress& progress = {});
