@@ -94,11 +94,6 @@ std::string elementType(const std::string& source, const std::string& met) {
   return it->second;
 }
 
-std::uint64_t typeBytes(const std::string& type) {
-  if (type == "u8" || type == "i8") return 1;
-  if (type == "u16" || type == "i16") return 2;
-  return type == "f64" ? 8 : 4;
-}
 
 }  // namespace
 
@@ -168,7 +163,7 @@ volume::Volume readMetaImage(const std::filesystem::path& path, const Progress& 
     std::error_code ec;
     const std::uint64_t size = fs::file_size(dataFile, ec);
     if (ec) throw util::Error(source, "ElementDataFile", "cannot read " + dataFile.string());
-    const std::uint64_t bytes = voxels * typeBytes(spec.type);
+    const std::uint64_t bytes = voxels * rawTypeInfo(spec.type, source).size;
     if (size < bytes) throw util::Error(source, "HeaderSize", "the data file is smaller than the voxels");
     spec.headerOffset = size - bytes;
   }
@@ -177,12 +172,10 @@ volume::Volume readMetaImage(const std::filesystem::path& path, const Progress& 
   if (!compressed) {
     v = readRawFile(dataFile, spec, progress);
   } else {
-    volume::VoxelType type;
-    if (spec.type == "u8") type = volume::VoxelType::UInt8;
-    else if (spec.type == "i16") type = volume::VoxelType::Int16;
-    else if (spec.type == "u16") type = volume::VoxelType::UInt16;
-    else if (spec.type == "f32") type = volume::VoxelType::Float32;
-    else throw util::Error(source, "ElementType", "compressed " + *typeText + " data are not supported (uncompressed are)");
+    const RawTypeInfo& info = rawTypeInfo(spec.type, source);
+    if (!info.native)
+      throw util::Error(source, "ElementType", "compressed " + *typeText + " data are not supported (uncompressed are)");
+    const volume::VoxelType type = info.target;
     volume::Geometry g;
     g.dims = spec.dims;
     g.spacing = spec.spacing;

@@ -93,7 +93,6 @@ volume::Volume readNifti(const std::filesystem::path& path, const Progress& prog
                                          " volumes (a time series); Tessera loads one volume");
   vtkNIFTIImageHeader* header = reader->GetNIFTIHeader();
   vtkMatrix4x4* form = header && header->GetSFormCode() > 0 ? reader->GetSFormMatrix() : reader->GetQFormMatrix();
-  if (!form && header && header->GetQFormCode() > 0) form = reader->GetQFormMatrix();
   if (form) placeInLps(image, form);
 
   std::shared_ptr<volume::Volume> v;

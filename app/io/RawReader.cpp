@@ -15,25 +15,12 @@
 namespace tessera::loaders {
 namespace {
 
-struct TypeInfo {
-  const char* name;
-  std::size_t size;
-  volume::VoxelType target;
-  bool native;  // the engine stores it as it is
-};
-
-constexpr TypeInfo kTypes[] = {
+constexpr RawTypeInfo kTypes[] = {
     {"u8", 1, volume::VoxelType::UInt8, true},      {"i8", 1, volume::VoxelType::Int16, false},
     {"u16", 2, volume::VoxelType::UInt16, true},    {"i16", 2, volume::VoxelType::Int16, true},
     {"u32", 4, volume::VoxelType::Float32, false},  {"i32", 4, volume::VoxelType::Float32, false},
     {"f32", 4, volume::VoxelType::Float32, true},   {"f64", 8, volume::VoxelType::Float32, false},
 };
-
-const TypeInfo& typeInfo(const std::string& name, const std::string& source) {
-  for (const TypeInfo& t : kTypes)
-    if (name == t.name) return t;
-  throw util::Error(source, "type", "unknown voxel type '" + name + "' (u8, i8, u16, i16, u32, i32, f32, f64)");
-}
 
 template <typename Src, typename Dst>
 void convert(const std::byte* in, std::size_t n, Dst* out) {
@@ -44,7 +31,7 @@ void convert(const std::byte* in, std::size_t n, Dst* out) {
   }
 }
 
-void convertChunk(const TypeInfo& t, const std::byte* in, std::size_t n, volume::Volume& v, std::size_t first) {
+void convertChunk(const RawTypeInfo& t, const std::byte* in, std::size_t n, volume::Volume& v, std::size_t first) {
   const std::string name = t.name;
   if (name == "i8") convert<std::int8_t>(in, n, v.data<std::int16_t>() + first);
   else if (name == "u32") convert<std::uint32_t>(in, n, v.data<float>() + first);
@@ -54,9 +41,15 @@ void convertChunk(const TypeInfo& t, const std::byte* in, std::size_t n, volume:
 
 }  // namespace
 
+const RawTypeInfo& rawTypeInfo(const std::string& name, const std::string& source) {
+  for (const RawTypeInfo& t : kTypes)
+    if (name == t.name) return t;
+  throw util::Error(source, "type", "unknown voxel type '" + name + "' (u8, i8, u16, i16, u32, i32, f32, f64)");
+}
+
 volume::Volume readRawFile(const std::filesystem::path& path, const RawSpec& spec, const Progress& progress) {
   const std::string source = path.string();
-  const TypeInfo& t = typeInfo(spec.type, source);
+  const RawTypeInfo& t = rawTypeInfo(spec.type, source);
   volume::Geometry g;
   g.dims = spec.dims;
   g.spacing = spec.spacing;

@@ -46,6 +46,16 @@ struct RawSpec {
 };
 volume::Volume readRawFile(const std::filesystem::path& path, const RawSpec& spec, const Progress& progress = {});
 
+// What a raw type name means: its size in the file, the engine type it becomes, and whether that is
+// the same type (stored as it is). Unknown names are util::Error(source, "type", ...).
+struct RawTypeInfo {
+  const char* name;
+  std::size_t size;
+  volume::VoxelType target;
+  bool native;
+};
+const RawTypeInfo& rawTypeInfo(const std::string& name, const std::string& source);
+
 // An image stack: a folder of greyscale slices (natural name order: slice2 before slice10) or one
 // multi-page TIFF. Slices must share size and pixel type; spacing is the caller's.
 volume::Volume readImageStack(const std::filesystem::path& path, const glm::dvec3& spacing,

@@ -86,50 +86,55 @@ void resample(int nodes, bool linear, const double* xs, Eval eval) {
   }
 }
 
-std::vector<transfer::OpacityPoint> opacityPoints(vtkPiecewiseFunction* f) {
-  std::vector<transfer::OpacityPoint> out;
-  if (!f || f->GetSize() == 0) return out;
-  const int n = f->GetSize();
-  std::vector<double> xs(std::size_t(n), 0.0);
-  bool linear = true;
-  for (int i = 0; i < n; ++i) {
-    double node[4];
+// The node positions of a VTK function (node values: x first, midpoint and sharpness last) and
+// whether every segment is linear (midpoint 0.5, sharpness 0).
+template <int NodeSize, typename Function>
+std::vector<double> nodePositions(Function* f, bool& linear) {
+  std::vector<double> xs(std::size_t(f->GetSize()), 0.0);
+  for (int i = 0; i < f->GetSize(); ++i) {
+    double node[NodeSize];
     f->GetNodeValue(i, node);
     xs[std::size_t(i)] = node[0];
-    linear = linear && node[2] == 0.5 && node[3] == 0.0;
+    linear = linear && node[NodeSize - 2] == 0.5 && node[NodeSize - 1] == 0.0;
   }
-  resample(n, linear, xs.data(), [&](double x) {
-    out.push_back({x, std::clamp(f->GetValue(x), 0.0, 1.0)});
-  });
+  return xs;
+}
+
+// f as control points (node by node when linear, resampled otherwise); clamping off adds zero points
+// just outside the node range.
+template <int NodeSize, typename Point, typename Function, typename MakePoint>
+std::vector<Point> controlPoints(Function* f, bool linear, MakePoint point, const Point& zeroAt) {
+  std::vector<Point> out;
+  if (!f || f->GetSize() == 0) return out;
+  const std::vector<double> xs = nodePositions<NodeSize>(f, linear);
+  resample(f->GetSize(), linear, xs.data(), [&](double x) { out.push_back(point(x)); });
   if (!f->GetClamping()) {
-    out.insert(out.begin(), {std::nextafter(out.front().x, -HUGE_VAL), 0.0});
-    out.push_back({std::nextafter(out.back().x, HUGE_VAL), 0.0});
+    Point before = zeroAt, after = zeroAt;
+    before.x = std::nextafter(out.front().x, -HUGE_VAL);
+    after.x = std::nextafter(out.back().x, HUGE_VAL);
+    out.insert(out.begin(), before);
+    out.push_back(after);
   }
   return out;
 }
 
+std::vector<transfer::OpacityPoint> opacityPoints(vtkPiecewiseFunction* f) {
+  return controlPoints<4>(
+      f, true, [&](double x) { return transfer::OpacityPoint{x, std::clamp(f->GetValue(x), 0.0, 1.0)}; },
+      transfer::OpacityPoint{0.0, 0.0});
+}
+
 std::vector<transfer::ColorPoint> colorPoints(vtkColorTransferFunction* f) {
-  std::vector<transfer::ColorPoint> out;
-  if (!f || f->GetSize() == 0) return out;
-  const int n = f->GetSize();
-  std::vector<double> xs(std::size_t(n), 0.0);
-  bool linear = f->GetColorSpace() == VTK_CTF_RGB && f->GetScale() == VTK_CTF_LINEAR;
-  for (int i = 0; i < n; ++i) {
-    double node[6];
-    f->GetNodeValue(i, node);
-    xs[std::size_t(i)] = node[0];
-    linear = linear && node[4] == 0.5 && node[5] == 0.0;
-  }
-  resample(n, linear, xs.data(), [&](double x) {
-    double rgb[3];
-    f->GetColor(x, rgb);
-    out.push_back({x, {std::clamp(rgb[0], 0.0, 1.0), std::clamp(rgb[1], 0.0, 1.0), std::clamp(rgb[2], 0.0, 1.0)}});
-  });
-  if (!f->GetClamping()) {
-    out.insert(out.begin(), {std::nextafter(out.front().x, -HUGE_VAL), {0.0, 0.0, 0.0}});
-    out.push_back({std::nextafter(out.back().x, HUGE_VAL), {0.0, 0.0, 0.0}});
-  }
-  return out;
+  const bool linear = f && f->GetColorSpace() == VTK_CTF_RGB && f->GetScale() == VTK_CTF_LINEAR;
+  return controlPoints<6>(
+      f, linear,
+      [&](double x) {
+        double rgb[3];
+        f->GetColor(x, rgb);
+        return transfer::ColorPoint{
+            x, {std::clamp(rgb[0], 0.0, 1.0), std::clamp(rgb[1], 0.0, 1.0), std::clamp(rgb[2], 0.0, 1.0)}};
+      },
+      transfer::ColorPoint{0.0, {0.0, 0.0, 0.0}});
 }
 
 }  // namespace

@@ -59,12 +59,11 @@ std::string projectionName(bool parallel) {
 
 }  // namespace
 
-// Splits a CSV line at commas (the writers never quote: they replace separators in text).
-std::vector<std::string> splitFields(const std::string& line) {
+std::vector<std::string> splitFields(const std::string& line, char separator) {
   std::vector<std::string> out;
   std::size_t start = 0;
   for (;;) {
-    const std::size_t comma = line.find(',', start);
+    const std::size_t comma = line.find(separator, start);
     out.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
     if (comma == std::string::npos) break;
     start = comma + 1;

@@ -27,8 +27,9 @@ struct Stats {
 Stats summarize(std::vector<double> values);
 
 // Fixed-point text with `decimals` digits; "-" for NaN (a value not measured).
-// Splits a CSV line at commas (the writers never quote: they replace separators in text).
-std::vector<std::string> splitFields(const std::string& line);
+// Splits a line at the separator: CSV at commas (the writers never quote: they replace separators in
+// text), job specifications at colons.
+std::vector<std::string> splitFields(const std::string& line, char separator = ',');
 std::string fixed(double v, int decimals);
 // Millions with two decimals ("12.34").
 std::string millions(double v);

@@ -4,17 +4,12 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "tests/bench/BenchReport.h"
+
 namespace tessera::vtkbench {
 
 Job parseJob(const std::string& spec) {
-  std::vector<std::string> parts;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t colon = spec.find(':', start);
-    parts.push_back(spec.substr(start, colon == std::string::npos ? std::string::npos : colon - start));
-    if (colon == std::string::npos) break;
-    start = colon + 1;
-  }
+  const std::vector<std::string> parts = bench::splitFields(spec, ':');
   if (parts.size() != 4)
     throw std::invalid_argument("--job wants scene:preset:projection:mapper, got " + spec);
   return Job{parts[0], parts[1], parts[2], parts[3]};
