@@ -28,13 +28,18 @@ struct Case {
   int brick;
 };
 
-class BrickLayoutExhaustive : public ::testing::TestWithParam<Case> {};
+// Each case: the numbered volume of the case's size, bricked with its brick size.
+class BrickLayoutExhaustive : public ::testing::TestWithParam<Case> {
+ protected:
+  BrickLayoutExhaustive() : d(GetParam().dims), B(GetParam().brick), v(numbered(d)), bv(v, B, pool) {}
+  const glm::ivec3 d;
+  const int B;
+  util::ThreadPool pool{2};
+  const Volume v;
+  const BrickedVolume bv;
+};
 
 TEST_P(BrickLayoutExhaustive, CellTableMatchesLinear) {
-  const auto [d, B] = GetParam();
-  util::ThreadPool pool(1);
-  const Volume v = numbered(d);
-  const BrickedVolume bv(v, B, pool);
   const BrickLayout& L = bv.layout();
   const float* data = bv.data<float>();
   const glm::ivec3 cellMax = glm::max(d - 2, glm::ivec3(0));
@@ -59,10 +64,6 @@ TEST_P(BrickLayoutExhaustive, CellTableMatchesLinear) {
 }
 
 TEST_P(BrickLayoutExhaustive, NeighbourTableMatchesClampedLinear) {
-  const auto [d, B] = GetParam();
-  util::ThreadPool pool(1);
-  const Volume v = numbered(d);
-  const BrickedVolume bv(v, B, pool);
   const BrickLayout& L = bv.layout();
   const float* data = bv.data<float>();
   for (int k = 0; k < d.z; ++k)
@@ -82,10 +83,6 @@ TEST_P(BrickLayoutExhaustive, NeighbourTableMatchesClampedLinear) {
 }
 
 TEST_P(BrickLayoutExhaustive, PaddingReplicatesEdges) {
-  const auto [d, B] = GetParam();
-  util::ThreadPool pool(2);
-  const Volume v = numbered(d);
-  const BrickedVolume bv(v, B, pool);
   const glm::ivec3 padded = bv.layout().bricks() * B;
   for (int k = 0; k < padded.z; ++k)
     for (int j = 0; j < padded.y; ++j)
