@@ -3,6 +3,8 @@
 # image/ first: tessera_image (the frame writers) is used by the programs.
 # Imported targets are directory-scoped: OpenImageIO is found here so that the app tests below see it.
 find_package(OpenImageIO CONFIG REQUIRED)
+# DICOM: GDCM (Debian's libgdcm-dev); why GDCM and not DCMTK or vtk-dicom is said in io/Dicom.h.
+find_package(GDCM REQUIRED CONFIG)
 add_subdirectory(io)
 add_subdirectory(image)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
@@ -15,11 +17,23 @@ if(TESSERA_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   file(GLOB_RECURSE TESSERA_APP_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/app/*Test.cpp)
-  add_executable(tessera_app_tests ${TESSERA_APP_TEST_SOURCES})
-  target_include_directories(tessera_app_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  file(GLOB_RECURSE TESSERA_APP_TEST_SUPPORT CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/app/*/support/*.cpp)
+  add_executable(tessera_app_tests ${TESSERA_APP_TEST_SOURCES} ${TESSERA_APP_TEST_SUPPORT})
+  # An independent reading of the shared DICOM files (pydicom), made at build time for DicomReaderTest.
+  set(TESSERA_DICOM_REFERENCE ${CMAKE_BINARY_DIR}/test-data/dicom-reference.json)
+  add_custom_command(OUTPUT ${TESSERA_DICOM_REFERENCE}
+                     COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/test-data
+                     COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/app/io/dicom-reference.py
+                             ${PROJECT_SOURCE_DIR}/../shared/data ${TESSERA_DICOM_REFERENCE}
+                     DEPENDS ${PROJECT_SOURCE_DIR}/tests/app/io/dicom-reference.py
+                     COMMENT "Reading the shared DICOM test data with pydicom (the tests' independent reference)")
+  add_custom_target(tessera_dicom_reference ALL DEPENDS ${TESSERA_DICOM_REFERENCE})
+  add_dependencies(tessera_app_tests tessera_dicom_reference)
+  target_include_directories(tessera_app_tests PRIVATE ${PROJECT_SOURCE_DIR} ${GDCM_INCLUDE_DIRS})
   target_link_libraries(tessera_app_tests PRIVATE tessera_image tessera_loaders OpenImageIO::OpenImageIO ZLIB::ZLIB
-                        VTK::IOImage VTK::CommonDataModel
+                        VTK::IOImage VTK::CommonDataModel gdcmMSFF
                         GTest::gtest_main)
-  target_compile_definitions(tessera_app_tests PRIVATE TESSERA_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+  target_compile_definitions(tessera_app_tests PRIVATE TESSERA_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+                             TESSERA_DICOM_REFERENCE="${TESSERA_DICOM_REFERENCE}")
   gtest_discover_tests(tessera_app_tests DISCOVERY_TIMEOUT 120)
 endif()
