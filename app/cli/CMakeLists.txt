@@ -23,6 +23,14 @@ if(TESSERA_BUILD_TESTS)
   add_test(NAME tessera_render.gzip_nrrd
            COMMAND ${_run} "-DARGS=${_scenes}/lung-gzip-nrrd.json|-o|${_out}/lung.png|--stats"
                    "-DFILES=${_out}/lung.png" -DEXIT=0 "-DSTDOUT=512x512x48 int16" ${_script})
+  # Every loader's input through a scene file: a DICOM folder (JPEG 2000), NIfTI, MetaImage written by
+  # a test, and a raw type only the application's reader takes.
+  add_test(NAME tessera_render.dicom_folder
+           COMMAND ${_run} "-DARGS=${_scenes}/ct-j2k-dicom.json|-o|${_out}/j2k.png|--stats"
+                   "-DFILES=${_out}/j2k.png" -DEXIT=0 "-DSTDOUT=512x512x20 int16" ${_script})
+  add_test(NAME tessera_render.nifti
+           COMMAND ${_run} "-DARGS=${_scenes}/scivis-engine-nifti.json|-o|${_out}/engine.png|--stats"
+                   "-DFILES=${_out}/engine.png" -DEXIT=0 "-DSTDOUT=256x256x128 uint8" ${_script})
   add_test(NAME tessera_render.engine_exr_depth
            COMMAND ${_run}
                    "-DARGS=${_scenes}/sphere-small.json|-o|${_out}/sphere-engine.exr|--depth|${_out}/sphere-depth.pfm"

@@ -297,8 +297,8 @@ int run(const Arguments& args) {
   if (args.height) scene.view.height = *args.height;
   applyEngineOverrides(args, scene.engine);
   const std::shared_ptr<const volume::Volume> volume =
-      std::make_shared<const volume::Volume>(io::loadSceneVolume(scene, [](const std::filesystem::path& p) {
-        return loaders::readNrrdAnyEncoding(p);  // raw and gzip
+      std::make_shared<const volume::Volume>(io::loadSceneVolume(scene, [](const io::VolumeSource& s) {
+        return loaders::readVolumeSource(s);  // every format the loaders read
       }));
   const double loadMs = msSince(loadStart);
 

@@ -40,11 +40,6 @@
 
 namespace tessera::loaders {
 
-struct WindowPreset {
-  double centre = 0.0, width = 0.0;
-  std::string name;  // Window Center & Width Explanation, or "" when the file names none
-};
-
 // What a viewer shows about a series.
 struct DicomMetadata {
   std::string patientName, patientId, studyDescription, studyDate, seriesDescription, modality;

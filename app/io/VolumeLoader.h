@@ -7,6 +7,9 @@
 //   .nrrd / .nhdr   NRRD with raw (core's reader) or gzip encoding (zlib, streamed with progress)
 //   .nii / .nii.gz  NIfTI-1 through VTK's reader: sform or qform to LPS, rescale slope / intercept
 //   .mha / .mhd     MetaImage (own header parser; raw or zlib-compressed voxels)
+//   a folder, DICOMDIR, .dcm or any file with the DICOM preamble: DICOM (GDCM; Dicom.h), the
+//                   default series (the largest CT / MR)
+// readVolumeSource reads what a scene file names (every format above, raw files and image stacks).
 // Every failure is a util::Error naming the file and the reason (what was expected, what was found);
 // nothing is returned half-loaded, and a cancelled load throws util::Error("cancelled").
 #include <cstdint>
@@ -14,7 +17,10 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
+#include "core/io/Scene.h"
 #include "core/volume/Volume.h"
 
 namespace tessera::loaders {
@@ -22,12 +28,24 @@ namespace tessera::loaders {
 // Progress in [0, 1]; returning false cancels the load.
 using Progress = std::function<bool(double)>;
 
+struct WindowPreset {
+  double centre = 0.0, width = 0.0;
+  std::string name;  // DICOM's Window Center & Width Explanation, or "" when the file names none
+};
+
 struct LoadedVolume {
   std::shared_ptr<volume::Volume> volume;
-  std::string format;  // "nrrd (raw)", "nrrd (gzip)", "nifti", "metaimage"
+  std::string format;  // "nrrd (raw)", "nrrd (gzip)", "nifti", "metaimage", "dicom (JPEG 2000 lossless)"
+  std::vector<std::pair<std::string, std::string>> details;  // what a viewer shows: ("Patient", "Doe^J"), ...
+  std::vector<WindowPreset> windows;                          // presets the file suggests
+  std::string units;                                          // "HU", ...; "" when unknown
+  std::vector<std::string> warnings;                          // what the loader corrected or assumed
 };
 
 LoadedVolume loadVolumeFile(const std::filesystem::path& path, const Progress& progress = {});
+
+// The volume a scene names (io::VolumeSource: any format; the DICOM series by UID when given).
+volume::Volume readVolumeSource(const io::VolumeSource& source, const Progress& progress = {});
 
 // NRRD in any encoding Tessera reads (raw, gzip); `encoding`, when given, receives the header's.
 volume::Volume readNrrdAnyEncoding(const std::filesystem::path& path, const Progress& progress = {},

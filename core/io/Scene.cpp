@@ -245,44 +245,30 @@ void parseFixture(const Reader& r, const Json& v, VolumeSource& out) {
   }
 }
 
+// The file formats of a scene's volume; core reads nrrd (raw encoding) and raw itself, the others
+// need the application's loaders (loadSceneVolume's reader).
+const std::initializer_list<std::string_view> kFileFormats = {"nrrd", "raw", "nifti", "metaimage", "dicom", "stack"};
+// Raw voxel types: the engine's four and those the application's raw reader converts.
+const std::initializer_list<std::string_view> kRawTypes = {"uint8", "int8",  "uint16",  "int16",
+                                                 "uint32", "int32", "float32", "float64"};
+
+std::string formatFromName(const fs::path& p, bool isDirectory) {
+  if (isDirectory) return "dicom";
+  const std::string name = lower(p.filename().string()), ext = lower(p.extension().string());
+  if (ext == ".nrrd" || ext == ".nhdr") return "nrrd";
+  if (ext == ".raw") return "raw";
+  if (ext == ".nii" || (name.size() > 7 && name.compare(name.size() - 7, 7, ".nii.gz") == 0)) return "nifti";
+  if (ext == ".mha" || ext == ".mhd") return "metaimage";
+  if (ext == ".dcm" || name == "dicomdir") return "dicom";
+  return {};
+}
+
 void parseFile(const Reader& r, const Json& v, const fs::path& baseDir, VolumeSource& out) {
   const std::string path = "volume";
   if (v.find("params"))
     r.fail("volume.params", "only for fixtures (\"fixture\"), not for volumes read from a file");
   const std::string& name = r.string(*v.find("path"), "volume.path");
   if (name.empty()) r.fail("volume.path", "must not be empty");
-
-  if (const Json* f = v.find("format")) {
-    out.format = r.word(*f, "volume.format", {"nrrd", "raw"});
-  } else {
-    const std::string ext = lower(fs::path(name).extension().string());
-    if (ext == ".nrrd" || ext == ".nhdr")
-      out.format = "nrrd";
-    else if (ext == ".raw")
-      out.format = "raw";
-    else
-      r.fail("volume.format", "missing, and the extension of '" + name +
-                                  "' does not tell the format (add \"format\": \"nrrd\" or \"raw\")");
-  }
-
-  if (out.format == "nrrd") {
-    for (const std::string_view key : {"dims", "type", "endian", "offset", "spacing", "origin"})
-      if (v.find(key))
-        r.fail(join(path, key), "only for raw volumes (\"format\": \"raw\"); a NRRD header gives it");
-  } else {
-    out.dims = r.ivec3(required(r, v, path, "dims"), "volume.dims");
-    checkedVoxelCount(out.dims, r.source(), "volume.dims");
-    optional(v, path, "type", [&](const Json& x, const std::string& p) { out.type = voxelType(r, x, p); });
-    optional(v, path, "endian", [&](const Json& x, const std::string& p) {
-      out.bigEndian = r.word(x, p, {"little", "big"}) == "big";
-    });
-    optional(v, path, "offset", [&](const Json& x, const std::string& p) {
-      out.headerOffset = std::uint64_t(r.integer(x, p, 0, kMaxExactInteger));
-    });
-    optional(v, path, "spacing", [&](const Json& x, const std::string& p) { out.spacing = r.vec3(x, p); });
-    optional(v, path, "origin", [&](const Json& x, const std::string& p) { out.origin = r.vec3(x, p); });
-    requirePositive(r, out.spacing, "volume.spacing");
-  }
 
   std::error_code ec;
   fs::path file(name);
@@ -292,14 +278,61 @@ void parseFile(const Reader& r, const Json& v, const fs::path& baseDir, VolumeSo
   absolute = absolute.lexically_normal();
   const auto status = fs::status(absolute, ec);
   if (!fs::exists(status)) r.fail("volume.path", "file not found: " + absolute.string());
-  if (!fs::is_regular_file(status)) r.fail("volume.path", "not a regular file: " + absolute.string());
+
+  if (const Json* f = v.find("format")) {
+    out.format = r.word(*f, "volume.format", kFileFormats);
+  } else {
+    out.format = formatFromName(absolute, fs::is_directory(status));
+    if (out.format.empty())
+      r.fail("volume.format", "missing, and the extension of '" + name +
+                                  "' does not tell the format (add \"format\": \"nrrd\", \"raw\", \"nifti\", "
+                                  "\"metaimage\", \"dicom\" or \"stack\")");
+  }
+  // A DICOM series and an image stack may be folders; everything else is one file.
+  const bool folderAllowed = out.format == "dicom" || out.format == "stack";
+  if (!fs::is_regular_file(status) && !(folderAllowed && fs::is_directory(status)))
+    r.fail("volume.path", std::string(folderAllowed ? "not a file or folder: " : "not a regular file: ") +
+                              absolute.string());
   out.path = absolute;
+
+  // The keys each format takes; the others are errors naming the format that does take them.
+  const auto only = [&](std::string_view key, std::string_view formats) {
+    if (v.find(key)) r.fail(join(path, key), "only for " + std::string(formats) + "; not for \"" + out.format + "\"");
+  };
+  if (out.format != "raw")
+    for (const std::string_view key : {"dims", "type", "endian", "offset", "origin"})
+      only(key, "raw volumes (\"format\": \"raw\"); a header or the files give it");
+  if (out.format != "raw" && out.format != "stack")
+    only("spacing", "raw volumes and image stacks; a header or the files give it");
+  if (out.format != "dicom") only("series", "DICOM (\"format\": \"dicom\")");
+
+  if (out.format == "raw") {
+    out.dims = r.ivec3(required(r, v, path, "dims"), "volume.dims");
+    checkedVoxelCount(out.dims, r.source(), "volume.dims");
+    optional(v, path, "type", [&](const Json& x, const std::string& p) {
+      out.rawType = r.word(x, p, kRawTypes);
+      if (const auto t = volume::voxelTypeFromName(out.rawType)) out.type = *t;
+    });
+    optional(v, path, "endian", [&](const Json& x, const std::string& p) {
+      out.bigEndian = r.word(x, p, {"little", "big"}) == "big";
+    });
+    optional(v, path, "offset", [&](const Json& x, const std::string& p) {
+      out.headerOffset = std::uint64_t(r.integer(x, p, 0, kMaxExactInteger));
+    });
+    optional(v, path, "origin", [&](const Json& x, const std::string& p) { out.origin = r.vec3(x, p); });
+  }
+  if (out.format == "raw" || out.format == "stack") {
+    if (out.format == "stack") required(r, v, path, "spacing");
+    optional(v, path, "spacing", [&](const Json& x, const std::string& p) { out.spacing = r.vec3(x, p); });
+    requirePositive(r, out.spacing, "volume.spacing");
+  }
+  optional(v, path, "series", [&](const Json& x, const std::string& p) { out.series = r.string(x, p); });
 }
 
 void parseVolume(const Reader& r, const Json& v, const fs::path& baseDir, VolumeSource& out) {
   r.checkKeys(
       v, "volume",
-      {"path", "format", "dims", "type", "endian", "offset", "spacing", "origin", "fixture", "params"});
+      {"path", "format", "dims", "type", "endian", "offset", "spacing", "origin", "series", "fixture", "params"});
   const bool hasFixture = v.find("fixture") != nullptr, hasPath = v.find("path") != nullptr;
   if (hasFixture && hasPath) r.fail("volume", "give either \"path\" (a file) or \"fixture\", not both");
   if (!hasFixture && !hasPath)
@@ -580,12 +613,14 @@ std::string writeScene(const Scene& s) {
     vol.set("format", src.format);
     if (src.format == "raw") {
       vol.set("dims", ivec3Json(src.dims));
-      vol.set("type", volume::voxelTypeName(src.type));
+      vol.set("type", src.rawType);
       vol.set("endian", src.bigEndian ? "big" : "little");
       vol.set("offset", double(src.headerOffset));
       vol.set("spacing", vec3Json(src.spacing));
       vol.set("origin", vec3Json(src.origin));
     }
+    if (src.format == "stack") vol.set("spacing", vec3Json(src.spacing));
+    if (src.format == "dicom" && !src.series.empty()) vol.set("series", src.series);
   }
   root.set("volume", std::move(vol));
 
@@ -690,12 +725,18 @@ std::string writeScene(const Scene& s) {
   return root.dump();
 }
 
-volume::Volume loadSceneVolume(Scene& scene, const VolumeFileReader& nrrdReader) {
+volume::Volume loadSceneVolume(Scene& scene, const VolumeFileReader& fileReader) {
   const VolumeSource& src = scene.volume;
   volume::Volume vol;
-  if (src.format == "nrrd") {
-    vol = nrrdReader ? nrrdReader(src.path) : readNrrd(src.path);
+  if (src.format != "fixture" && fileReader) {
+    vol = fileReader(src);
+  } else if (src.format == "nrrd") {
+    vol = readNrrd(src.path);
   } else if (src.format == "raw") {
+    if (!volume::voxelTypeFromName(src.rawType))
+      throw util::Error(src.path.string(), "type",
+                        "raw type " + src.rawType + " needs the application's raw reader (core reads uint8, int16, "
+                        "uint16 and float32)");
     volume::Geometry g;
     g.dims = src.dims;
     g.spacing = src.spacing;
@@ -704,8 +745,8 @@ volume::Volume loadSceneVolume(Scene& scene, const VolumeFileReader& nrrdReader)
   } else if (src.format == "fixture") {
     vol = volume::makeFixture(src.fixture);
   } else {
-    throw util::Error("<scene>", "volume.format",
-                      "unknown format '" + src.format + "' (expected 'nrrd', 'raw' or 'fixture')");
+    throw util::Error(src.path.string(), "volume.format",
+                      "format '" + src.format + "' needs the application's loaders (core reads nrrd, raw and fixtures)");
   }
   // Only now, so that a failed load leaves the scene as it was.
   if (scene.cameraFit) {

@@ -19,17 +19,23 @@
 
 namespace tessera::io {
 
-// Where the volume comes from: a file (format "nrrd" or "raw") or a procedural fixture.
+// Where the volume comes from: a file or folder, or a procedural fixture.
 struct VolumeSource {
   std::filesystem::path path;  // absolute after parsing
-  std::string format;          // "nrrd", "raw" or "fixture"
+  // "nrrd", "raw", "nifti", "metaimage", "dicom" (file, DICOMDIR or folder), "stack" (folder or
+  // multi-page TIFF) or "fixture". Core reads nrrd (raw encoding), raw (its four types) and fixtures;
+  // the others need the application's loaders (a VolumeFileReader).
+  std::string format;
   // raw files only
   glm::ivec3 dims{0};
-  volume::VoxelType type = volume::VoxelType::Int16;
+  std::string rawType = "int16";  // uint8, int8, uint16, int16, uint32, int32, float32, float64
+  volume::VoxelType type = volume::VoxelType::Int16;  // rawType when it is one of the engine's types
   bool bigEndian = false;
   std::uint64_t headerOffset = 0;
-  glm::dvec3 spacing{1.0};
+  glm::dvec3 spacing{1.0};  // raw files and image stacks
   glm::dvec3 origin{0.0};
+  // DICOM only: the Series Instance UID to load ("" = the default series: the largest CT / MR)
+  std::string series;
   // fixtures only
   volume::FixtureSpec fixture;
 };
@@ -61,11 +67,10 @@ Scene loadScene(const std::filesystem::path& file);
 // gives back s.
 std::string writeScene(const Scene& scene);
 
-// Loads the scene's volume (NRRD, raw or fixture) and, if the scene asked for a fitted camera, sets
-// view.camera from the volume's geometry.
-// Reads a volume file of the given format; loadSceneVolume uses core's readers unless one is given
-// (the application passes its NRRD reader, which adds gzip).
-using VolumeFileReader = std::function<volume::Volume(const std::filesystem::path&)>;
-volume::Volume loadSceneVolume(Scene& scene, const VolumeFileReader& nrrdReader = {});
+// Loads the scene's volume and, if the scene asked for a fitted camera, sets view.camera from the
+// volume's geometry. File volumes go to `fileReader` when one is given (the application passes its
+// loaders, which read every format); without one, core's readers take nrrd and raw and refuse the rest.
+using VolumeFileReader = std::function<volume::Volume(const VolumeSource&)>;
+volume::Volume loadSceneVolume(Scene& scene, const VolumeFileReader& fileReader = {});
 
 }  // namespace tessera::io

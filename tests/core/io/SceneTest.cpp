@@ -394,24 +394,60 @@ TEST_F(SceneFile, Errors_camera) {
               {"camera.viewAngle: must lie in (0, 180)"});
 }
 
+TEST_F(SceneFile, ApplicationFormatsParseAndRoundTrip) {
+  write("ct/IM1", "x");
+  write("brain.nii.gz", "x");
+  write("head.mha", "x");
+  const io::Scene dicom = parse(R"({"volume": {"path": "ct", "series": "1.2.3"}})");
+  EXPECT_EQ(dicom.volume.format, "dicom");  // a folder is a DICOM series unless "format" says "stack"
+  EXPECT_EQ(dicom.volume.series, "1.2.3");
+  EXPECT_EQ(parse(R"({"volume": {"path": "brain.nii.gz"}})").volume.format, "nifti");
+  EXPECT_EQ(parse(R"({"volume": {"path": "head.mha"}})").volume.format, "metaimage");
+  const io::Scene stack = parse(R"({"volume": {"path": "ct", "format": "stack", "spacing": [0.5, 0.5, 2]}})");
+  EXPECT_EQ(stack.volume.spacing, glm::dvec3(0.5, 0.5, 2.0));
+  const io::Scene raw = parse(R"({"volume": {"path": "vol.raw", "dims": [4, 3, 2], "type": "float64"}})");
+  EXPECT_EQ(raw.volume.rawType, "float64");
+  for (const io::Scene* s : {&dicom, &stack, &raw}) {
+    const io::Scene back = io::parseScene(io::writeScene(*s), "back.json", dir_);
+    EXPECT_EQ(back.volume.format, s->volume.format);
+    EXPECT_EQ(back.volume.series, s->volume.series);
+    EXPECT_EQ(back.volume.spacing, s->volume.spacing);
+    EXPECT_EQ(back.volume.rawType, s->volume.rawType);
+  }
+  // Core alone reads none of these: the refusal says the application's loaders are needed.
+  io::Scene copy = raw;
+  try {
+    io::loadSceneVolume(copy);
+    ADD_FAILURE() << "core read a float64 raw file";
+  } catch (const util::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("application's raw reader"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(SceneFile, Errors_volume) {
   expectError("{}", {"bad.json: volume: missing required key"});
   expectError(R"({"volume": {}})", {"volume: missing required key \"path\" (a volume file) or \"fixture\""});
   expectError(R"({"volume": {"path": "vol.raw", "fixture": "sphere"}})", {"volume: give either"});
   expectError(R"({"volume": {"path": "nothing-here.nrrd"}})",
               {"volume.path: file not found: " + (dir_ / "nothing-here.nrrd").string()});
-  expectError(R"({"volume": {"path": "."}})", {"volume.format: missing"});
+  write("notes.txt", "x");
+  expectError(R"({"volume": {"path": "notes.txt"}})", {"volume.format: missing", "\"dicom\" or \"stack\""});
   expectError(R"({"volume": {"path": ".", "format": "nrrd"}})", {"volume.path: not a regular file"});
   expectError(R"({"volume": {"path": ""}})", {"volume.path: must not be empty"});
-  expectError(R"({"volume": {"path": "vol.raw", "format": "dicom"}})",
-              {"volume.format: expected 'nrrd' or 'raw', found 'dicom'"});
+  expectError(R"({"volume": {"path": "vol.raw", "format": "tiff"}})",
+              {"volume.format: expected 'nrrd', 'raw', 'nifti', 'metaimage', 'dicom' or 'stack', found 'tiff'"});
   expectError(R"({"volume": {"path": "vol.raw"}})", {"volume.dims: missing required key"});
   expectError(R"({"volume": {"path": "vol.raw", "dims": [4, 3, 0]}})",
               {"volume.dims: dimensions must be positive"});
   expectError(R"({"volume": {"path": "vol.raw", "dims": [100000, 100000, 100000]}})",
               {"volume.dims:", "2^36"});
-  expectError(R"({"volume": {"path": "vol.raw", "dims": [4, 3, 2], "type": "int32"}})",
-              {"volume.type: expected 'uint8', 'int16', 'uint16' or 'float32', found 'int32'"});
+  expectError(R"({"volume": {"path": "vol.raw", "dims": [4, 3, 2], "type": "int64"}})",
+              {"volume.type: expected 'uint8', 'int8', 'uint16', 'int16', 'uint32', 'int32', 'float32' or 'float64', "
+               "found 'int64'"});
+  expectError(R"({"volume": {"path": ".", "format": "stack"}})", {"volume.spacing: missing required key"});
+  expectError(R"({"volume": {"path": ".", "format": "stack", "spacing": [1, 1, 1], "series": "1.2"}})",
+              {"volume.series: only for DICOM"});
+  expectError(R"({"volume": {"path": ".", "spacing": [1, 1, 1]}})", {"volume.spacing: only for raw volumes and image stacks"});
   expectError(R"({"volume": {"path": "vol.raw", "dims": [4, 3, 2], "endian": "middle"}})",
               {"volume.endian: expected 'little' or 'big'"});
   expectError(R"({"volume": {"path": "vol.raw", "dims": [4, 3, 2], "offset": -1}})",
