@@ -97,6 +97,8 @@ TEST_F(NiftiBroken, TruncatedAndForeignFilesAreRefused) {
   expectRefused(dir_ / "cut.nii.gz", "could not be read completely");
   std::ofstream(dir_ / "text.nii", std::ios::binary) << "this is not a NIfTI header, just text\n";
   expectRefused(dir_ / "text.nii", "not a NIfTI-1 file");
+  expectRefused(dir_ / "volume.xyz", "no such file");
+  std::ofstream(dir_ / "volume.xyz", std::ios::binary) << std::string(200, 'x');
   expectRefused(dir_ / "volume.xyz", "unknown file type");
 }
 
