@@ -351,5 +351,40 @@ TEST_F(DicomSeriesTest, ForeignFilesInTheFolderAreSkippedWithTheReason) {
   expectRefused(dir_ / "empty", "no DICOM series", [](const fs::path& p) { return readDicom(p); });
 }
 
+TEST_F(DicomSeriesTest, DicomDirLoadsTheFilesItListsAndOnlyThose) {
+  SeriesSpec s;
+  s.slices = testing::evenSlices(5, 1.5);
+  for (std::size_t k = 0; k < s.slices.size(); ++k) s.slices[k].fileName = "IM" + std::to_string(k);
+  const auto files = testing::writeSeries(dir_ / "SERIES1", s);
+  testing::writeDicomDir(dir_, files);
+  SeriesSpec decoy;  // a bigger series beside it that the DICOMDIR does not list
+  decoy.seriesUid = "1.2.826.0.1.3680043.8.498.9";
+  decoy.slices = testing::evenSlices(9, 1.0);
+  testing::writeSeries(dir_ / "OTHER", decoy);
+  // CD copies often come out in lower case: the file IDs still resolve.
+  fs::rename(dir_ / "SERIES1", dir_ / "series1");
+  const DicomVolume d = readDicom(dir_ / "DICOMDIR");
+  EXPECT_EQ(d.volume.dims(), glm::ivec3(16, 12, 5));
+  EXPECT_DOUBLE_EQ(d.volume.geometry().spacing.z, 1.5);
+  EXPECT_EQ(readDicom(dir_).volume.dims().z, 9);  // the folder itself: the larger series
+}
+
+TEST_F(DicomSeriesTest, AThousandSliceSeriesReportsProgressAndCancelsPromptly) {
+  SeriesSpec s;
+  s.slices = testing::evenSlices(1000, 0.5);
+  for (auto& sl : s.slices) sl.columns = sl.rows = 8;
+  testing::writeSeries(dir_, s);
+  std::vector<double> seen;
+  const DicomVolume d = readDicom(dir_, [&](double f) {
+    seen.push_back(f);
+    return true;
+  });
+  EXPECT_EQ(d.volume.dims(), glm::ivec3(8, 8, 1000));
+  EXPECT_GE(seen.size(), 2000u);  // every file scanned and every slice decoded reports
+  int calls = 0;
+  expectRefused(dir_, "cancelled", [&](const fs::path& p) { return readDicom(p, [&](double f) { ++calls; return f < 0.5; }); });
+  EXPECT_LT(calls, 1500);  // 1001 scan reports, then stopped before half the slices were decoded
+}
+
 }  // namespace
 }  // namespace tessera::loaders

@@ -5,9 +5,11 @@
 
 #include <stdexcept>
 
+#include "gdcmDICOMDIRGenerator.h"
 #include "gdcmImageChangeTransferSyntax.h"
 #include "gdcmImageWriter.h"
 #include "gdcmUIDGenerator.h"
+#include "gdcmWriter.h"
 
 namespace tessera::loaders::testing {
 namespace {
@@ -71,6 +73,12 @@ std::vector<std::filesystem::path> writeSeries(const std::filesystem::path& dir,
     setText(ds, 0x0008, 0x103E, gdcm::VR::LO, spec.description);
     setText(ds, 0x0010, 0x0010, gdcm::VR::PN, "Test^Synthetic");
     setText(ds, 0x0020, 0x000E, gdcm::VR::UI, spec.seriesUid);
+    setText(ds, 0x0020, 0x000D, gdcm::VR::UI, "1.2.826.0.1.3680043.8.498.100");
+    setText(ds, 0x0010, 0x0020, gdcm::VR::LO, "TESSERA-TEST");
+    setText(ds, 0x0008, 0x0020, gdcm::VR::DA, "20261213");
+    setText(ds, 0x0008, 0x0030, gdcm::VR::TM, "120000");
+    setText(ds, 0x0020, 0x0010, gdcm::VR::SH, "1");
+    setText(ds, 0x0020, 0x0011, gdcm::VR::IS, "7");
     setText(ds, 0x0020, 0x0013, gdcm::VR::IS, std::to_string(spec.slices.size() - n));  // reversed on purpose
     setText(ds, 0x0028, 0x1050, gdcm::VR::DS, "40\\400");
     setText(ds, 0x0028, 0x1051, gdcm::VR::DS, "400\\2000");
@@ -90,6 +98,20 @@ std::vector<std::filesystem::path> writeSeries(const std::filesystem::path& dir,
     paths.push_back(p);
   }
   return paths;
+}
+
+void writeDicomDir(const std::filesystem::path& root, const std::vector<std::filesystem::path>& files) {
+  gdcm::DICOMDIRGenerator generator;
+  gdcm::Directory::FilenamesType names;
+  for (const auto& f : files) names.push_back(f.string());
+  generator.SetFilenames(names);
+  generator.SetRootDirectory(root.string());
+  generator.SetDescriptor("TESSERA");
+  if (!generator.Generate()) throw std::runtime_error("GDCM could not generate a DICOMDIR for " + root.string());
+  gdcm::Writer writer;
+  writer.SetFile(generator.GetFile());
+  writer.SetFileName((root / "DICOMDIR").c_str());
+  if (!writer.Write()) throw std::runtime_error("GDCM could not write " + (root / "DICOMDIR").string());
 }
 
 }  // namespace tessera::loaders::testing

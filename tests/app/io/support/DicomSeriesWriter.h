@@ -40,4 +40,7 @@ std::vector<SliceSpec> evenSlices(int count, double dz, const glm::dvec3& start 
 // Writes one file per slice into dir; returns the paths.
 std::vector<std::filesystem::path> writeSeries(const std::filesystem::path& dir, const SeriesSpec& spec);
 
+// Writes root/DICOMDIR listing `files` (paths below root) with GDCM's DICOMDIR generator.
+void writeDicomDir(const std::filesystem::path& root, const std::vector<std::filesystem::path>& files);
+
 }  // namespace tessera::loaders::testing
