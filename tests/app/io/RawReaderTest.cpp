@@ -97,3 +97,55 @@ TEST_F(RawFile, ProgressAndCancel) {
 
 }  // namespace
 }  // namespace tessera::loaders
+
+namespace tessera::loaders {
+namespace {
+
+// A 2 GiB file (sparse: zeros, with marked voxels at both ends) read in 16 MiB chunks: progress after
+// each, and a cancel part-way stops the read there.
+TEST_F(RawFile, TwoGigabyteFileReadsInChunksWithProgressAndCancels) {
+  const fs::path p = dir_ / "big.raw";
+  const std::uint64_t header = 64, voxels = std::uint64_t(1024) * 1024 * 1024;
+  {
+    std::ofstream out(p, std::ios::binary);
+    const std::uint16_t first = 0x1234, last = 0xBEEF;
+    out.seekp(std::streamoff(header));
+    out.write(reinterpret_cast<const char*>(&first), 2);
+    out.seekp(std::streamoff(header + 2 * voxels - 2));
+    out.write(reinterpret_cast<const char*>(&last), 2);
+  }
+  ASSERT_EQ(fs::file_size(p), header + 2 * voxels);
+  RawSpec s;
+  s.dims = {1024, 1024, 1024};
+  s.type = "u16";
+  s.headerOffset = header;
+
+  int calls = 0;
+  double reached = 0.0;
+  expectRefused(p, "cancelled", [&](const fs::path& q) {
+    return readRawFile(q, s, [&](double f) {
+      ++calls;
+      reached = f;
+      return f < 0.25;
+    });
+  });
+  EXPECT_GE(reached, 0.25);
+  EXPECT_LT(reached, 0.27);  // stopped at the first chunk past a quarter, not at the end
+  EXPECT_GE(calls, 30);
+
+  std::vector<double> seen;
+  const volume::Volume v = readRawFile(p, s, [&](double f) {
+    seen.push_back(f);
+    return true;
+  });
+  EXPECT_GE(seen.size(), 128u);  // 2 GiB / 16 MiB
+  EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+  EXPECT_EQ(seen.back(), 1.0);
+  EXPECT_EQ(v.value(0, 0, 0), double(0x1234));
+  EXPECT_EQ(v.value(1023, 1023, 1023), double(0xBEEF));
+  EXPECT_EQ(v.value(512, 512, 512), 0.0);
+  EXPECT_EQ(v.maxValue(), double(0xBEEF));
+}
+
+}  // namespace
+}  // namespace tessera::loaders
