@@ -28,6 +28,9 @@ if(TESSERA_BUILD_TESTS)
   add_test(NAME tessera_render.dicom_folder
            COMMAND ${_run} "-DARGS=${_scenes}/ct-j2k-dicom.json|-o|${_out}/j2k.png|--stats"
                    "-DFILES=${_out}/j2k.png" -DEXIT=0 "-DSTDOUT=512x512x20 int16" ${_script})
+  add_test(NAME tessera_render.convert_dicom_to_nrrd
+           COMMAND ${_run} "-DARGS=${_scenes}/ct-j2k-dicom.json|--save-volume|${_out}/j2k.nhdr"
+                   "-DFILES=${_out}/j2k.nhdr|${_out}/j2k.raw" -DEXIT=0 "-DSTDOUT=j2k.nhdr" ${_script})
   add_test(NAME tessera_render.nifti
            COMMAND ${_run} "-DARGS=${_scenes}/scivis-engine-nifti.json|-o|${_out}/engine.png|--stats"
                    "-DFILES=${_out}/engine.png" -DEXIT=0 "-DSTDOUT=256x256x128 uint8" ${_script})

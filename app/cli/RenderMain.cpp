@@ -20,6 +20,7 @@
 
 #include "app/image/ImageWriter.h"
 #include "app/io/VolumeLoader.h"
+#include "core/io/NrrdVolumeIO.h"
 #include "core/io/Scene.h"
 #include "core/render/Raycaster.h"
 #include "core/util/Error.h"
@@ -34,11 +35,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
+constexpr int kExitOk = 0;
 constexpr int kExitError = 1;
 constexpr int kExitUsage = 2;
 
 constexpr const char* kUsage = R"(Usage: tessera-render SCENE.json -o OUTPUT [options]
-Renders a scene file (docs/scene-format.md) without a window.
+       tessera-render SCENE.json --save-volume VOLUME.nrrd
+Renders a scene file (docs/scene-format.md) without a window, or converts its volume (any format the
+scene may name: DICOM, NIfTI, MetaImage, NRRD, raw, image stacks) to NRRD.
 
 Output (the format follows the extension):
   -o, --output FILE       .png  8-bit RGB, the image composited over the background
@@ -48,6 +52,8 @@ Output (the format follows the extension):
   --depth FILE.pfm        also write the depth (ray distance of the first contribution; +inf: none)
   --background R,G,B      PNG background, each in [0, 1] (default 0,0,0)
   --alpha                 PNG with straight alpha instead of compositing over the background
+  --save-volume FILE      also (or, without -o, only) write the loaded volume as NRRD: .nrrd attached,
+                          .nhdr with the voxels in FILE's .raw; the geometry is kept (LPS)
 Rendering:
   --renderer NAME         engine (default: the bricked raycaster) or reference (the plain ground truth)
   --threads N             worker threads, 0 = one per hardware thread (overrides the scene)
@@ -66,7 +72,7 @@ Exit status: 0 success, 1 error (the message names the file and the reason), 2 b
 )";
 
 struct Arguments {
-  fs::path scene, output, depth;
+  fs::path scene, output, depth, saveVolume;
   bool reference = false;
   bool stats = false;
   bool alpha = false;
@@ -167,6 +173,14 @@ bool parseArguments(int argc, char** argv, Arguments& args, std::string& error) 
     } else if (arg == "--depth") {
       ok = value(v);
       args.depth = v;
+    } else if (arg == "--save-volume") {
+      ok = value(v);
+      args.saveVolume = v;
+      const std::string ext = args.saveVolume.extension().string();
+      if (ok && ext != ".nrrd" && ext != ".nhdr") {
+        error = "--save-volume: the file must end in .nrrd or .nhdr, got '" + v + "'";
+        ok = false;
+      }
     } else if (arg == "--renderer") {
       ok = value(v);
       if (ok && v != "engine" && v != "reference") {
@@ -231,6 +245,7 @@ bool parseArguments(int argc, char** argv, Arguments& args, std::string& error) 
     return false;
   }
   args.scene = scenes.front();
+  if (args.output.empty() && !args.saveVolume.empty()) return true;  // conversion only
   if (args.output.empty()) {
     error = "missing the output file (-o out.png, out.exr or out.pfm)";
     return false;
@@ -301,6 +316,11 @@ int run(const Arguments& args) {
         return loaders::readVolumeSource(s);  // every format the loaders read
       }));
   const double loadMs = msSince(loadStart);
+  if (!args.saveVolume.empty()) {
+    io::writeNrrd(args.saveVolume, *volume, args.saveVolume.extension() == ".nhdr");
+    std::cout << fs::absolute(args.saveVolume).lexically_normal().string() << '\n';
+    if (args.output.empty()) return kExitOk;
+  }
 
   if (args.stats) {
     const glm::ivec3 d = volume->dims();

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "core/io/NrrdVolumeIO.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -460,7 +462,8 @@ volume::Volume readNrrd(const std::filesystem::path& path) {
 }
 
 
-void writeNrrd(const std::filesystem::path& path, const volume::Volume& vol, bool detached) {
+void writeNrrd(const std::filesystem::path& path, const volume::Volume& vol, bool detached,
+               const ReadProgress& progress) {
   const std::string source = path.string();
   const volume::Geometry& g = vol.geometry();
   if (vol.byteSize() != vol.voxelCount() * volume::voxelSize(vol.type()) || vol.voxelCount() == 0)
@@ -514,13 +517,44 @@ void writeNrrd(const std::filesystem::path& path, const volume::Volume& vol, boo
     data = swapped.data();
   }
 
+  // Each file is written beside its final name and renamed into place when complete, so that a failed
+  // or cancelled write leaves any earlier file of that name untouched and no partial file behind.
+  const std::uint64_t total = vol.byteSize();
+  std::uint64_t done = 0;
   const auto writeFile = [&](const std::filesystem::path& file, const std::string& head, bool withData) {
-    std::ofstream out(file, std::ios::binary | std::ios::trunc);
-    if (!out) throw util::Error(file.string(), "", "cannot open the file for writing");
-    out.write(head.data(), std::streamsize(head.size()));
-    if (withData) out.write(reinterpret_cast<const char*>(data), std::streamsize(vol.byteSize()));
-    out.close();
-    if (!out) throw util::Error(file.string(), "", "write error (disk full?)");
+    std::filesystem::path partial = file;
+    partial += ".partial-" + std::to_string(::getpid());
+    const auto discard = [&] {
+      std::error_code ec;
+      std::filesystem::remove(partial, ec);
+    };
+    {
+      std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+      if (!out) throw util::Error(file.string(), "", "cannot open the file for writing");
+      out.write(head.data(), std::streamsize(head.size()));
+      constexpr std::uint64_t kChunk = std::uint64_t(16) << 20;
+      while (withData && done < total && out) {
+        const std::uint64_t n = std::min(kChunk, total - done);
+        out.write(reinterpret_cast<const char*>(data + done), std::streamsize(n));
+        done += n;
+        if (progress && !progress(double(done) / double(total))) {
+          out.close();
+          discard();
+          throw util::Error(file.string(), "", "cancelled");
+        }
+      }
+      out.close();
+      if (!out) {
+        discard();
+        throw util::Error(file.string(), "", "write error (disk full?)");
+      }
+    }
+    std::error_code ec;
+    std::filesystem::rename(partial, file, ec);
+    if (ec) {
+      discard();
+      throw util::Error(file.string(), "", "cannot replace the file: " + ec.message());
+    }
   };
   if (detached) {
     writeFile(dataPath, "", true);
@@ -528,6 +562,7 @@ void writeNrrd(const std::filesystem::path& path, const volume::Volume& vol, boo
   } else {
     writeFile(path, header, true);
   }
+  if (progress && total == 0) progress(1.0);
 }
 
 }  // namespace tessera::io

@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <string>
 
+#include "core/io/RawVolumeIO.h"
 #include "core/volume/Volume.h"
 
 namespace tessera::io {
@@ -42,6 +43,10 @@ NrrdLayout readNrrdHeader(const std::filesystem::path& path);
 
 volume::Volume readNrrd(const std::filesystem::path& path);
 
-void writeNrrd(const std::filesystem::path& path, const volume::Volume& volume, bool detached = false);
+// Writes in 16 MiB chunks with progress (false cancels: util::Error "cancelled"); each file goes to a
+// temporary name first and is renamed into place when complete, so a failed or cancelled write leaves
+// an existing file untouched and nothing half-written.
+void writeNrrd(const std::filesystem::path& path, const volume::Volume& volume, bool detached = false,
+               const ReadProgress& progress = {});
 
 }  // namespace tessera::io

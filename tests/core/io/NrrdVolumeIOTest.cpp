@@ -383,3 +383,45 @@ TEST_F(NrrdVolumeIO, SharedData_gzipLungIsRefusedClearly) {
 
 }  // namespace
 }  // namespace tessera::io
+
+namespace tessera::io {
+namespace {
+
+// A write reports progress, and a cancelled or failed one leaves the earlier file as it was and no
+// partial file behind.
+TEST_F(NrrdVolumeIO, Write_progressCancelAndNoPartialFile) {
+  volume::Geometry g;
+  g.dims = {256, 256, 160};  // 20 MiB of int16: two chunks
+  volume::Volume big(volume::VoxelType::Int16, g);
+  big.setValue(255, 255, 159, 77);
+  const fs::path p = file("big.nrrd");
+  std::vector<double> seen;
+  writeNrrd(p, big, false, [&](double f) {
+    seen.push_back(f);
+    return true;
+  });
+  EXPECT_EQ(seen, (std::vector<double>{16.0 / 20.0, 1.0}));
+  const auto before = fs::file_size(p);
+
+  const volume::Volume small = makeVolume(volume::VoxelType::UInt8);
+  try {
+    writeNrrd(p, big, false, [](double) { return false; });
+    ADD_FAILURE() << "not cancelled";
+  } catch (const util::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("cancelled"), std::string::npos);
+  }
+  EXPECT_EQ(fs::file_size(p), before);
+  EXPECT_EQ(readNrrd(p).value(255, 255, 159), 77.0);
+  for (const auto& e : fs::directory_iterator(p.parent_path()))
+    EXPECT_EQ(e.path().string().find(".partial-"), std::string::npos) << e.path();
+  // A folder that cannot be written: the message names the file.
+  try {
+    writeNrrd(p.parent_path() / "no-such-folder" / "x.nrrd", small);
+    ADD_FAILURE() << "wrote into a missing folder";
+  } catch (const util::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("x.nrrd: cannot open"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace tessera::io
