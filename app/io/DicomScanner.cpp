@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <map>
 #include <set>
 #include <system_error>
@@ -30,7 +32,20 @@ void quietGdcm() {
   gdcm::Trace::SetError(false);
 }
 
+// Part 10 files have "DICM" after a 128-byte preamble; older ones (ACR-NEMA style, no meta header)
+// start with a group 0x0008 element. Anything else is not handed to GDCM, which would try to parse
+// any file as a headerless data set (a NRRD or a movie in the same folder).
+bool looksLikeDicom(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  unsigned char head[132] = {};
+  in.read(reinterpret_cast<char*>(head), sizeof head);
+  const std::streamsize n = in.gcount();
+  if (n == 132 && std::memcmp(head + 128, "DICM", 4) == 0) return true;
+  return n >= 8 && ((head[0] == 0x08 && head[1] == 0x00) || (head[0] == 0x00 && head[1] == 0x08));
+}
+
 bool readHeader(gdcm::Reader& reader, const fs::path& file) {
+  if (!looksLikeDicom(file)) return false;
   reader.SetFileName(file.c_str());
   const gdcm::Tag pixels(tag::PixelData.group, tag::PixelData.element);
   try {
