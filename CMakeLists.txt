@@ -34,10 +34,18 @@ if(TESSERA_WRAP_PYTHON)
   find_package(Python3 3.11 REQUIRED COMPONENTS Interpreter Development)
   set(TESSERA_VTK_PYTHON_COMPONENTS WrappingPythonCore Python)
 endif()
+# The Qt application (app/gui): Qt 5.15 and VTK's Qt widget, slice views and interaction widgets.
+option(TESSERA_BUILD_GUI "Build the Qt application (tessera)" ON)
+set(TESSERA_VTK_GUI_COMPONENTS)
+if(TESSERA_BUILD_GUI)
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets OpenGL Concurrent Test)
+  set(TESSERA_VTK_GUI_COMPONENTS GUISupportQt InteractionWidgets InteractionImage ImagingCore RenderingImage
+      RenderingAnnotation RenderingFreeType RenderingUI FiltersGeneral)
+endif()
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath FiltersSources IOImage
   RenderingCore RenderingVolume RenderingOpenGL2 RenderingVolumeOpenGL2 InteractionStyle
-  ${TESSERA_VTK_PYTHON_COMPONENTS})
+  ${TESSERA_VTK_GUI_COMPONENTS} ${TESSERA_VTK_PYTHON_COMPONENTS})
 
 # Before any add_subdirectory: enable_testing() is directory-scoped.
 if(TESSERA_BUILD_TESTS)

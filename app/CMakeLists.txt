@@ -10,6 +10,9 @@ add_subdirectory(image)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
+if(TESSERA_BUILD_GUI)
+  add_subdirectory(gui)
+endif()
 
 if(TESSERA_BUILD_TESTS)
   # The app layer's unit tests (tests/app mirrors app/). Registered here because tests/CMakeLists.txt

@@ -95,6 +95,10 @@ struct DicomVolume {
 
 DicomVolume readDicomSeries(const DicomSeries& series, const Progress& progress = {});
 
+// What loadVolumeFile reports for a DICOM volume: details (patient, study, series...), window presets,
+// units and warnings.
+LoadedVolume loadedFromDicom(DicomVolume volume);
+
 // scanDicom + defaultSeries + readDicomSeries; when nothing loads, the error lists why.
 DicomVolume readDicom(const std::filesystem::path& path, const Progress& progress = {});
 

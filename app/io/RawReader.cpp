@@ -16,10 +16,10 @@ namespace tessera::loaders {
 namespace {
 
 constexpr RawTypeInfo kTypes[] = {
-    {"u8", 1, volume::VoxelType::UInt8, true},      {"i8", 1, volume::VoxelType::Int16, false},
-    {"u16", 2, volume::VoxelType::UInt16, true},    {"i16", 2, volume::VoxelType::Int16, true},
-    {"u32", 4, volume::VoxelType::Float32, false},  {"i32", 4, volume::VoxelType::Float32, false},
-    {"f32", 4, volume::VoxelType::Float32, true},   {"f64", 8, volume::VoxelType::Float32, false},
+    {"u8", 1, volume::VoxelType::UInt8, true, "uint8"},        {"i8", 1, volume::VoxelType::Int16, false, "int8"},
+    {"u16", 2, volume::VoxelType::UInt16, true, "uint16"},     {"i16", 2, volume::VoxelType::Int16, true, "int16"},
+    {"u32", 4, volume::VoxelType::Float32, false, "uint32"},   {"i32", 4, volume::VoxelType::Float32, false, "int32"},
+    {"f32", 4, volume::VoxelType::Float32, true, "float32"},   {"f64", 8, volume::VoxelType::Float32, false, "float64"},
 };
 
 template <typename Src, typename Dst>
@@ -43,7 +43,7 @@ void convertChunk(const RawTypeInfo& t, const std::byte* in, std::size_t n, volu
 
 const RawTypeInfo& rawTypeInfo(const std::string& name, const std::string& source) {
   for (const RawTypeInfo& t : kTypes)
-    if (name == t.name) return t;
+    if (name == t.name || name == t.sceneName) return t;
   throw util::Error(source, "type", "unknown voxel type '" + name + "' (u8, i8, u16, i16, u32, i32, f32, f64)");
 }
 

@@ -27,7 +27,9 @@ bool hasDicomPreamble(const fs::path& p) {
   return in.seekg(128) && in.read(magic, 4) && std::string(magic, 4) == "DICM";
 }
 
-LoadedVolume fromDicom(DicomVolume d) {
+}  // namespace
+
+LoadedVolume loadedFromDicom(DicomVolume d) {
   LoadedVolume l;
   l.volume = std::make_shared<volume::Volume>(std::move(d.volume));
   const DicomMetadata& m = d.meta;
@@ -43,11 +45,9 @@ LoadedVolume fromDicom(DicomVolume d) {
   return l;
 }
 
-}  // namespace
-
 LoadedVolume loadVolumeFile(const fs::path& path, const Progress& progress) {
   std::error_code ec;
-  if (fs::is_directory(path, ec)) return fromDicom(readDicom(path, progress));
+  if (fs::is_directory(path, ec)) return loadedFromDicom(readDicom(path, progress));
   const std::string ext = lower(path.extension().string()), name = lower(path.filename().string());
   if (ext == ".nrrd" || ext == ".nhdr") {
     std::string encoding;
@@ -58,7 +58,7 @@ LoadedVolume loadVolumeFile(const fs::path& path, const Progress& progress) {
     return {std::make_shared<volume::Volume>(readNifti(path, progress)), "nifti", {}, {}, {}, {}};
   if (ext == ".mha" || ext == ".mhd")
     return {std::make_shared<volume::Volume>(readMetaImage(path, progress)), "metaimage", {}, {}, {}, {}};
-  if (ext == ".dcm" || name == "dicomdir" || hasDicomPreamble(path)) return fromDicom(readDicom(path, progress));
+  if (ext == ".dcm" || name == "dicomdir" || hasDicomPreamble(path)) return loadedFromDicom(readDicom(path, progress));
   if (!fs::exists(path, ec)) throw util::Error(path.string(), "", "no such file or folder");
   throw util::Error(path.string(), "",
                     "unknown file type '" + ext +
@@ -72,14 +72,9 @@ volume::Volume readVolumeSource(const io::VolumeSource& s, const Progress& progr
   if (s.format == "metaimage") return readMetaImage(s.path, progress);
   if (s.format == "stack") return readImageStack(s.path, s.spacing, progress);
   if (s.format == "raw") {
-    static constexpr std::pair<const char*, const char*> kNames[] = {
-        {"uint8", "u8"}, {"int8", "i8"}, {"uint16", "u16"}, {"int16", "i16"},
-        {"uint32", "u32"}, {"int32", "i32"}, {"float32", "f32"}, {"float64", "f64"}};
     RawSpec spec;
     spec.dims = s.dims;
-    spec.type = s.rawType;
-    for (const auto& [scene, raw] : kNames)
-      if (s.rawType == scene) spec.type = raw;
+    spec.type = s.rawType;  // rawTypeInfo takes the scene's names too
     spec.bigEndian = s.bigEndian;
     spec.headerOffset = s.headerOffset;
     spec.spacing = s.spacing;

@@ -67,10 +67,11 @@ volume::Volume readRawFile(const std::filesystem::path& path, const RawSpec& spe
 // What a raw type name means: its size in the file, the engine type it becomes, and whether that is
 // the same type (stored as it is). Unknown names are util::Error(source, "type", ...).
 struct RawTypeInfo {
-  const char* name;
+  const char* name;  // "u8", ...
   std::size_t size;
   volume::VoxelType target;
   bool native;
+  const char* sceneName;  // the scene file's name: "uint8", ... (rawTypeInfo accepts either)
 };
 const RawTypeInfo& rawTypeInfo(const std::string& name, const std::string& source);
 

@@ -1,0 +1,230 @@
+// SPDX-License-Identifier: MIT
+// LoadController: worker thread + progress dialog + DICOM series choice.
+#include "app/gui/LoadController.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QEventLoop>
+#include <QFileInfo>
+#include <QFutureWatcher>
+#include <QProgressDialog>
+#include <QtConcurrent>
+
+#include "app/gui/SeriesDialog.h"
+#include "app/io/Dicom.h"
+#include "core/util/Error.h"
+
+namespace tessera::gui {
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Outcome {
+  loaders::LoadedVolume volume;
+  QString error;
+  bool cancelled = false;
+};
+
+// What the window calls a volume: the DICOM series description when there is one, else the name.
+QString titleFor(const loaders::LoadedVolume& v, const fs::path& path) {
+  for (const auto& [key, value] : v.details)
+    if (key == "Series" && !value.empty()) return QString::fromStdString(value);
+  return QString::fromStdString(path.filename().string());
+}
+
+fs::path normalised(const fs::path& p) { return fs::absolute(p).lexically_normal(); }
+
+bool isDicomPath(const QString& path) {
+  const QFileInfo info(path);
+  if (info.isDir()) return true;
+  const QString name = info.fileName().toLower();
+  return name == "dicomdir" || name.endsWith(".dcm");
+}
+
+}  // namespace
+
+LoadController::LoadController(QWidget* parentWindow) : QObject(parentWindow), window_(parentWindow) {}
+
+bool LoadController::run(const QString& label, const Job& job, loaders::LoadedVolume& out) {
+  auto cancel = std::make_shared<std::atomic<bool>>(false);
+  auto fraction = std::make_shared<std::atomic<int>>(0);
+  QProgressDialog dialog(label, tr("Cancel"), 0, 1000, window_);
+  dialog.setWindowModality(Qt::WindowModal);
+  dialog.setMinimumDuration(300);
+  dialog.setAutoReset(false);
+  dialog.setAutoClose(false);
+  QFutureWatcher<Outcome> watcher;
+  QEventLoop loop;
+  connect(&watcher, &QFutureWatcher<Outcome>::finished, &loop, &QEventLoop::quit);
+  connect(&dialog, &QProgressDialog::canceled, [cancel] { cancel->store(true); });
+  QTimer poll;
+  connect(&poll, &QTimer::timeout, [&] {
+    if (dialog.wasCanceled()) cancel->store(true);  // Cancel pressed, Escape, or cancel() called
+    dialog.setValue(fraction->load());
+  });
+  poll.start(50);
+  watcher.setFuture(QtConcurrent::run([job, cancel, fraction]() {
+    Outcome o;
+    try {
+      o.volume = job([cancel, fraction](double f) {
+        fraction->store(int(std::clamp(f, 0.0, 1.0) * 1000.0));
+        return !cancel->load();
+      });
+    } catch (const util::Error& e) {
+      if (cancel->load() || e.reason() == "cancelled")
+        o.cancelled = true;
+      else
+        o.error = QString::fromStdString(e.what());
+    } catch (const std::bad_alloc&) {
+      o.error = QObject::tr("not enough memory for this volume");
+    } catch (const std::exception& e) {
+      o.error = QString::fromStdString(e.what());
+    }
+    return o;
+  }));
+  busy_ = true;
+  loop.exec();
+  poll.stop();
+  busy_ = false;
+  Outcome o = watcher.result();
+  if (!o.error.isEmpty()) {
+    emit failed(o.error);
+    return false;
+  }
+  if (o.cancelled) return false;
+  out = std::move(o.volume);
+  return true;
+}
+
+void LoadController::finish(loaders::LoadedVolume v, const io::VolumeSource& source) {
+  emit loaded(v, source, titleFor(v, source.path));
+}
+
+void LoadController::open(const QString& path) {
+  if (busy_) return;
+  if (isDicomPath(path)) {
+    openDicom(path);
+    return;
+  }
+  const fs::path p = path.toStdString();
+  loaders::LoadedVolume v;
+  if (!run(tr("Loading %1").arg(QFileInfo(path).fileName()), [p](const loaders::Progress& pr) {
+        return loaders::loadVolumeFile(p, pr);
+      }, v))
+    return;
+  io::VolumeSource source;
+  source.path = normalised(p);
+  const std::string f = v.format;
+  source.format = f.rfind("nrrd", 0) == 0 ? "nrrd" : f.rfind("dicom", 0) == 0 ? "dicom" : f;
+  finish(std::move(v), source);
+}
+
+void LoadController::openDicom(const QString& path) {
+  const fs::path p = path.toStdString();
+  // Phase 1: the scan (fast: headers only).
+  auto scan = std::make_shared<loaders::DicomScan>();
+  loaders::LoadedVolume unused;
+  if (!run(tr("Scanning %1").arg(QFileInfo(path).fileName()), [p, scan](const loaders::Progress& pr) {
+        *scan = loaders::scanDicom(p, pr);
+        return loaders::LoadedVolume{};
+      }, unused))
+    return;
+  std::vector<int> loadable;
+  for (std::size_t i = 0; i < scan->series.size(); ++i)
+    if (scan->series[i].notLoadable.empty()) loadable.push_back(int(i));
+  if (loadable.empty()) {
+    // The loader's own message, which lists why each series and file was refused.
+    try {
+      loaders::readDicom(p);
+    } catch (const util::Error& e) {
+      emit failed(QString::fromStdString(e.what()));
+    }
+    return;
+  }
+  int chosen = loaders::defaultSeries(*scan);
+  if (loadable.size() > 1) {
+    if (seriesChoice_ >= 0) {
+      chosen = loadable[std::size_t(std::min<int>(seriesChoice_, int(loadable.size()) - 1))];
+    } else {
+      SeriesDialog dialog(*scan, chosen, window_);
+      if (dialog.exec() != QDialog::Accepted) return;
+      chosen = dialog.chosen();
+    }
+  }
+  const loaders::DicomSeries series = scan->series[std::size_t(chosen)];
+  loaders::LoadedVolume v;
+  if (!run(tr("Loading %1").arg(QString::fromStdString(series.label)), [series](const loaders::Progress& pr) {
+        return loaders::loadedFromDicom(loaders::readDicomSeries(series, pr));
+      }, v))
+    return;
+  io::VolumeSource source;
+  source.path = normalised(p);
+  source.format = "dicom";
+  source.series = series.uid;
+  finish(std::move(v), source);
+}
+
+void LoadController::openSource(const io::VolumeSource& source) {
+  if (busy_) return;
+  loaders::LoadedVolume v;
+  if (!run(tr("Loading %1").arg(QString::fromStdString(source.path.filename().string())),
+           [source](const loaders::Progress& pr) {
+             if (source.format == "dicom") {
+               // Keep the DICOM details (patient, windows) that readVolumeSource drops.
+               const loaders::DicomScan scan = loaders::scanDicom(source.path);
+               for (const loaders::DicomSeries& s : scan.series)
+                 if (!source.series.empty() && s.uid == source.series)
+                   return loaders::loadedFromDicom(loaders::readDicomSeries(s, pr));
+               return loaders::loadedFromDicom(loaders::readDicom(source.path, pr));
+             }
+             loaders::LoadedVolume l;
+             l.volume = std::make_shared<volume::Volume>(loaders::readVolumeSource(source, pr));
+             l.format = source.format;
+             return l;
+           }, v))
+    return;
+  finish(std::move(v), source);
+}
+
+void LoadController::openRaw(const QString& path, const loaders::RawSpec& spec) {
+  if (busy_) return;
+  const fs::path p = path.toStdString();
+  loaders::LoadedVolume v;
+  if (!run(tr("Loading %1").arg(QFileInfo(path).fileName()), [p, spec](const loaders::Progress& pr) {
+        loaders::LoadedVolume l;
+        l.volume = std::make_shared<volume::Volume>(loaders::readRawFile(p, spec, pr));
+        l.format = "raw";
+        return l;
+      }, v))
+    return;
+  io::VolumeSource source;
+  source.path = normalised(p);
+  source.format = "raw";
+  source.dims = spec.dims;
+  source.rawType = loaders::rawTypeInfo(spec.type, path.toStdString()).sceneName;
+  source.bigEndian = spec.bigEndian;
+  source.headerOffset = spec.headerOffset;
+  source.spacing = spec.spacing;
+  source.origin = spec.origin;
+  finish(std::move(v), source);
+}
+
+void LoadController::openStack(const QString& path, const glm::dvec3& spacing) {
+  if (busy_) return;
+  const fs::path p = path.toStdString();
+  loaders::LoadedVolume v;
+  if (!run(tr("Loading %1").arg(QFileInfo(path).fileName()), [p, spacing](const loaders::Progress& pr) {
+        loaders::LoadedVolume l;
+        l.volume = std::make_shared<volume::Volume>(loaders::readImageStack(p, spacing, pr));
+        l.format = "stack";
+        return l;
+      }, v))
+    return;
+  io::VolumeSource source;
+  source.path = normalised(p);
+  source.format = "stack";
+  source.spacing = spacing;
+  finish(std::move(v), source);
+}
+
+}  // namespace tessera::gui

@@ -1,0 +1,202 @@
+// SPDX-License-Identifier: MIT
+// View3D: the mapper, its property and the interaction around it.
+#include "app/gui/View3D.h"
+
+#include "app/gui/VolumeDocument.h"
+#include "app/gui/VtkBridge.h"
+#include "core/render/CameraFit.h"
+#include "plugins/RenderingTessera/TesseraVtkConversion.h"
+#include "plugins/RenderingTessera/vtkTesseraVolumeMapper.h"
+#include "vtkAnnotatedCubeActor.h"
+#include "vtkBoxRepresentation.h"
+#include "vtkBoxWidget2.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkCommand.h"
+#include "vtkCornerAnnotation.h"
+#include "vtkGenericOpenGLRenderWindow.h"
+#include "vtkInteractorStyleTrackballCamera.h"
+#include "vtkOrientationMarkerWidget.h"
+#include "vtkPlane.h"
+#include "vtkPlanes.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindowInteractor.h"
+#include "vtkRenderer.h"
+#include "vtkTextProperty.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+namespace tessera::gui {
+
+View3D::View3D(VolumeDocument* doc, QWidget* parent) : QVTKOpenGLNativeWidget(parent), doc_(doc) {
+  setRenderWindow(window_);
+  window_->AddRenderer(renderer_);
+  renderer_->SetBackground(0.0, 0.0, 0.0);
+  renderer_->SetBackground2(0.12, 0.12, 0.16);
+  renderer_->GradientBackgroundOn();
+  volume_->SetMapper(mapper_);
+  volume_->SetProperty(property_);
+  mapper_->SetBlendModeToComposite();
+
+  vtkRenderWindowInteractor* interactor = window_->GetInteractor();
+  vtkNew<vtkInteractorStyleTrackballCamera> style;
+  interactor->SetInteractorStyle(style);
+  interactor->SetDesiredUpdateRate(15.0);  // the mapper subsamples to keep 15 fps while the mouse moves
+  interactor->SetStillUpdateRate(0.0001);
+
+  // Orientation cube in patient terms (LPS: +x left, +y posterior, +z superior).
+  vtkNew<vtkAnnotatedCubeActor> cube;
+  cube->SetXPlusFaceText("L");
+  cube->SetXMinusFaceText("R");
+  cube->SetYPlusFaceText("P");
+  cube->SetYMinusFaceText("A");
+  cube->SetZPlusFaceText("S");
+  cube->SetZMinusFaceText("I");
+  cube->GetCubeProperty()->SetColor(0.25, 0.3, 0.38);
+  cube->GetTextEdgesProperty()->SetColor(0.8, 0.8, 0.8);
+  marker_->SetOrientationMarker(cube);
+  marker_->SetInteractor(interactor);
+  marker_->SetViewport(0.0, 0.0, 0.16, 0.16);
+  marker_->SetEnabled(1);
+  marker_->InteractiveOff();
+
+  annotation_->GetTextProperty()->SetColor(0.85, 0.85, 0.85);
+  annotation_->GetTextProperty()->SetFontSize(14);
+  annotation_->SetMaximumFontSize(16);
+  renderer_->AddViewProp(annotation_);
+
+  vtkNew<vtkBoxRepresentation> rep;
+  rep->SetPlaceFactor(1.0);
+  rep->GetOutlineProperty()->SetColor(0.9, 0.7, 0.2);
+  box_->SetRepresentation(rep);
+  box_->SetInteractor(interactor);
+  box_->RotationEnabledOff();
+  vtkNew<vtkCallbackCommand> onBox;
+  onBox->SetClientData(this);
+  onBox->SetCallback([](vtkObject*, unsigned long, void* self, void*) { static_cast<View3D*>(self)->cropFromWidget(); });
+  box_->AddObserver(vtkCommand::InteractionEvent, onBox);
+  box_->AddObserver(vtkCommand::EndInteractionEvent, onBox);
+
+  vtkNew<vtkCallbackCommand> onRender;
+  onRender->SetClientData(this);
+  onRender->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+    auto* v = static_cast<View3D*>(self);
+    if (v->hasVolume_) emit v->frameRendered(v->mapper_->GetLastFrameMs(), v->mapper_->GetLastImageSubsampling());
+  });
+  renderer_->AddObserver(vtkCommand::EndEvent, onRender);
+
+  connect(doc_, &VolumeDocument::volumeChanged, this, &View3D::onVolumeChanged);
+  connect(doc_, &VolumeDocument::transferChanged, this, &View3D::onTransferChanged);
+  connect(doc_, &VolumeDocument::appearanceChanged, this, &View3D::onTransferChanged);
+  connect(doc_, &VolumeDocument::cropChanged, this, &View3D::onCropChanged);
+}
+
+View3D::~View3D() = default;
+
+void View3D::onVolumeChanged() {
+  mapper_->SetInputData(doc_->image());
+  volume_->SetUserMatrix(doc_->patientMatrix());
+  if (!hasVolume_) renderer_->AddVolume(volume_);
+  hasVolume_ = true;
+  onTransferChanged();
+  annotation_->SetText(vtkCornerAnnotation::UpperLeft, doc_->patientLine().toUtf8().constData());
+  annotation_->SetText(vtkCornerAnnotation::UpperRight, doc_->title().toUtf8().constData());
+  double b[6];
+  doc_->worldBounds(b);
+  box_->GetRepresentation()->PlaceWidget(b);
+  standardView("anterior");
+}
+
+void View3D::onTransferChanged() {
+  applyTransfer(property_, doc_->transfer(), doc_->appearance());
+  switch (doc_->appearance().blend) {
+    case render::BlendMode::Maximum: mapper_->SetBlendModeToMaximumIntensity(); break;
+    case render::BlendMode::Minimum: mapper_->SetBlendModeToMinimumIntensity(); break;
+    case render::BlendMode::Average: mapper_->SetBlendModeToAverageIntensity(); break;
+    default: mapper_->SetBlendModeToComposite();
+  }
+  mapper_->SetSampleDistance(doc_->appearance().sampleDistance);
+  renderNow();
+}
+
+void View3D::onCropChanged() {
+  const auto& planes = doc_->clipPlanes();
+  if (planes.empty()) {
+    mapper_->RemoveAllClippingPlanes();
+  } else {
+    mapper_->RemoveAllClippingPlanes();
+    for (const render::ClipPlane& p : planes) {
+      vtkNew<vtkPlane> plane;
+      plane->SetOrigin(p.point.x, p.point.y, p.point.z);
+      plane->SetNormal(p.normal.x, p.normal.y, p.normal.z);
+      mapper_->AddClippingPlane(plane);
+    }
+  }
+  if (!planes.empty() && !box_->GetEnabled()) {
+    const auto& c = doc_->cropBounds();
+    double b[6] = {c[0], c[1], c[2], c[3], c[4], c[5]};
+    box_->GetRepresentation()->PlaceWidget(b);
+  }
+  renderNow();
+}
+
+void View3D::cropFromWidget() {
+  auto* rep = vtkBoxRepresentation::SafeDownCast(box_->GetRepresentation());
+  const double* b = rep->GetBounds();
+  doc_->setCropBounds({b[0], b[1], b[2], b[3], b[4], b[5]}, true);
+}
+
+void View3D::standardView(const std::string& name) {
+  if (!doc_->hasVolume()) return;
+  const render::Camera c = render::fitCamera(doc_->volume()->geometry(), name, 1.0, 0.0, 0.0, parallel(),
+                                             renderer_->GetActiveCamera()->GetViewAngle());
+  setCamera(c);
+}
+
+void View3D::setParallel(bool parallel) {
+  vtkCamera* cam = renderer_->GetActiveCamera();
+  if (parallel && !cam->GetParallelProjection()) {
+    // Keep the apparent size: the parallel scale that shows at the focal plane what perspective shows.
+    const double d = cam->GetDistance();
+    cam->SetParallelScale(d * std::tan(0.5 * cam->GetViewAngle() * 3.14159265358979323846 / 180.0));
+  }
+  cam->SetParallelProjection(parallel ? 1 : 0);
+  renderer_->ResetCameraClippingRange();
+  renderNow();
+}
+
+bool View3D::parallel() const { return renderer_->GetActiveCamera()->GetParallelProjection() != 0; }
+
+void View3D::setCropBoxVisible(bool visible) {
+  if (visible && doc_->hasVolume() && doc_->clipPlanes().empty()) {
+    double b[6];
+    doc_->worldBounds(b);
+    box_->GetRepresentation()->PlaceWidget(b);
+  }
+  box_->SetEnabled(visible ? 1 : 0);
+  renderNow();
+}
+
+bool View3D::cropBoxVisible() const { return box_->GetEnabled() != 0; }
+
+render::Camera View3D::camera() const {
+  const double aspect = height() > 0 ? double(width()) / double(height()) : 1.0;
+  return plugin::cameraFrom(renderer_->GetActiveCamera(), aspect);
+}
+
+void View3D::setCamera(const render::Camera& c) {
+  applyCamera(renderer_->GetActiveCamera(), c);
+  renderer_->ResetCameraClippingRange();
+  renderNow();
+}
+
+void View3D::setAnnotationVisible(bool visible) {
+  annotation_->SetVisibility(visible ? 1 : 0);
+  marker_->SetEnabled(visible ? 1 : 0);
+}
+
+void View3D::renderNow() {
+  if (isVisible()) window_->Render();
+}
+
+}  // namespace tessera::gui

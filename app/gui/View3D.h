@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The 3D view: our mapper (vtkTesseraVolumeMapper) in VTK's Qt widget. Trackball rotation (left),
+// pan (middle or shift-left), zoom (right or wheel). While the mouse moves the interactor asks for
+// 15 frames a second and the mapper subsamples the image to keep that rate; when it stops, a full
+// frame follows. Standard patient views, parallel / perspective, an orientation cube (L/R, A/P, S/I),
+// a crop box (six world-space clip planes) and an overlay with the patient line and the frame time.
+#include <QVTKOpenGLNativeWidget.h>
+
+#include <array>
+#include <string>
+
+#include "vtkNew.h"
+#include "vtkSmartPointer.h"
+
+class vtkBoxWidget2;
+class vtkCornerAnnotation;
+class vtkGenericOpenGLRenderWindow;
+class vtkOrientationMarkerWidget;
+class vtkRenderer;
+class vtkTesseraVolumeMapper;
+class vtkVolume;
+class vtkVolumeProperty;
+
+namespace tessera::render {
+struct Camera;
+}
+
+namespace tessera::gui {
+
+class VolumeDocument;
+
+class View3D : public QVTKOpenGLNativeWidget {
+  Q_OBJECT
+ public:
+  explicit View3D(VolumeDocument* doc, QWidget* parent = nullptr);
+  ~View3D() override;
+
+  // "anterior", "posterior", "left", "right", "superior", "inferior" (core/render/CameraFit.h).
+  void standardView(const std::string& name);
+  void resetView() { standardView("anterior"); }
+  void setParallel(bool parallel);
+  bool parallel() const;
+  void setCropBoxVisible(bool visible);
+  bool cropBoxVisible() const;
+  // The camera as the engine's (for sessions and exports) and back.
+  render::Camera camera() const;
+  void setCamera(const render::Camera& c);
+  void setAnnotationVisible(bool visible);
+  void renderNow();
+
+  vtkTesseraVolumeMapper* mapper() const { return mapper_; }
+  vtkRenderer* renderer() const { return renderer_; }
+
+ signals:
+  void frameRendered(double ms, int subsampling);
+
+ private:
+  void onVolumeChanged();
+  void onTransferChanged();
+  void onCropChanged();
+  void cropFromWidget();
+
+  VolumeDocument* doc_;
+  vtkNew<vtkGenericOpenGLRenderWindow> window_;
+  vtkNew<vtkRenderer> renderer_;
+  vtkNew<vtkTesseraVolumeMapper> mapper_;
+  vtkNew<vtkVolume> volume_;
+  vtkNew<vtkVolumeProperty> property_;
+  vtkNew<vtkBoxWidget2> box_;
+  vtkNew<vtkOrientationMarkerWidget> marker_;
+  vtkNew<vtkCornerAnnotation> annotation_;
+  bool hasVolume_ = false;
+};
+
+}  // namespace tessera::gui

@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: MIT
+// VolumeDocument: the shared state and its signals; transfer-function edits as QUndoCommands.
+#include "app/gui/VolumeDocument.h"
+
+#include <QUndoCommand>
+#include <cmath>
+#include <limits>
+
+#include "app/gui/VtkBridge.h"
+#include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
+
+namespace tessera::gui {
+namespace {
+
+class TransferEdit : public QUndoCommand {
+ public:
+  TransferEdit(VolumeDocument* doc, transfer::TransferFunction before, transfer::TransferFunction after,
+               const QString& what)
+      : QUndoCommand(what), doc_(doc), before_(std::move(before)), after_(std::move(after)) {}
+  void undo() override { doc_->setTransfer(before_); }
+  void redo() override { doc_->setTransfer(after_); }
+
+ private:
+  VolumeDocument* doc_;
+  transfer::TransferFunction before_, after_;
+};
+
+}  // namespace
+
+VolumeDocument::VolumeDocument(QObject* parent) : QObject(parent) {
+  appearance_.shading.enabled = true;
+  appearance_.sampleDistance = 0.5;
+}
+
+VolumeDocument::~VolumeDocument() = default;
+
+void VolumeDocument::setVolume(loaders::LoadedVolume loaded, const io::VolumeSource& source, const QString& title) {
+  vtkSmartPointer<vtkImageData> image = wrapVolume(loaded.volume);
+  vtkSmartPointer<vtkMatrix4x4> matrix = gui::patientMatrix(loaded.volume->geometry());
+  loaded_ = std::move(loaded);
+  source_ = source;
+  title_ = title;
+  image_ = image;
+  patientMatrix_ = matrix;
+  cropEnabled_ = false;
+  worldBounds(cropBounds_.data());
+  crosshair_ = loaded_.volume->geometry().centre();
+  // The window the file suggests, else one that spans the data.
+  if (!loaded_.windows.empty()) {
+    window_ = loaded_.windows.front().width;
+    level_ = loaded_.windows.front().centre;
+  } else {
+    window_ = std::max(1e-6, loaded_.volume->maxValue() - loaded_.volume->minValue());
+    level_ = 0.5 * (loaded_.volume->maxValue() + loaded_.volume->minValue());
+  }
+  // Sample at half the smallest voxel edge: fine enough for thin bone, and what VTK's mappers do.
+  const glm::dvec3 s = loaded_.volume->geometry().spacing;
+  appearance_.sampleDistance = 0.5 * std::min({s.x, s.y, s.z});
+  appearance_.opacityUnitDistance = std::min({s.x, s.y, s.z});
+  emit volumeChanged();
+  emit appearanceChanged();
+  emit windowLevelChanged();
+  emit crosshairChanged();
+  emit cropChanged();
+}
+
+void VolumeDocument::worldBounds(double b[6]) const {
+  b[0] = b[2] = b[4] = std::numeric_limits<double>::max();
+  b[1] = b[3] = b[5] = -std::numeric_limits<double>::max();
+  if (!hasVolume()) return;
+  const volume::Geometry& g = loaded_.volume->geometry();
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::dvec3 ijk((corner & 1) ? g.dims.x - 1 : 0, (corner & 2) ? g.dims.y - 1 : 0, (corner & 4) ? g.dims.z - 1 : 0);
+    const glm::dvec3 w = g.indexToWorld(ijk);
+    for (int a = 0; a < 3; ++a) {
+      b[2 * a] = std::min(b[2 * a], w[a]);
+      b[2 * a + 1] = std::max(b[2 * a + 1], w[a]);
+    }
+  }
+}
+
+double VolumeDocument::valueAt(const glm::dvec3& world) const {
+  if (!hasVolume()) return std::numeric_limits<double>::quiet_NaN();
+  const volume::Volume& v = *loaded_.volume;
+  const glm::dvec3 ijk = v.geometry().worldToIndex(world);
+  const glm::ivec3 n(std::lround(ijk.x), std::lround(ijk.y), std::lround(ijk.z));
+  for (int a = 0; a < 3; ++a)
+    if (n[a] < 0 || n[a] >= v.dims()[a]) return std::numeric_limits<double>::quiet_NaN();
+  return v.value(n.x, n.y, n.z);
+}
+
+QString VolumeDocument::patientLine() const {
+  QStringList parts;
+  for (const auto& [key, value] : loaded_.details)
+    if (key == "Patient" || key == "Patient ID") parts << QString::fromStdString(value);
+  return parts.join("  ");
+}
+
+void VolumeDocument::setTransfer(const transfer::TransferFunction& tf) {
+  transfer_ = tf;
+  emit transferChanged();
+}
+
+void VolumeDocument::setAppearance(const render::Appearance& a) {
+  appearance_ = a;
+  emit appearanceChanged();
+}
+
+void VolumeDocument::editTransfer(const transfer::TransferFunction& before, const transfer::TransferFunction& after,
+                                  const QString& what) {
+  undo_.push(new TransferEdit(this, before, after, what));
+}
+
+void VolumeDocument::setWindowLevel(double window, double level) {
+  window_ = std::max(1e-6, window);
+  level_ = level;
+  emit windowLevelChanged();
+}
+
+void VolumeDocument::setCrosshair(const glm::dvec3& world) {
+  crosshair_ = world;
+  emit crosshairChanged();
+}
+
+void VolumeDocument::setSlabThickness(double mm) {
+  slab_ = std::max(0.0, mm);
+  emit slabChanged();
+}
+
+void VolumeDocument::setCropBounds(const std::array<double, 6>& bounds, bool enabled) {
+  cropBounds_ = bounds;
+  cropEnabled_ = enabled;
+  emit cropChanged();
+}
+
+std::vector<render::ClipPlane> VolumeDocument::clipPlanes() const {
+  if (!cropEnabled_) return {};
+  std::vector<render::ClipPlane> planes;
+  for (int a = 0; a < 3; ++a) {
+    glm::dvec3 n(0.0);
+    n[a] = 1.0;
+    glm::dvec3 lo(0.0), hi(0.0);
+    lo[a] = cropBounds_[2 * a];
+    hi[a] = cropBounds_[2 * a + 1];
+    planes.push_back({lo, n});
+    planes.push_back({hi, -n});
+  }
+  return planes;
+}
+
+}  // namespace tessera::gui

@@ -1,0 +1,248 @@
+// SPDX-License-Identifier: MIT
+// The application window under Xvfb: loading a real series, a failed load keeping the volume, a
+// cancelled load, window / level by mouse, the linked crosshair, orientation letters, layouts,
+// presets and undo, and a session saved and restored to the same image.
+#include <QApplication>
+#include <QProgressDialog>
+#include <QStandardPaths>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QTimer>
+#include <QUndoStack>
+#include <QtTest>
+
+#include "QVTKOpenGLNativeWidget.h"
+#include "app/gui/LoadController.h"
+#include "app/gui/MainWindow.h"
+#include "app/gui/SliceView.h"
+#include "app/gui/Theme.h"
+#include "app/gui/View3D.h"
+#include "app/gui/ViewGrid.h"
+#include "app/gui/VolumeDocument.h"
+#include "plugins/RenderingTessera/vtkTesseraVolumeMapper.h"
+#include "vtkCamera.h"
+#include "vtkImageData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkUnsignedCharArray.h"
+
+using namespace tessera::gui;
+
+namespace {
+
+const QString kData = TESSERA_SHARED_DATA_DIR;
+
+// The 3D view's pixels (RGB) as the render window holds them after a full-quality render.
+std::vector<unsigned char> pixels(View3D* view) {
+  vtkRenderWindow* w = view->renderWindow();
+  w->Render();
+  const int* size = w->GetSize();
+  vtkNew<vtkUnsignedCharArray> data;
+  w->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 0, data);
+  return {data->GetPointer(0), data->GetPointer(0) + data->GetNumberOfValues()};
+}
+
+double nonBlackFraction(const std::vector<unsigned char>& p) {
+  std::size_t lit = 0;
+  for (std::size_t i = 0; i + 2 < p.size(); i += 3) lit += (p[i] + p[i + 1] + p[i + 2]) > 60 ? 1 : 0;
+  return double(lit) / double(p.size() / 3);
+}
+
+void saveScreenshot(QWidget* w, const QString& name) {
+  const QString dir = qEnvironmentVariable("TESSERA_TEST_IMAGES");
+  if (dir.isEmpty()) return;
+  QDir().mkpath(dir);
+  w->grab().save(dir + "/" + name + ".png");
+}
+
+}  // namespace
+
+class MainWindowTest : public QObject {
+  Q_OBJECT
+
+ private:
+  std::unique_ptr<MainWindow> window_;
+  QTemporaryDir dir_;
+
+  void loadJ2k() {
+    const QString path = kData + "/ct-j2k-siemens20";
+    QVERIFY2(QFileInfo::exists(path), "the shared test data (../shared/data) must be present");
+    window_->openPath(path);
+    QVERIFY(window_->document()->hasVolume());
+  }
+
+ private slots:
+  void initTestCase() {
+    QStandardPaths::setTestModeEnabled(true);
+    qputenv("TESSERA_NO_DIALOGS", "1");
+    window_ = std::make_unique<MainWindow>(false);
+    window_->setAutosavePath(dir_.filePath("autosave.tessera-session"));
+    window_->resize(1400, 900);
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+  }
+
+  void loadsASeriesAndRendersIt() {
+    loadJ2k();
+    VolumeDocument* doc = window_->document();
+    QCOMPARE(doc->volume()->dims().x, 512);
+    QCOMPARE(doc->volume()->dims().z, 20);
+    QCOMPARE(QString::fromStdString(doc->loaded().units), QString("HU"));
+    QVERIFY(!doc->transfer().opacity.empty());  // a CT preset was applied
+    const auto p = pixels(window_->view3D());
+    QVERIFY2(nonBlackFraction(p) > 0.02, "the 3D view shows the volume");
+    QVERIFY(window_->view3D()->mapper()->GetBrickBuildCount() >= 1);
+    saveScreenshot(window_.get(), "main-window-j2k");
+  }
+
+  void failedLoadKeepsTheVolume() {
+    const auto before = window_->document()->volume();
+    window_->openPath(kData + "/dicom-edge/MR_truncated.dcm");
+    QVERIFY2(window_->lastError().contains("truncated"), qPrintable(window_->lastError()));
+    QCOMPARE(window_->document()->volume(), before);
+    window_->openPath(dir_.filePath("no-such-file.nrrd"));
+    QVERIFY(window_->lastError().contains("no-such-file.nrrd"));
+    QCOMPARE(window_->document()->volume(), before);
+  }
+
+  void cancellingALongLoadKeepsTheVolume() {
+    const auto before = window_->document()->volume();
+    // Press Cancel on every progress dialog as soon as it shows (the scan's, then the read's).
+    QTimer poll;
+    bool cancelled = false;
+    connect(&poll, &QTimer::timeout, [&] {
+      for (QWidget* w : QApplication::topLevelWidgets())
+        if (auto* d = qobject_cast<QProgressDialog*>(w); d && d->isVisible() && !d->wasCanceled()) {
+          d->cancel();
+          cancelled = true;
+        }
+    });
+    poll.start(20);
+    window_->openPath(kData + "/ct-chest-lidc0314");  // 275 slices: seconds to read
+    poll.stop();
+    QVERIFY(cancelled);
+    QCOMPARE(window_->document()->volume(), before);
+  }
+
+  void windowLevelFollowsTheMouse() {
+    SliceView* axial = window_->sliceView(0);
+    const double w0 = window_->document()->window(), l0 = window_->document()->level();
+    const QPoint c = axial->rect().center();
+    QTest::mousePress(axial, Qt::LeftButton, Qt::NoModifier, c);
+    QMouseEvent move(QEvent::MouseMove, c + QPoint(60, -40), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(axial, &move);
+    QTest::mouseRelease(axial, Qt::LeftButton, Qt::NoModifier, c + QPoint(60, -40));
+    QVERIFY(window_->document()->window() > w0);  // right: wider
+    QVERIFY(window_->document()->level() != l0);
+  }
+
+  void clickMovesTheCrosshairAndTheOtherViewsFollow() {
+    VolumeDocument* doc = window_->document();
+    SliceView* axial = window_->sliceView(0);
+    SliceView* coronal = window_->sliceView(1);
+    const glm::dvec3 before = doc->crosshair();
+    const QPoint at = axial->rect().center() + QPoint(50, 30);
+    QTest::mouseClick(axial, Qt::LeftButton, Qt::NoModifier, at);
+    const glm::dvec3 after = doc->crosshair();
+    QVERIFY(glm::length(after - before) > 1.0);
+    QVERIFY(std::abs(after.z - before.z) < 1e-6);  // an axial click stays on its slice
+    double fp[3];
+    coronal->renderer()->GetActiveCamera()->GetFocalPoint(fp);
+    QVERIFY2(std::abs(fp[1] - after.y) < 1e-6, "the coronal view moved to the crosshair's y");
+    const double z0 = doc->crosshair().z;
+    axial->scroll(3);
+    QVERIFY(doc->crosshair().z > z0);
+  }
+
+  void orientationLettersAreRadiological() {
+    QCOMPARE(window_->sliceView(0)->orientationLetters(), QStringList({"R", "L", "A", "P"}));
+    QCOMPARE(window_->sliceView(1)->orientationLetters(), QStringList({"R", "L", "S", "I"}));
+    QCOMPARE(window_->sliceView(2)->orientationLetters(), QStringList({"A", "P", "S", "I"}));
+  }
+
+  void layoutsAndMaximise() {
+    ViewGrid* grid = window_->viewGrid();
+    grid->setLayoutMode(Layout::Single);
+    QVERIFY(window_->view3D()->isVisible());
+    QVERIFY(!window_->sliceView(0)->isVisible());
+    grid->setLayoutMode(Layout::OnePlusThree);
+    QVERIFY(window_->sliceView(2)->isVisible());
+    saveScreenshot(window_.get(), "main-window-1plus3");
+    QTest::mouseDClick(window_->sliceView(1), Qt::LeftButton);
+    QCOMPARE(grid->maximised(), static_cast<QWidget*>(window_->sliceView(1)));
+    QVERIFY(!window_->view3D()->isVisible());
+    QTest::mouseDClick(window_->sliceView(1), Qt::LeftButton);
+    QVERIFY(window_->view3D()->isVisible());
+    grid->setLayoutMode(Layout::Grid);
+  }
+
+  void presetAndUndo() {
+    VolumeDocument* doc = window_->document();
+    const tessera::transfer::TransferFunction original = doc->transfer();
+    tessera::transfer::TransferFunction edited = original;
+    edited.opacity.push_back({3000.0, 1.0});
+    doc->editTransfer(original, edited, "test edit");
+    QCOMPARE(doc->transfer() == edited, true);
+    doc->undoStack()->undo();
+    QCOMPARE(doc->transfer() == original, true);
+    doc->undoStack()->redo();
+    QCOMPARE(doc->transfer() == edited, true);
+    doc->undoStack()->undo();
+  }
+
+  void sessionRestoresTheSameImage() {
+    View3D* view = window_->view3D();
+    view->standardView("left");
+    const auto before = pixels(view);
+    const SessionState saved = window_->currentState();
+    const QString path = dir_.filePath("test.tessera-session");
+    QVERIFY(window_->saveSessionTo(path));
+    // Change everything the session holds.
+    view->standardView("superior");
+    tessera::transfer::TransferFunction other = window_->document()->transfer();
+    other.opacity = {{-1000, 0.0}, {0, 0.3}};
+    window_->document()->setTransfer(other);
+    window_->document()->setWindowLevel(10, 10);
+    QVERIFY(pixels(view) != before);
+    window_->openSession(path);
+    QCOMPARE(window_->document()->window(), saved.window);
+    QCOMPARE(window_->document()->transfer() == saved.scene.transfer, true);
+    const auto after = pixels(view);
+    QCOMPARE(after.size(), before.size());
+    std::size_t differ = 0;
+    int maxDiff = 0;
+    for (std::size_t i = 0; i < after.size(); ++i) {
+      differ += after[i] != before[i];
+      maxDiff = std::max(maxDiff, std::abs(int(after[i]) - int(before[i])));
+    }
+    qInfo() << "session image: values differing" << differ << "of" << after.size() << "max" << maxDiff;
+    if (differ) {
+      const int* size = view->renderWindow()->GetSize();
+      const QString dir = qEnvironmentVariable("TESSERA_TEST_IMAGES");
+      if (!dir.isEmpty()) {
+        QImage(before.data(), size[0], size[1], size[0] * 3, QImage::Format_RGB888).mirrored().save(dir + "/session-before.png");
+        QImage(after.data(), size[0], size[1], size[0] * 3, QImage::Format_RGB888).mirrored().save(dir + "/session-after.png");
+      }
+    }
+    QVERIFY2(after == before, "the restored session renders the same image");
+  }
+
+  void autosaveWritesASessionThatLoads() {
+    window_->document()->setWindowLevel(123, 45);
+    window_->autosaveNow();
+    const SessionState s = loadSession(dir_.filePath("autosave.tessera-session"));
+    QCOMPARE(s.window, 123.0);
+  }
+
+  void cleanupTestCase() { window_.reset(); }
+};
+
+int main(int argc, char** argv) {
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  tessera::gui::applyDarkTheme(app);
+  MainWindowTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "MainWindowTest.moc"
