@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# Sets the machine up (scripts/setup.sh), then renders the sample CT head with the bone preset
-# (resources/scenes/ct-head-bone.json) to out/ct-head-bone.png and prints the PNG's absolute path as the
-# last line of its output.
+# Sets the machine up (scripts/setup.sh), then opens the sample CT head with the bone preset
+# (resources/scenes/ct-head-bone.json) in the application when a display is present; without one it
+# renders the scene to out/ct-head-bone.png and prints the PNG's absolute path as the last line.
 #
 # Environment: TESSERA_BUILD_DIR as for scripts/setup.sh.
 set -euo pipefail
@@ -33,10 +33,11 @@ render_headless() {
   printf '\n==> Rendered image:\n%s\n' "$image"
 }
 
-# With a display, main.sh will open the GUI on the same scene; the GUI arrives with issue 5. Until then
-# both branches render headless.
-if [[ -n ${DISPLAY:-} || -n ${WAYLAND_DISPLAY:-} ]]; then
-  render_headless
+# With a display: the application on the same scene (the CT head, bone preset, anterior view).
+gui=$build_dir/app/gui/tessera
+if [[ -n ${DISPLAY:-} || -n ${WAYLAND_DISPLAY:-} ]] && [[ -x $gui ]]; then
+  printf '\n==> Opening %s in Tessera\n' "${scene#"$root"/}"
+  exec "$gui" "$scene"
 else
   render_headless
 fi

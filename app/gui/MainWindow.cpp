@@ -40,6 +40,7 @@
 #include "app/gui/View3D.h"
 #include "app/gui/ViewGrid.h"
 #include "app/gui/VolumeDocument.h"
+#include "core/render/CameraFit.h"
 #include "core/util/Error.h"
 #include "plugins/RenderingTessera/vtkTesseraVolumeMapper.h"
 
@@ -282,6 +283,10 @@ void MainWindow::openPath(const QString& path) {
     openSession(path);
     return;
   }
+  if (lower.endsWith(".json")) {
+    openScene(path);
+    return;
+  }
   loader_->open(path);
 }
 
@@ -446,6 +451,16 @@ SessionState MainWindow::currentState() const {
 void MainWindow::restoreState(const SessionState& s) {
   doc_->setTransfer(s.scene.transfer);
   doc_->setAppearance(s.scene.appearance);
+  if (!s.hasUi) {  // a bare scene: its view, and the volume's own defaults for the rest
+    if (!s.scene.view.clipPlanes.empty()) statusBar()->showMessage(tr("The scene's clip planes are not shown as a crop box"), 8000);
+    if (const auto& f = s.scene.cameraFit)  // fitted to the volume now that it is in
+      view3d_->setCamera(render::fitCamera(doc_->volume()->geometry(), f->view, f->zoom, f->azimuth, f->elevation,
+                                           f->parallel, f->viewAngle));
+    else
+      view3d_->setCamera(s.scene.view.camera);
+    doc_->undoStack()->clear();
+    return;
+  }
   doc_->setPresetName(s.preset);
   doc_->setWindowLevel(s.window, s.level);
   doc_->setCropBounds(s.cropBounds, s.cropEnabled);
@@ -469,19 +484,34 @@ bool MainWindow::saveSessionTo(const QString& path) {
   }
 }
 
+void MainWindow::restoreWithVolume(const SessionState& s) {
+  const bool sameVolume = doc_->hasVolume() && doc_->source().path == s.scene.volume.path &&
+                          doc_->source().series == s.scene.volume.series;
+  if (sameVolume) {
+    restoreState(s);
+    return;
+  }
+  pendingRestore_ = s;
+  restorePending_ = true;
+  loader_->openSource(s.scene.volume);
+  restorePending_ = false;  // loaded and restored, or failed / cancelled: nothing is pending now
+}
+
 void MainWindow::openSession(const QString& path) {
   try {
-    const SessionState s = loadSession(path);
-    const bool sameVolume = doc_->hasVolume() && doc_->source().path == s.scene.volume.path &&
-                            doc_->source().series == s.scene.volume.series;
-    if (sameVolume) {
-      restoreState(s);
-      return;
-    }
-    pendingRestore_ = s;
-    restorePending_ = true;
-    loader_->openSource(s.scene.volume);
-    if (restorePending_ && !loader_->busy()) restorePending_ = false;  // the load failed or was cancelled
+    restoreWithVolume(loadSession(path));
+  } catch (const util::Error& e) {
+    onFailed(QString::fromStdString(e.what()));
+  }
+}
+
+void MainWindow::openScene(const QString& path) {
+  try {
+    SessionState s;
+    s.scene = io::loadScene(path.toStdString());
+    s.hasUi = false;
+    if (s.scene.volume.format == "fixture") throw util::Error(path.toStdString(), "volume", "a fixture scene has no volume file to open");
+    restoreWithVolume(s);
   } catch (const util::Error& e) {
     onFailed(QString::fromStdString(e.what()));
   }

@@ -35,11 +35,15 @@ class MainWindow : public QMainWindow {
 
   void openPath(const QString& path);
   void openSession(const QString& path);
+  // A scene file (docs/scene-format.md): its volume, transfer function, shading and camera.
+  void openScene(const QString& path);
   bool saveSessionTo(const QString& path);
   void applyPresetByName(const QString& name);
 
   SessionState currentState() const;
   void restoreState(const SessionState& state);
+  // Loads the state's volume unless it is the one open, then restores the rest.
+  void restoreWithVolume(const SessionState& state);
 
   // For tests and the help dialog.
   VolumeDocument* document() const { return doc_; }

@@ -17,6 +17,7 @@ namespace tessera::gui {
 
 struct SessionState {
   io::Scene scene;
+  bool hasUi = true;  // false for a bare scene (a scene file, an exported image): only its view applies
   QString layout = "2x2";
   double window = 400.0, level = 40.0;
   std::array<double, 6> cropBounds{};

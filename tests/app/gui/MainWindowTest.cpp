@@ -227,6 +227,16 @@ class MainWindowTest : public QObject {
     QVERIFY2(after == before, "the restored session renders the same image");
   }
 
+  void sceneFileOpensItsVolumeAndView() {
+    window_->openPath(QString(TESSERA_SOURCE_DIR) + "/tests/scenes/ct-j2k-dicom.json");
+    QVERIFY2(window_->lastError().isEmpty() || !window_->lastError().contains("ct-j2k-dicom"), qPrintable(window_->lastError()));
+    // The scene's camera: fitted from above (superior), so the view direction is -z.
+    double dop[3];
+    window_->view3D()->renderer()->GetActiveCamera()->GetDirectionOfProjection(dop);
+    QVERIFY2(dop[2] < -0.99, "a superior view looks down the patient's axis");
+    QCOMPARE(window_->document()->transfer().opacity.size(), std::size_t(4));
+  }
+
   void autosaveWritesASessionThatLoads() {
     window_->document()->setWindowLevel(123, 45);
     window_->autosaveNow();
