@@ -7,6 +7,7 @@ find_package(OpenImageIO CONFIG REQUIRED)
 find_package(GDCM REQUIRED CONFIG)
 add_subdirectory(io)
 add_subdirectory(image)
+add_subdirectory(export)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
@@ -20,6 +21,8 @@ if(TESSERA_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   file(GLOB_RECURSE TESSERA_APP_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/app/*Test.cpp)
+  # The GUI's tests are Qt Test programs of their own (app/gui/CMakeLists.txt).
+  list(FILTER TESSERA_APP_TEST_SOURCES EXCLUDE REGEX "/tests/app/gui/")
   file(GLOB_RECURSE TESSERA_APP_TEST_SUPPORT CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/app/*/support/*.cpp)
   add_executable(tessera_app_tests ${TESSERA_APP_TEST_SOURCES} ${TESSERA_APP_TEST_SUPPORT})
   # An independent reading of the shared DICOM files (pydicom), made at build time for DicomReaderTest.
@@ -33,7 +36,7 @@ if(TESSERA_BUILD_TESTS)
   add_custom_target(tessera_dicom_reference ALL DEPENDS ${TESSERA_DICOM_REFERENCE})
   add_dependencies(tessera_app_tests tessera_dicom_reference)
   target_include_directories(tessera_app_tests PRIVATE ${PROJECT_SOURCE_DIR} ${GDCM_INCLUDE_DIRS})
-  target_link_libraries(tessera_app_tests PRIVATE tessera_image tessera_loaders OpenImageIO::OpenImageIO ZLIB::ZLIB
+  target_link_libraries(tessera_app_tests PRIVATE tessera_image tessera_export tessera_loaders OpenImageIO::OpenImageIO ZLIB::ZLIB
                         VTK::IOImage VTK::CommonDataModel gdcmMSFF
                         GTest::gtest_main)
   target_compile_definitions(tessera_app_tests PRIVATE TESSERA_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"

@@ -53,7 +53,7 @@ if(TESSERA_BUILD_TESTS)
            COMMAND ${_run} "-DARGS=${_out}/no-such-scene.json|-o|${_out}/none.png"
                    "-DNO_FILES=${_out}/none.png" -DEXIT=1 "-DSTDERR=no-such-scene\\.json" ${_script})
   add_test(NAME tessera_render.bad_arguments
-           COMMAND ${_run} "-DARGS=${_scenes}/sphere-small.json|-o|${_out}/bad.tiff" -DEXIT=2 "-DSTDERR=Usage:"
+           COMMAND ${_run} "-DARGS=${_scenes}/sphere-small.json|-o|${_out}/bad.jpg" -DEXIT=2 "-DSTDERR=Usage:"
                    ${_script})
   add_test(NAME tessera_render.version
            COMMAND ${_run} "-DARGS=--version" -DEXIT=0 "-DSTDOUT=tessera-render ${PROJECT_VERSION}" ${_script})

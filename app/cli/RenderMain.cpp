@@ -47,11 +47,12 @@ scene may name: DICOM, NIfTI, MetaImage, NRRD, raw, image stacks) to NRRD.
 Output (the format follows the extension):
   -o, --output FILE       .png  8-bit RGB, the image composited over the background
                                 (straight-alpha RGBA with --alpha)
+                          .tif  16-bit RGB the same way (RGBA with --alpha)
                           .exr  float32 RGBA, premultiplied, exact
                           .pfm  float32 premultiplied RGB, plus FILE's .alpha.pfm with alpha
   --depth FILE.pfm        also write the depth (ray distance of the first contribution; +inf: none)
-  --background R,G,B      PNG background, each in [0, 1] (default 0,0,0)
-  --alpha                 PNG with straight alpha instead of compositing over the background
+  --background R,G,B      PNG / TIFF background, each in [0, 1] (default 0,0,0)
+  --alpha                 PNG / TIFF with straight alpha instead of compositing over the background
   --save-volume FILE      also (or, without -o, only) write the loaded volume as NRRD: .nrrd attached,
                           .nhdr with the voxels in FILE's .raw; the geometry is kept (LPS)
 Rendering:
@@ -247,16 +248,16 @@ bool parseArguments(int argc, char** argv, Arguments& args, std::string& error) 
   args.scene = scenes.front();
   if (args.output.empty() && !args.saveVolume.empty()) return true;  // conversion only
   if (args.output.empty()) {
-    error = "missing the output file (-o out.png, out.exr or out.pfm)";
+    error = "missing the output file (-o out.png, out.tif, out.exr or out.pfm)";
     return false;
   }
   const std::optional<ImageFormat> format = imageFormatFor(args.output);
   if (!format) {
-    error = "-o: the output must end in .png, .exr or .pfm, got '" + args.output.string() + "'";
+    error = "-o: the output must end in .png, .tif, .tiff, .exr or .pfm, got '" + args.output.string() + "'";
     return false;
   }
-  if (*format != ImageFormat::Png && (args.alpha || args.background)) {
-    error = "--alpha and --background apply to .png output only (.exr and .pfm keep premultiplied RGBA)";
+  if (*format != ImageFormat::Png && *format != ImageFormat::Tiff && (args.alpha || args.background)) {
+    error = "--alpha and --background apply to .png and .tif output only (.exr and .pfm keep premultiplied RGBA)";
     return false;
   }
   if (!args.depth.empty() && imageFormatFor(args.depth) != ImageFormat::Pfm) {

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <memory>
 #include <string>
 #include <system_error>
@@ -26,10 +27,44 @@ namespace fs = std::filesystem;
   throw util::Error(file.string(), "", reason);
 }
 
-std::uint8_t quantize(double v) {
+// [0, 1] to [0, maxCode], rounded; NaN and negatives to 0.
+template <typename T>
+T quantize(double v) {
+  constexpr double maxCode = double(std::numeric_limits<T>::max());
   if (!(v > 0.0)) return 0;  // also NaN
-  if (v >= 1.0) return 255;
-  return std::uint8_t(std::lround(v * 255.0));
+  if (v >= 1.0) return std::numeric_limits<T>::max();
+  return T(std::lround(v * maxCode));
+}
+
+// RGB: the premultiplied colour over the background.
+template <typename T>
+std::vector<T> composited(const render::Image& image, const std::array<double, 3>& background) {
+  std::vector<T> out;
+  out.reserve(std::size_t(image.width) * std::size_t(image.height) * 3);
+  for (std::size_t p = 0; p + 3 < image.rgba.size(); p += 4) {
+    double a = image.rgba[p + 3];
+    a = a >= 0.0 ? std::min(a, 1.0) : 0.0;  // NaN counts as transparent
+    for (int c = 0; c < 3; ++c)
+      out.push_back(quantize<T>(double(image.rgba[p + c]) + (1.0 - a) * background[c]));
+  }
+  return out;
+}
+
+// RGBA: colour divided by alpha (straight alpha).
+template <typename T>
+std::vector<T> straight(const render::Image& image) {
+  std::vector<T> out;
+  out.reserve(image.rgba.size());
+  for (std::size_t p = 0; p + 3 < image.rgba.size(); p += 4) {
+    const double a = image.rgba[p + 3];
+    if (!(a > 0.0)) {  // transparent (or NaN): no colour to recover
+      out.insert(out.end(), {0, 0, 0, 0});
+      continue;
+    }
+    for (int c = 0; c < 3; ++c) out.push_back(quantize<T>(double(image.rgba[p + c]) / std::min(a, 1.0)));
+    out.push_back(quantize<T>(a));
+  }
+  return out;
 }
 
 void requireConsistent(const fs::path& file, const render::Image& image) {
@@ -40,7 +75,7 @@ void requireConsistent(const fs::path& file, const render::Image& image) {
 }
 
 void writeWithOiio(const fs::path& file, int width, int height, int channels, OIIO::TypeDesc type,
-                   const void* pixels, bool unassociatedAlpha) {
+                   const void* pixels, bool unassociatedAlpha, const ImageWriteOptions& options) {
   const std::string name = file.string();
   std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(name);
   if (!out) fail(file, "OpenImageIO has no writer for this file: " + OIIO::geterror());
@@ -48,6 +83,7 @@ void writeWithOiio(const fs::path& file, int width, int height, int channels, OI
   spec.alpha_channel = channels == 4 ? 3 : -1;
   // Our PNG pixels are already straight alpha: OpenImageIO must not divide them by alpha again.
   if (unassociatedAlpha) spec.attribute("oiio:UnassociatedAlpha", 1);
+  for (const auto& [name, text] : options.attributes) spec.attribute(name, text);
   if (!out->open(name, spec)) fail(file, "cannot open for writing: " + out->geterror());
   if (!out->write_image(type, pixels)) {
     const std::string reason = out->geterror();
@@ -118,6 +154,7 @@ std::optional<ImageFormat> imageFormatFor(const fs::path& file) {
   std::string ext = file.extension().string();
   for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
   if (ext == ".png") return ImageFormat::Png;
+  if (ext == ".tif" || ext == ".tiff") return ImageFormat::Tiff;
   if (ext == ".exr") return ImageFormat::Exr;
   if (ext == ".pfm") return ImageFormat::Pfm;
   return std::nullopt;
@@ -127,15 +164,21 @@ std::vector<fs::path> writeImage(const fs::path& file, const render::Image& imag
                                  const ImageWriteOptions& options) {
   const std::optional<ImageFormat> format = imageFormatFor(file);
   if (!format)
-    fail(file, "unknown image format '" + file.extension().string() + "' (expected .png, .exr or .pfm)");
+    fail(file, "unknown image format '" + file.extension().string() +
+                   "' (expected .png, .tif, .tiff, .exr or .pfm)");
   switch (*format) {
     case ImageFormat::Png:
       writePng(file, image, options);
       return {file};
+    case ImageFormat::Tiff:
+      writeTiff(file, image, options);
+      return {file};
     case ImageFormat::Exr:
-      writeExr(file, image);
+      writeExr(file, image, options);
       return {file};
     case ImageFormat::Pfm:
+      if (!options.attributes.empty())
+        fail(file, "a PFM file cannot hold metadata (write .png, .tif or .exr to keep the attributes)");
       writePfm(file, image);
       return {file, alphaSidecarPath(file)};
   }
@@ -143,46 +186,41 @@ std::vector<fs::path> writeImage(const fs::path& file, const render::Image& imag
 }
 
 std::vector<std::uint8_t> toRgb8(const render::Image& image, const std::array<double, 3>& background) {
-  std::vector<std::uint8_t> out;
-  out.reserve(std::size_t(image.width) * std::size_t(image.height) * 3);
-  for (std::size_t p = 0; p + 3 < image.rgba.size(); p += 4) {
-    double a = image.rgba[p + 3];
-    a = a >= 0.0 ? std::min(a, 1.0) : 0.0;  // NaN counts as transparent
-    for (int c = 0; c < 3; ++c)
-      out.push_back(quantize(double(image.rgba[p + c]) + (1.0 - a) * background[c]));
-  }
-  return out;
+  return composited<std::uint8_t>(image, background);
 }
-
 std::vector<std::uint8_t> toStraightRgba8(const render::Image& image) {
-  std::vector<std::uint8_t> out;
-  out.reserve(image.rgba.size());
-  for (std::size_t p = 0; p + 3 < image.rgba.size(); p += 4) {
-    const double a = image.rgba[p + 3];
-    if (!(a > 0.0)) {  // transparent (or NaN): no colour to recover
-      out.insert(out.end(), {0, 0, 0, 0});
-      continue;
-    }
-    for (int c = 0; c < 3; ++c) out.push_back(quantize(double(image.rgba[p + c]) / std::min(a, 1.0)));
-    out.push_back(quantize(a));
-  }
-  return out;
+  return straight<std::uint8_t>(image);
+}
+std::vector<std::uint16_t> toRgb16(const render::Image& image, const std::array<double, 3>& background) {
+  return composited<std::uint16_t>(image, background);
+}
+std::vector<std::uint16_t> toStraightRgba16(const render::Image& image) {
+  return straight<std::uint16_t>(image);
 }
 
 void writePng(const fs::path& file, const render::Image& image, const ImageWriteOptions& options) {
   requireConsistent(file, image);
-  if (options.alpha) {
-    const std::vector<std::uint8_t> pixels = toStraightRgba8(image);
-    writeWithOiio(file, image.width, image.height, 4, OIIO::TypeDesc::UINT8, pixels.data(), true);
-  } else {
-    const std::vector<std::uint8_t> pixels = toRgb8(image, options.background);
-    writeWithOiio(file, image.width, image.height, 3, OIIO::TypeDesc::UINT8, pixels.data(), false);
-  }
+  const OIIO::TypeDesc type = OIIO::TypeDesc::UINT8;
+  if (options.alpha)
+    writeWithOiio(file, image.width, image.height, 4, type, toStraightRgba8(image).data(), true, options);
+  else
+    writeWithOiio(file, image.width, image.height, 3, type, toRgb8(image, options.background).data(), false,
+                  options);
 }
 
-void writeExr(const fs::path& file, const render::Image& image) {
+void writeTiff(const fs::path& file, const render::Image& image, const ImageWriteOptions& options) {
   requireConsistent(file, image);
-  writeWithOiio(file, image.width, image.height, 4, OIIO::TypeDesc::FLOAT, image.rgba.data(), false);
+  const OIIO::TypeDesc type = OIIO::TypeDesc::UINT16;
+  if (options.alpha)
+    writeWithOiio(file, image.width, image.height, 4, type, toStraightRgba16(image).data(), true, options);
+  else
+    writeWithOiio(file, image.width, image.height, 3, type, toRgb16(image, options.background).data(), false,
+                  options);
+}
+
+void writeExr(const fs::path& file, const render::Image& image, const ImageWriteOptions& options) {
+  requireConsistent(file, image);
+  writeWithOiio(file, image.width, image.height, 4, OIIO::TypeDesc::FLOAT, image.rgba.data(), false, options);
 }
 
 fs::path alphaSidecarPath(const fs::path& file) {

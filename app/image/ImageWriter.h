@@ -5,6 +5,8 @@
 //   .png  8-bit, through OpenImageIO. Default: RGB, the premultiplied colour composited over a background
 //         (C + (1 - A) * background). With `alpha`: straight (un-premultiplied) RGBA, colour C / A where
 //         A > 0 and 0 where A == 0, clamped to [0, 1]. Values are written as they are (no sRGB encoding).
+//   .tif / .tiff  16-bit (uint16) TIFF through OpenImageIO, zip-compressed, with the same two choices as
+//         PNG: RGB over the background, or straight RGBA (marked as unassociated alpha in the file).
 //   .exr  float32 RGBA, premultiplied (OpenEXR's convention), exactly the image's values, through
 //         OpenImageIO; never half.
 //   .pfm  our own writer, because the format is trivial and exact: a 'PF' colour file with the
@@ -12,26 +14,33 @@
 //         little-endian (scale -1.0) with rows from bottom to top as the format requires. Together they
 //         hold the premultiplied RGBA bit for bit; readPfm / readPfmPair read them back (tests).
 // A depth channel can be written as a 'Pf' file as well (+infinity where no sample contributed).
+// Metadata: ImageWriteOptions::attributes go to OpenImageIO as string attributes under the names given
+// (PNG: tEXt chunks; EXR: string attributes; TIFF: only the names TIFF has tags for, such as
+// ImageDescription, DocumentName, Software - OpenImageIO drops any other name there). PFM holds none.
 // Every failure (unknown extension, unwritable folder, codec error, malformed PFM) is util::Error naming
 // the file.
 #include <array>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "core/render/Image.h"
 
 namespace tessera::app {
 
-enum class ImageFormat { Png, Exr, Pfm };
+enum class ImageFormat { Png, Tiff, Exr, Pfm };
 
 // The format a file name asks for (its extension, any case); nullopt when it is none of ours.
 std::optional<ImageFormat> imageFormatFor(const std::filesystem::path& file);
 
 struct ImageWriteOptions {
-  std::array<double, 3> background{0.0, 0.0, 0.0};  // PNG without alpha only
-  bool alpha = false;                               // PNG: straight RGBA instead of RGB over background
+  std::array<double, 3> background{0.0, 0.0, 0.0};  // PNG / TIFF without alpha only
+  bool alpha = false;  // PNG / TIFF: straight RGBA instead of RGB over the background
+  // (OpenImageIO attribute name, text) pairs written with the pixels; a PFM refuses them (util::Error).
+  std::vector<std::pair<std::string, std::string>> attributes;
 };
 
 // Writes the image in the format of the file's extension; returns every file written (main file first:
@@ -41,7 +50,10 @@ std::vector<std::filesystem::path> writeImage(const std::filesystem::path& file,
 
 void writePng(const std::filesystem::path& file, const render::Image& image,
               const ImageWriteOptions& options);
-void writeExr(const std::filesystem::path& file, const render::Image& image);
+void writeTiff(const std::filesystem::path& file, const render::Image& image,
+               const ImageWriteOptions& options);
+void writeExr(const std::filesystem::path& file, const render::Image& image,
+              const ImageWriteOptions& options = {});
 // Writes file ('PF', premultiplied RGB) and alphaSidecarPath(file) ('Pf', alpha).
 void writePfm(const std::filesystem::path& file, const render::Image& image);
 // A 'Pf' file of the depth channel.
@@ -49,10 +61,12 @@ void writeDepthPfm(const std::filesystem::path& file, const render::Image& image
 // out.pfm -> out.alpha.pfm
 std::filesystem::path alphaSidecarPath(const std::filesystem::path& file);
 
-// The 8-bit pixels writePng hands to OpenImageIO, row-major from the top: RGB over the background, or
-// straight RGBA.
+// The pixels writePng (8-bit) and writeTiff (16-bit) hand to OpenImageIO, row-major from the top: RGB
+// over the background, or straight RGBA; values in [0, 1] map to [0, 255] or [0, 65535], rounded.
 std::vector<std::uint8_t> toRgb8(const render::Image& image, const std::array<double, 3>& background);
 std::vector<std::uint8_t> toStraightRgba8(const render::Image& image);
+std::vector<std::uint16_t> toRgb16(const render::Image& image, const std::array<double, 3>& background);
+std::vector<std::uint16_t> toStraightRgba16(const render::Image& image);
 
 // One PFM file: 1 ('Pf') or 3 ('PF') interleaved float channels, rows from the top in memory.
 struct PfmImage {

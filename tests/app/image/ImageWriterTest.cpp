@@ -56,7 +56,9 @@ TEST(ImageWriter, FormatFromExtension) {
   EXPECT_EQ(imageFormatFor("a/out.png"), ImageFormat::Png);
   EXPECT_EQ(imageFormatFor("OUT.EXR"), ImageFormat::Exr);
   EXPECT_EQ(imageFormatFor("x.Pfm"), ImageFormat::Pfm);
-  EXPECT_FALSE(imageFormatFor("x.tiff"));
+  EXPECT_EQ(imageFormatFor("x.tiff"), ImageFormat::Tiff);
+  EXPECT_EQ(imageFormatFor("x.TIF"), ImageFormat::Tiff);
+  EXPECT_FALSE(imageFormatFor("x.jpg"));
   EXPECT_FALSE(imageFormatFor("png"));
   EXPECT_EQ(alphaSidecarPath("dir/out.pfm"), fs::path("dir/out.alpha.pfm"));
   EXPECT_THROW(writeImage(scratch("x.jpg"), sample(2, 2)), util::Error);
@@ -192,7 +194,7 @@ TEST(ImageWriter, PngStraightAlphaUnpremultipliesSafely) {
 
 TEST(ImageWriter, ErrorsNameTheFile) {
   const fs::path nowhere = scratch("no-such-folder") / "out";
-  for (const char* ext : {".png", ".exr", ".pfm"}) {
+  for (const char* ext : {".png", ".tif", ".exr", ".pfm"}) {
     const fs::path file = fs::path(nowhere.string() + ext);
     try {
       writeImage(file, sample(2, 2));
@@ -202,6 +204,71 @@ TEST(ImageWriter, ErrorsNameTheFile) {
     }
   }
   EXPECT_THROW(writePng(scratch("empty.png"), Image(), {}), util::Error);
+  EXPECT_THROW(writeTiff(scratch("empty.tif"), Image(), {}), util::Error);
+}
+
+TEST(ImageWriter, TiffIsSixteenBitOverTheBackground) {
+  Image img(2, 1);
+  float* p = img.pixel(0, 0);
+  p[0] = 0.25f, p[1] = 0.0f, p[2] = 0.0f, p[3] = 0.5f;
+  ImageWriteOptions options;
+  options.background = {0.0, 0.0, 1.0};
+  const std::vector<std::uint16_t> rgb = toRgb16(img, options.background);
+  EXPECT_EQ(rgb, (std::vector<std::uint16_t>{16384, 0, 32768, 0, 0, 65535})) << "C + (1 - A) * background";
+
+  const fs::path file = scratch("over.tiff");
+  writeImage(file, img, options);
+  auto in = OIIO::ImageInput::open(file.string());
+  ASSERT_TRUE(in) << OIIO::geterror();
+  EXPECT_STREQ(in->format_name(), "tiff");
+  ASSERT_EQ(in->spec().nchannels, 3);
+  EXPECT_EQ(in->spec().format, OIIO::TypeDesc::UINT16);
+  std::vector<std::uint16_t> back(6);
+  ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT16, back.data()));
+  EXPECT_EQ(back, rgb);
+}
+
+TEST(ImageWriter, TiffStraightAlphaIsSixteenBitUnassociated) {
+  Image img(3, 1);
+  const float values[3][4] = {{0.25f, 0.1f, 0.0f, 0.5f}, {0.0f, 0.0f, 0.0f, 0.0f}, {1.0f, 1.0f, 1.0f, 1.0f}};
+  for (int x = 0; x < 3; ++x) std::memcpy(img.pixel(x, 0), values[x], sizeof values[x]);
+  const std::vector<std::uint16_t> rgba = toStraightRgba16(img);
+  EXPECT_EQ(rgba, (std::vector<std::uint16_t>{32768, 13107, 0, 32768, 0, 0, 0, 0, 65535, 65535, 65535, 65535}));
+
+  const fs::path file = scratch("straight.tif");
+  ImageWriteOptions options;
+  options.alpha = true;
+  writeTiff(file, img, options);
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  auto in = OIIO::ImageInput::open(file.string(), &config);
+  ASSERT_TRUE(in) << OIIO::geterror();
+  ASSERT_EQ(in->spec().nchannels, 4);
+  EXPECT_EQ(in->spec().format, OIIO::TypeDesc::UINT16);
+  EXPECT_EQ(in->spec().alpha_channel, 3);
+  EXPECT_EQ(in->spec().get_int_attribute("tiff:UnassociatedAlpha"), 1) << "marked as straight alpha";
+  std::vector<std::uint16_t> back(12);
+  ASSERT_TRUE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::UINT16, back.data()));
+  EXPECT_EQ(back, rgba);
+}
+
+// What OpenImageIO 2.4 keeps of string attributes: every name in PNG (tEXt) and EXR, only the names
+// with a TIFF tag in TIFF (the reason the export maps its keys per format).
+TEST(ImageWriter, AttributesReachTheFile) {
+  ImageWriteOptions options;
+  options.attributes = {{"tessera:test", "{\"a\": 1}"}, {"ImageDescription", "described"}, {"Software", "Tessera x"}};
+  for (const char* name : {"meta.png", "meta.tif", "meta.exr"}) {
+    const fs::path file = scratch(name);
+    writeImage(file, sample(3, 2), options);
+    auto in = OIIO::ImageInput::open(file.string());
+    ASSERT_TRUE(in) << OIIO::geterror();
+    const OIIO::ImageSpec& spec = in->spec();
+    EXPECT_EQ(spec.get_string_attribute("ImageDescription"), "described") << name;
+    EXPECT_EQ(spec.get_string_attribute("Software"), "Tessera x") << name;
+    const bool tiff = std::string(name).ends_with(".tif");
+    EXPECT_EQ(spec.get_string_attribute("tessera:test"), tiff ? "" : "{\"a\": 1}") << name;
+  }
+  EXPECT_THROW(writeImage(scratch("meta.pfm"), sample(2, 2), options), util::Error) << "PFM holds no metadata";
 }
 
 }  // namespace
