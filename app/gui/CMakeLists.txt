@@ -7,12 +7,14 @@ list(FILTER TESSERA_GUI_SOURCES EXCLUDE REGEX "/main\\.cpp$")
 add_library(tessera_gui STATIC ${TESSERA_GUI_SOURCES} ${PROJECT_SOURCE_DIR}/resources/tessera.qrc)
 set_target_properties(tessera_gui PROPERTIES AUTORCC ON)
 target_include_directories(tessera_gui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tessera_gui PUBLIC tessera_core tessera_loaders tessera_image Tessera::RenderingTessera
+target_link_libraries(tessera_gui PUBLIC tessera_core tessera_loaders tessera_image tessera_export Tessera::RenderingTessera
                       Qt5::Widgets Qt5::OpenGL Qt5::Concurrent
                       VTK::GUISupportQt VTK::InteractionWidgets VTK::InteractionImage VTK::InteractionStyle
                       VTK::ImagingCore VTK::RenderingImage VTK::RenderingAnnotation VTK::RenderingVolumeOpenGL2
                       VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingUI VTK::FiltersGeneral
                       VTK::FiltersSources OpenImageIO::OpenImageIO)
+target_compile_definitions(tessera_gui PRIVATE TESSERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/presets DESTINATION ${CMAKE_INSTALL_DATADIR}/tessera)
 vtk_module_autoinit(TARGETS tessera_gui MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle
                     VTK::RenderingFreeType VTK::RenderingUI)
 

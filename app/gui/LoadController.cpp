@@ -2,14 +2,10 @@
 // LoadController: worker thread + progress dialog + DICOM series choice.
 #include "app/gui/LoadController.h"
 
-#include <QApplication>
 #include <QDir>
-#include <QEventLoop>
 #include <QFileInfo>
-#include <QFutureWatcher>
-#include <QProgressDialog>
-#include <QtConcurrent>
 
+#include "app/gui/BackgroundTask.h"
 #include "app/gui/SeriesDialog.h"
 #include "app/io/Dicom.h"
 #include "core/util/Error.h"
@@ -18,12 +14,6 @@ namespace tessera::gui {
 namespace fs = std::filesystem;
 
 namespace {
-
-struct Outcome {
-  loaders::LoadedVolume volume;
-  QString error;
-  bool cancelled = false;
-};
 
 // What the window calls a volume: the DICOM series description when there is one, else the name.
 QString titleFor(const loaders::LoadedVolume& v, const fs::path& path) {
@@ -46,53 +36,15 @@ bool isDicomPath(const QString& path) {
 LoadController::LoadController(QWidget* parentWindow) : QObject(parentWindow), window_(parentWindow) {}
 
 bool LoadController::run(const QString& label, const Job& job, loaders::LoadedVolume& out) {
-  auto cancel = std::make_shared<std::atomic<bool>>(false);
-  auto fraction = std::make_shared<std::atomic<int>>(0);
-  QProgressDialog dialog(label, tr("Cancel"), 0, 1000, window_);
-  dialog.setWindowModality(Qt::WindowModal);
-  dialog.setMinimumDuration(300);
-  dialog.setAutoReset(false);
-  dialog.setAutoClose(false);
-  QFutureWatcher<Outcome> watcher;
-  QEventLoop loop;
-  connect(&watcher, &QFutureWatcher<Outcome>::finished, &loop, &QEventLoop::quit);
-  connect(&dialog, &QProgressDialog::canceled, [cancel] { cancel->store(true); });
-  QTimer poll;
-  connect(&poll, &QTimer::timeout, [&] {
-    if (dialog.wasCanceled()) cancel->store(true);  // Cancel pressed, Escape, or cancel() called
-    dialog.setValue(fraction->load());
-  });
-  poll.start(50);
-  watcher.setFuture(QtConcurrent::run([job, cancel, fraction]() {
-    Outcome o;
-    try {
-      o.volume = job([cancel, fraction](double f) {
-        fraction->store(int(std::clamp(f, 0.0, 1.0) * 1000.0));
-        return !cancel->load();
-      });
-    } catch (const util::Error& e) {
-      if (cancel->load() || e.reason() == "cancelled")
-        o.cancelled = true;
-      else
-        o.error = QString::fromStdString(e.what());
-    } catch (const std::bad_alloc&) {
-      o.error = QObject::tr("not enough memory for this volume");
-    } catch (const std::exception& e) {
-      o.error = QString::fromStdString(e.what());
-    }
-    return o;
-  }));
   busy_ = true;
-  loop.exec();
-  poll.stop();
+  loaders::LoadedVolume result;
+  const TaskResult r = runWithProgress(window_, label, [&](const TaskProgress& progress) { result = job(progress); });
   busy_ = false;
-  Outcome o = watcher.result();
-  if (!o.error.isEmpty()) {
-    emit failed(o.error);
+  if (!r.ok) {
+    if (!r.cancelled) emit failed(r.error);
     return false;
   }
-  if (o.cancelled) return false;
-  out = std::move(o.volume);
+  out = std::move(result);
   return true;
 }
 

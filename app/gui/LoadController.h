@@ -6,7 +6,6 @@
 // that loads, the series chooser asks which (thumbnail, description, images, size).
 #include <QObject>
 #include <QString>
-#include <atomic>
 #include <functional>
 
 #include "app/io/VolumeLoader.h"

@@ -33,6 +33,8 @@
 #include <QVBoxLayout>
 #include <cmath>
 
+#include "app/gui/BackgroundTask.h"
+#include "app/gui/ExportDialog.h"
 #include "app/gui/LoadController.h"
 #include "app/gui/RawDialog.h"
 #include "app/gui/SliceView.h"
@@ -40,6 +42,7 @@
 #include "app/gui/View3D.h"
 #include "app/gui/ViewGrid.h"
 #include "app/gui/VolumeDocument.h"
+#include "app/export/SceneRestore.h"
 #include "core/render/CameraFit.h"
 #include "core/util/Error.h"
 #include "plugins/RenderingTessera/vtkTesseraVolumeMapper.h"
@@ -287,13 +290,18 @@ void MainWindow::openPath(const QString& path) {
     openScene(path);
     return;
   }
+  if (lower.endsWith(".png") || lower.endsWith(".tif") || lower.endsWith(".tiff") || lower.endsWith(".exr")) {
+    openExportedImage(path);
+    return;
+  }
   loader_->open(path);
 }
 
 void MainWindow::openFileDialog() {
   const QString path = QFileDialog::getOpenFileName(
       this, tr("Open a volume"), QSettings().value("lastFolder").toString(),
-      tr("Volumes (*.dcm *.nrrd *.nhdr *.nii *.nii.gz *.mha *.mhd DICOMDIR *.tessera-session);;All files (*)"));
+      tr("Volumes, sessions and exported images (*.dcm *.nrrd *.nhdr *.nii *.nii.gz *.mha *.mhd DICOMDIR "
+         "*.tessera-session *.json *.png *.tif *.tiff *.exr);;All files (*)"));
   if (path.isEmpty()) return;
   QSettings().setValue("lastFolder", QFileInfo(path).absolutePath());
   openPath(path);
@@ -548,8 +556,67 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   event->accept();
 }
 
+exporting::PatientIdentifiers MainWindow::patientIdentifiers() const {
+  exporting::PatientIdentifiers p;
+  for (const auto& [key, value] : doc_->loaded().details) {
+    if (key == "Patient") p.name = value;
+    if (key == "Patient ID") p.id = value;
+  }
+  return p;
+}
+
+QStringList MainWindow::exportTo(const exporting::ExportRequest& request) {
+  if (!doc_->hasVolume()) return {};
+  io::Scene scene = currentState().scene;
+  const auto volume = doc_->volume();
+  const exporting::PatientIdentifiers patient = patientIdentifiers();
+  std::vector<std::filesystem::path> written;
+  const TaskResult r = runWithProgress(this, tr("Exporting %1").arg(QString::fromStdString(request.path.filename().string())),
+                                       [&](const TaskProgress& progress) {
+                                         written = exporting::exportImages(*volume, scene, request, &patient, progress);
+                                       });
+  if (!r.ok) {
+    if (!r.cancelled) onFailed(r.error);
+    return {};
+  }
+  QStringList files;
+  for (const auto& f : written) files << QString::fromStdString(f.string());
+  statusBar()->showMessage(files.size() == 1 ? tr("Exported %1").arg(files.front())
+                                             : tr("Exported %1 frames: %2 ...").arg(files.size()).arg(files.front()),
+                           10000);
+  return files;
+}
+
 void MainWindow::exportImage() {
-  statusBar()->showMessage(tr("Export is not available yet"), 5000);
+  if (!doc_->hasVolume()) return;
+  const QString suggested = QSettings().value("lastFolder").toString() + "/" +
+                            QFileInfo(QString::fromStdString(doc_->source().path.string())).completeBaseName() + ".png";
+  ExportDialog dialog(suggested, view3d_->size(), this);
+  if (dialog.exec() != QDialog::Accepted) return;
+  exportTo(dialog.request());
+}
+
+void MainWindow::openExportedImage(const QString& path) {
+  try {
+    const auto restored = exporting::restoreSceneFromImage(path.toStdString());
+    if (!restored) throw util::Error(path.toStdString(), "", "the image carries no Tessera scene (was it exported by Tessera?)");
+    SessionState s;
+    s.scene = restored->scene;
+    s.hasUi = false;
+    if (restored->volumeResolved && restored->scene.volume.format != "fixture") {
+      restoreWithVolume(s);
+    } else if (doc_->hasVolume()) {
+      // The image names its volume without a folder (privacy): apply its view to the open one.
+      restoreState(s);
+      statusBar()->showMessage(tr("Applied the view of %1 to the open volume").arg(QFileInfo(path).fileName()), 10000);
+    } else {
+      throw util::Error(path.toStdString(), "volume",
+                        "the image was rendered from '" + restored->scene.volume.path.filename().string() +
+                            "', which is not open: open that volume first, then the image");
+    }
+  } catch (const util::Error& e) {
+    onFailed(QString::fromStdString(e.what()));
+  }
 }
 
 }  // namespace tessera::gui

@@ -9,6 +9,7 @@
 #include <QTimer>
 #include <glm/glm.hpp>
 
+#include "app/export/ImageExport.h"
 #include "app/gui/SessionFile.h"
 #include "app/io/VolumeLoader.h"
 
@@ -37,6 +38,10 @@ class MainWindow : public QMainWindow {
   void openSession(const QString& path);
   // A scene file (docs/scene-format.md): its volume, transfer function, shading and camera.
   void openScene(const QString& path);
+  // An image Tessera exported: its embedded scene (transfer function, shading, camera) is restored.
+  void openExportedImage(const QString& path);
+  // Exports as the dialog would (tests call it directly); the files written, or none on failure.
+  QStringList exportTo(const exporting::ExportRequest& request);
   bool saveSessionTo(const QString& path);
   void applyPresetByName(const QString& name);
 
@@ -74,6 +79,7 @@ class MainWindow : public QMainWindow {
   void rebuildWindowMenu();
   void showShortcuts();
   void exportImage();
+  exporting::PatientIdentifiers patientIdentifiers() const;
   void openFileDialog();
   void openFolderDialog();
   void openRawDialog();

@@ -1,26 +1,93 @@
 // SPDX-License-Identifier: MIT
-// TransferPanel (placeholder until the editor lands).
+// TransferPanel: the editor wired to the document (preview, undoable edits, presets' shading and blend).
 #include "app/gui/TransferPanel.h"
 
-#include <QStringList>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QVBoxLayout>
 
+#include "app/gui/PresetLibrary.h"
+#include "app/gui/TransferFunctionEditor.h"
 #include "app/gui/VolumeDocument.h"
 
 namespace tessera::gui {
 
-TransferPanel::TransferPanel(VolumeDocument* doc, QWidget* parent) : QWidget(parent), doc_(doc) {}
+TransferPanel::TransferPanel(VolumeDocument* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(4, 4, 4, 4);
+  editor_ = new TransferFunctionEditor(this);
+  layout->addWidget(editor_, 1);
+  auto* row = new QHBoxLayout;
+  shade_ = new QCheckBox(tr("Shading"), this);
+  shade_->setChecked(doc_->appearance().shading.enabled);
+  blend_ = new QComboBox(this);
+  blend_->addItem(tr("Composite"), int(render::BlendMode::Composite));
+  blend_->addItem(tr("Maximum intensity (MIP)"), int(render::BlendMode::Maximum));
+  blend_->addItem(tr("Minimum intensity"), int(render::BlendMode::Minimum));
+  blend_->addItem(tr("Average (X-ray)"), int(render::BlendMode::Average));
+  row->addWidget(shade_);
+  row->addWidget(new QLabel(tr("Blend"), this));
+  row->addWidget(blend_, 1);
+  layout->addLayout(row);
+  setMinimumWidth(420);
 
-bool TransferPanel::applyPreset(const QString& name) {
-  // A bone-like ramp until the preset library lands.
-  if (!name.toLower().contains("bone")) return false;
-  transfer::TransferFunction tf;
-  tf.color = {{-1000, {0.3, 0.2, 0.15}}, {200, {0.9, 0.75, 0.6}}, {1500, {1.0, 0.98, 0.95}}};
-  tf.opacity = {{-1000, 0.0}, {150, 0.0}, {400, 0.5}, {2000, 0.9}};
-  doc_->editTransfer(doc_->transfer(), tf, tr("Preset %1").arg(name));
-  doc_->setPresetName(name);
-  return true;
+  connect(editor_, &TransferFunctionEditor::previewChanged, this, [this](const transfer::TransferFunction& tf) {
+    previewing_ = true;
+    doc_->setTransfer(tf);
+    previewing_ = false;
+  });
+  connect(editor_, &TransferFunctionEditor::edited, this,
+          [this](const transfer::TransferFunction& before, const transfer::TransferFunction& after, const QString& what) {
+            doc_->editTransfer(before, after, what);
+          });
+  connect(editor_, &TransferFunctionEditor::presetApplied, this, &TransferPanel::onPreset);
+  connect(shade_, &QCheckBox::toggled, this, &TransferPanel::pushAppearance);
+  connect(blend_, qOverload<int>(&QComboBox::currentIndexChanged), this, &TransferPanel::pushAppearance);
+  connect(doc_, &VolumeDocument::volumeChanged, this, &TransferPanel::onVolume);
+  connect(doc_, &VolumeDocument::transferChanged, this, &TransferPanel::onDocumentTransfer);
+  connect(doc_, &VolumeDocument::appearanceChanged, this, &TransferPanel::onDocumentAppearance);
 }
 
-QStringList TransferPanel::presetNames() const { return {"ct-bone"}; }
+bool TransferPanel::applyPreset(const QString& name) { return editor_->applyPreset(name); }
+
+QStringList TransferPanel::presetIds() const {
+  QStringList ids;
+  for (const Preset& p : editor_->presetLibrary().presets()) ids << p.id();
+  return ids;
+}
+
+void TransferPanel::onPreset(const Preset& preset) {
+  doc_->setPresetName(preset.id());
+  render::Appearance a = doc_->appearance();
+  if (preset.shading) a.shading = *preset.shading;
+  if (preset.blend) a.blend = *preset.blend;
+  doc_->setAppearance(a);
+}
+
+void TransferPanel::onVolume() {
+  editor_->setVolume(doc_->volume());
+  editor_->setUnit(QString::fromStdString(doc_->loaded().units));
+}
+
+void TransferPanel::onDocumentTransfer() {
+  if (!previewing_ && !(editor_->transferFunction() == doc_->transfer())) editor_->setTransferFunction(doc_->transfer());
+}
+
+void TransferPanel::onDocumentAppearance() {
+  const render::Appearance& a = doc_->appearance();
+  const QSignalBlocker b1(shade_), b2(blend_);
+  shade_->setChecked(a.shading.enabled);
+  blend_->setCurrentIndex(std::max(0, blend_->findData(int(a.blend))));
+  editor_->setAppearance(a);
+}
+
+void TransferPanel::pushAppearance() {
+  render::Appearance a = doc_->appearance();
+  a.shading.enabled = shade_->isChecked();
+  a.blend = render::BlendMode(blend_->currentData().toInt());
+  doc_->setAppearance(a);
+}
 
 }  // namespace tessera::gui

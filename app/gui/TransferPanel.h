@@ -1,24 +1,40 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // The transfer-function dock: the editor (histogram, opacity and gradient-opacity curves, colour map,
-// shift), presets, and the rendering controls (shading, blend mode). Each finished edit becomes one
-// undo step on the document; live drags re-classify without one.
+// shift, presets) and the rendering controls (shading, blend mode). Each finished edit becomes one undo
+// step on the document; live drags re-classify the views without one.
 #include <QWidget>
+
+class QCheckBox;
+class QComboBox;
 
 namespace tessera::gui {
 
+class TransferFunctionEditor;
 class VolumeDocument;
+struct Preset;
 
 class TransferPanel : public QWidget {
   Q_OBJECT
  public:
   explicit TransferPanel(VolumeDocument* doc, QWidget* parent = nullptr);
-  // Applies a preset by its name or file name ("CT Bone", "ct-bone"); false when there is none.
+  // Applies a preset by its id or name ("ct-bone", "CT Bone"); false when there is none.
   bool applyPreset(const QString& name);
-  QStringList presetNames() const;
+  QStringList presetIds() const;
+  TransferFunctionEditor* editor() const { return editor_; }
 
  private:
+  void onPreset(const Preset& preset);
+  void onVolume();
+  void onDocumentTransfer();
+  void onDocumentAppearance();
+  void pushAppearance();
+
   VolumeDocument* doc_;
+  TransferFunctionEditor* editor_;
+  QCheckBox* shade_;
+  QComboBox* blend_;
+  bool previewing_ = false;  // the document's change came from our own live preview
 };
 
 }  // namespace tessera::gui

@@ -11,8 +11,13 @@
 #include <QUndoStack>
 #include <QtTest>
 
+#include <OpenImageIO/imageio.h>
+
 #include "QVTKOpenGLNativeWidget.h"
 #include "app/gui/LoadController.h"
+#include "app/gui/OpacityCurveWidget.h"
+#include "app/gui/TransferFunctionEditor.h"
+#include "app/gui/TransferPanel.h"
 #include "app/gui/MainWindow.h"
 #include "app/gui/SliceView.h"
 #include "app/gui/Theme.h"
@@ -235,6 +240,68 @@ class MainWindowTest : public QObject {
     window_->view3D()->renderer()->GetActiveCamera()->GetDirectionOfProjection(dop);
     QVERIFY2(dop[2] < -0.99, "a superior view looks down the patient's axis");
     QCOMPARE(window_->document()->transfer().opacity.size(), std::size_t(4));
+  }
+
+  void presetDragAndUndoThroughThePanel() {
+    VolumeDocument* doc = window_->document();
+    TransferFunctionEditor* editor = window_->transferPanel()->editor();
+    QVERIFY(window_->transferPanel()->applyPreset("ct-soft-tissue"));
+    QCOMPARE(doc->presetName(), QString("ct-soft-tissue"));
+    const tessera::transfer::TransferFunction preset = doc->transfer();
+    const auto before = pixels(window_->view3D());
+    // Drag the last opacity point down by a quarter of the curve's height.
+    OpacityCurveWidget* curve = editor->opacityCurve();
+    const int last = int(curve->points().size()) - 1;
+    const QPoint from = curve->pointPosition(last).toPoint();
+    const QPoint to = from + QPoint(0, curve->height() / 4);
+    QTest::mousePress(curve, Qt::LeftButton, Qt::NoModifier, from);
+    QMouseEvent move(QEvent::MouseMove, to, Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(curve, &move);
+    QTest::mouseRelease(curve, Qt::LeftButton, Qt::NoModifier, to);
+    QVERIFY(doc->transfer().opacity.back().alpha < preset.opacity.back().alpha);
+    QVERIFY(pixels(window_->view3D()) != before);  // re-rendered with the new classification
+    doc->undoStack()->undo();
+    QCOMPARE(doc->transfer() == preset, true);
+    QCOMPARE(editor->transferFunction() == preset, true);
+    QVERIFY(pixels(window_->view3D()) == before);
+  }
+
+  void exportsPngTiffExrWithTheSceneAndRestoresIt() {
+    const int w = window_->view3D()->width(), h = window_->view3D()->height();
+    struct Case { const char* name; int bits; int channels; bool transparent; };
+    for (const Case& c : {Case{"shot.png", 8, 3, false}, Case{"shot-alpha.png", 8, 4, true}, Case{"shot.tif", 16, 3, false},
+                          Case{"shot.exr", 32, 4, false}}) {
+      tessera::exporting::ExportRequest r;
+      r.path = dir_.filePath(c.name).toStdString();
+      r.multiplier = 2;
+      r.transparent = c.transparent;
+      const QStringList files = window_->exportTo(r);
+      QCOMPARE(files.size(), 1);
+      auto in = OIIO::ImageInput::open(files.front().toStdString());
+      QVERIFY2(in, c.name);
+      const OIIO::ImageSpec& spec = in->spec();
+      QCOMPARE(spec.width, 2 * w);
+      QCOMPARE(spec.height, 2 * h);
+      QCOMPARE(spec.nchannels, c.channels);
+      QCOMPARE(int(spec.format.size() * 8), c.bits);
+      std::vector<float> data(std::size_t(spec.width) * spec.height * spec.nchannels);
+      QVERIFY(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, data.data()));
+      double sum = 0.0;
+      for (float v : data) sum += v;
+      QVERIFY2(sum / double(data.size()) > 0.005, "the exported image is not blank");
+      in->close();
+    }
+    // Opening the image restores its view.
+    window_->view3D()->standardView("posterior");
+    const tessera::render::Camera exported = window_->view3D()->camera();
+    tessera::exporting::ExportRequest r;
+    r.path = dir_.filePath("view.png").toStdString();
+    QCOMPARE(window_->exportTo(r).size(), 1);
+    window_->view3D()->standardView("inferior");
+    window_->openPath(dir_.filePath("view.png"));
+    const tessera::render::Camera restored = window_->view3D()->camera();
+    QVERIFY(glm::length(restored.position - exported.position) < 1e-6);
+    QVERIFY(glm::length(restored.viewUp - exported.viewUp) < 1e-6);
   }
 
   void autosaveWritesASessionThatLoads() {

@@ -1,0 +1,23 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// Long work off the GUI thread: runs `work` on a worker (QtConcurrent) behind a window-modal progress
+// dialog with Cancel, keeping the GUI responsive (a local event loop), and returns how it ended. The
+// work reports progress in [0, 1] through the callback it is given, whose false return means "stop";
+// a util::Error whose reason is "cancelled" (or any error after Cancel) counts as cancelled.
+#include <QString>
+#include <functional>
+
+class QWidget;
+
+namespace tessera::gui {
+
+struct TaskResult {
+  bool ok = false;
+  bool cancelled = false;
+  QString error;  // the exception's message when neither ok nor cancelled
+};
+
+using TaskProgress = std::function<bool(double)>;
+TaskResult runWithProgress(QWidget* parent, const QString& label, const std::function<void(const TaskProgress&)>& work);
+
+}  // namespace tessera::gui
