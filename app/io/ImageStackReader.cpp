@@ -10,6 +10,7 @@
 #include <cstring>
 
 #include "app/io/VolumeLoader.h"
+#include "core/io/RawVolumeIO.h"
 #include "core/util/Error.h"
 
 namespace tessera::loaders {
@@ -111,6 +112,17 @@ volume::Volume readImageStack(const std::filesystem::path& path, const glm::dvec
       volume::Geometry g;
       g.dims = glm::ivec3(spec.width, spec.height, int(slices.size()));
       g.spacing = spacing;
+      io::checkedVoxelCount(g.dims, name, "size");  // what the headers claim: at most 2^36 voxels
+      // A tiny file that claims a huge image is damaged: no image codec OpenImageIO reads for
+      // greyscale slices compresses beyond deflate's 1032:1 (checked before the memory is taken).
+      std::uint64_t fileBytes = 0;
+      for (const Slice& t : slices)
+        if (t.subimage == 0) fileBytes += std::uint64_t(std::filesystem::file_size(t.file));
+      const std::uint64_t claimed = std::uint64_t(g.voxelCount()) * volume::voxelSize(typeFor(spec.format));
+      if (claimed / 1032 > fileBytes)
+        throw util::Error(name, "size",
+                          "the headers claim " + std::to_string(claimed) + " bytes of pixels, more than " +
+                              std::to_string(fileBytes) + " bytes of files can hold");
       v = volume::Volume(typeFor(spec.format), g, volume::Volume::Uninitialized{});
     } else if (spec.width != first.width || spec.height != first.height || spec.format != first.format) {
       throw util::Error(name, "size",

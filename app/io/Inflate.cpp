@@ -69,4 +69,14 @@ std::uint64_t inflateInto(std::ifstream& in, std::uint64_t compressedBytes, std:
   return decoded >= skip ? decoded - skip : 0;
 }
 
+void checkInflatable(std::uint64_t compressedBytes, std::uint64_t decodedBytes, const std::string& source,
+                     const std::string& where) {
+  constexpr std::uint64_t kMaxRatio = 1032;  // deflate's limit (zlib's technical notes)
+  if (decodedBytes / kMaxRatio > compressedBytes)
+    throw util::Error(source, where,
+                      "expected " + std::to_string(decodedBytes) + " bytes after decoding, but " +
+                          std::to_string(compressedBytes) + " compressed bytes cannot hold that many " +
+                          "(truncated file, or wrong sizes in the header?)");
+}
+
 }  // namespace tessera::loaders

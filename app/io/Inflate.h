@@ -19,4 +19,10 @@ std::uint64_t inflateInto(std::ifstream& in, std::uint64_t compressedBytes, std:
                           std::size_t outSize, const std::string& source, const std::string& where,
                           const Progress& progress);
 
+// Deflate expands at most 1032:1, so compressedBytes can never decode to more than about 1032 times as
+// many bytes. Call before allocating decodedBytes for a header's claim: a 100-byte file whose header
+// announces 2 GiB of voxels is refused here (util::Error(source, where, ...)) instead of allocating.
+void checkInflatable(std::uint64_t compressedBytes, std::uint64_t decodedBytes, const std::string& source,
+                     const std::string& where);
+
 }  // namespace tessera::loaders

@@ -104,9 +104,11 @@ volume::Volume readMetaImage(const std::filesystem::path& path, const Progress& 
     throw util::Error(source, "ObjectType", "is '" + *t + "', not an Image");
   const std::string* ndimsText = field(h, {"NDims"});
   if (!ndimsText) throw util::Error(source, "NDims", "missing");
-  const int ndims = int(numbers(source, "NDims", *ndimsText, 1)[0]);
-  if (ndims != 2 && ndims != 3)
+  // Compared as a double: converting an out-of-range value such as 1e300 to int is undefined.
+  const double ndimsValue = numbers(source, "NDims", *ndimsText, 1)[0];
+  if (ndimsValue != 2.0 && ndimsValue != 3.0)
     throw util::Error(source, "NDims", "is " + *ndimsText + "; Tessera loads 2- and 3-dimensional images");
+  const int ndims = int(ndimsValue);
   const std::string* dimText = field(h, {"DimSize"});
   if (!dimText) throw util::Error(source, "DimSize", "missing");
   const std::vector<double> dims = numbers(source, "DimSize", *dimText, std::size_t(ndims));
@@ -147,7 +149,13 @@ volume::Volume readMetaImage(const std::filesystem::path& path, const Progress& 
   const std::string& dataName = *field(h, {"ElementDataFile"});
   fs::path dataFile = path;
   long long headerSize = 0;
-  if (const std::string* s = field(h, {"HeaderSize"})) headerSize = (long long)numbers(source, "HeaderSize", *s, 1)[0];
+  if (const std::string* s = field(h, {"HeaderSize"})) {
+    const double value = numbers(source, "HeaderSize", *s, 1)[0];
+    // Checked before the conversion, which is undefined for values out of range (1e300).
+    if (!(value >= -1.0 && value <= 9007199254740992.0))
+      throw util::Error(source, "HeaderSize", "expected -1 or a byte count, found '" + *s + "'");
+    headerSize = (long long)value;
+  }
   if (lower(dataName) == "local") {
     spec.headerOffset = h.end;
   } else if (lower(dataName).rfind("list", 0) == 0 || dataName.find('%') != std::string::npos ||
@@ -180,12 +188,17 @@ volume::Volume readMetaImage(const std::filesystem::path& path, const Progress& 
     g.dims = spec.dims;
     g.spacing = spec.spacing;
     g.origin = spec.origin;
-    v = volume::Volume(type, g, volume::Volume::Uninitialized{});
+    std::error_code ec;
+    if (!fs::is_regular_file(dataFile, ec))  // a device or a pipe could block the open or never end
+      throw util::Error(source, "ElementDataFile", "not a regular file: " + dataFile.string());
     std::ifstream in(dataFile, std::ios::binary);
     if (!in) throw util::Error(source, "ElementDataFile", "cannot open " + dataFile.string());
     in.seekg(0, std::ios::end);
     const std::uint64_t size = std::uint64_t(in.tellg());
     in.seekg(std::streamoff(spec.headerOffset));
+    checkInflatable(size - std::min(size, spec.headerOffset), voxels * volume::voxelSize(type), source,
+                    "data");
+    v = volume::Volume(type, g, volume::Volume::Uninitialized{});
     const std::uint64_t got = inflateInto(in, size - std::min(size, spec.headerOffset), 0, v.bytes(), v.byteSize(),
                                           source, "data", progress);
     if (got != v.byteSize())

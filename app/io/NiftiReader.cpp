@@ -2,7 +2,13 @@
 // NIfTI-1 (.nii, .nii.gz) through VTK's vtkNIFTIImageReader: voxels, then the patient geometry from the
 // sform (preferred when its code is set) or the qform, converted from NIfTI's RAS to Tessera's LPS
 // (x and y negated), and the rescale slope / intercept applied (float voxels when they change values).
+#include <zlib.h>
+
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <map>
 
 #include "app/io/VolumeLoader.h"
 #include "core/util/Error.h"
@@ -11,6 +17,7 @@
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNIFTIImageHeader.h"
 #include "vtkNIFTIImageReader.h"
@@ -57,6 +64,72 @@ struct ReaderErrors {
   }
 };
 
+// VTK 9.1's reader believes the header: a data type missing from its table makes it read past the
+// table (a crash, or a garbage voxel type and size), and it allocates what dim[] announces before it
+// reads a byte. So the header is checked here first: the NIfTI-1 single-file magic, a data type VTK
+// knows, 1..7 dimensions of at least 1, vox_offset after the header, and a file that can hold the
+// voxels (gzip: deflate expands at most 1032:1).
+void checkHeader(const std::filesystem::path& path, const std::string& source) {
+  unsigned char h[348];
+  gzFile file = gzopen(path.c_str(), "rb");  // plain and gzip files alike, as VTK reads them
+  if (!file) throw util::Error(source, "", "cannot open the file");
+  const int got = gzread(file, h, sizeof h);
+  gzclose(file);
+  if (got != int(sizeof h)) throw util::Error(source, "header", "shorter than a NIfTI-1 header (348 bytes)");
+  std::int32_t size;
+  std::memcpy(&size, h, 4);
+  const bool swap = size != 348;
+  if (swap && __builtin_bswap32(std::uint32_t(size)) != 348)
+    throw util::Error(source, "sizeof_hdr", "not a NIfTI-1 header (sizeof_hdr is not 348)");
+  const auto i16 = [&](int at) {
+    std::uint16_t v;
+    std::memcpy(&v, h + at, 2);
+    return int(std::int16_t(swap ? __builtin_bswap16(v) : v));
+  };
+  const auto f32 = [&](int at) {
+    std::uint32_t v;
+    std::memcpy(&v, h + at, 4);
+    if (swap) v = __builtin_bswap32(v);
+    float f;
+    std::memcpy(&f, &v, 4);
+    return double(f);
+  };
+  if (std::memcmp(h + 344, "n+1", 4) != 0)
+    throw util::Error(source, "magic",
+                      "not a single-file NIfTI-1 image (no 'n+1' magic; Analyze 7.5 is not read)");
+  // NIfTI data type -> bits per voxel, for the types VTK 9.1's reader maps.
+  static const std::map<int, int> kBits = {{2, 8},   {4, 16},     {8, 32},   {16, 32},   {64, 64},
+                                           {256, 8}, {512, 16},   {768, 32}, {1024, 64}, {1280, 64},
+                                           {32, 64}, {1792, 128}, {128, 24}, {2304, 32}};
+  const auto bits = kBits.find(i16(70));
+  if (bits == kBits.end())
+    throw util::Error(source, "datatype", "unknown NIfTI data type " + std::to_string(i16(70)));
+  const int ndim = i16(40);
+  if (ndim < 1 || ndim > 7)
+    throw util::Error(source, "dim", "dim[0] must be 1..7, is " + std::to_string(ndim));
+  std::uint64_t voxels = 1;
+  for (int d = 1; d <= ndim; ++d) {
+    const int n = i16(40 + 2 * d);
+    if (n < 1) throw util::Error(source, "dim", "dim[" + std::to_string(d) + "] must be at least 1");
+    voxels *= std::uint64_t(n);  // each factor is below 2^15: the check after each step prevents overflow
+    if (voxels > (std::uint64_t(1) << 40)) throw util::Error(source, "dim", "more than 2^40 voxels");
+  }
+  const double voxOffset = f32(108);
+  if (!(voxOffset >= 348.0 && voxOffset <= 9007199254740992.0))
+    throw util::Error(source, "vox_offset", "must lie after the 348-byte header");
+  std::ifstream raw(path, std::ios::binary | std::ios::ate);
+  const std::uint64_t fileBytes = std::uint64_t(raw.tellg());
+  raw.seekg(0);
+  unsigned char magic[2] = {0, 0};
+  raw.read(reinterpret_cast<char*>(magic), 2);
+  const bool gzip = magic[0] == 0x1f && magic[1] == 0x8b;
+  const std::uint64_t need = std::uint64_t(voxOffset) + voxels * std::uint64_t(bits->second) / 8;
+  if (gzip ? need / 1032 > fileBytes : need > fileBytes)
+    throw util::Error(source, "dim",
+                      "the header announces " + std::to_string(need) + " bytes, the file " +
+                          (gzip ? "cannot hold them compressed" : "has " + std::to_string(fileBytes)));
+}
+
 }  // namespace
 
 volume::Volume readNifti(const std::filesystem::path& path, const Progress& progress) {
@@ -64,6 +137,7 @@ volume::Volume readNifti(const std::filesystem::path& path, const Progress& prog
   auto reader = vtkSmartPointer<vtkNIFTIImageReader>::New();
   if (!reader->CanReadFile(source.c_str()))
     throw util::Error(source, "", "not a NIfTI-1 file (no valid header)");
+  checkHeader(path, source);
   reader->SetFileName(source.c_str());
   ReaderErrors errors;
   auto observer = vtkSmartPointer<vtkCallbackCommand>::New();
@@ -93,7 +167,24 @@ volume::Volume readNifti(const std::filesystem::path& path, const Progress& prog
                                          " volumes (a time series); Tessera loads one volume");
   vtkNIFTIImageHeader* header = reader->GetNIFTIHeader();
   vtkMatrix4x4* form = header && header->GetSFormCode() > 0 ? reader->GetSFormMatrix() : reader->GetQFormMatrix();
-  if (form) placeInLps(image, form);
+  if (form) {
+    try {
+      placeInLps(image, form);
+    } catch (const util::Error& e) {
+      throw util::Error(source, e.where(), e.reason());
+    }
+  }
+  {
+    double o[3], sp[3];
+    image->GetOrigin(o);
+    image->GetSpacing(sp);
+    const double* d = image->GetDirectionMatrix()->GetData();
+    bool finite = true;
+    for (int i = 0; i < 9; ++i) finite = finite && std::isfinite(d[i]);
+    for (int i = 0; i < 3; ++i) finite = finite && std::isfinite(o[i]) && std::isfinite(sp[i]);
+    if (!finite)
+      throw util::Error(source, "orientation", "the header's geometry is not finite (qform / sform)");
+  }
 
   std::shared_ptr<volume::Volume> v;
   try {

@@ -33,8 +33,11 @@ volume::Volume readNrrdAnyEncoding(const std::filesystem::path& path, const Prog
   if (l.offset > fileSize) throw util::Error(source, l.where, "the data start beyond the end of the file");
   in.seekg(std::streamoff(l.offset));
 
+  const std::uint64_t skip = std::uint64_t(std::max(0LL, l.byteSkip));
+  checkInflatable(fileSize - l.offset, skip + l.geometry.voxelCount() * volume::voxelSize(l.type), source,
+                  l.where);
   volume::Volume v(l.type, l.geometry, volume::Volume::Uninitialized{});
-  const std::uint64_t got = inflateInto(in, fileSize - l.offset, std::uint64_t(std::max(0LL, l.byteSkip)), v.bytes(),
+  const std::uint64_t got = inflateInto(in, fileSize - l.offset, skip, v.bytes(),
                                         v.byteSize(), source, l.where, progress);
   if (got != v.byteSize())
     throw util::Error(source, l.where,

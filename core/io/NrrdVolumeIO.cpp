@@ -407,6 +407,12 @@ NrrdLayout readNrrdHeader(const std::filesystem::path& path) {
     dataFile = std::filesystem::path(f->value);
     if (dataFile.is_relative()) dataFile = path.parent_path() / dataFile;
     where = "data file " + dataFile.string();
+    // Before anything opens it (line skip below, the gzip reader): a device or a pipe (/dev/zero,
+    // /dev/stdin) could block the open or never end. A missing file is reported where it is read.
+    std::error_code ec;
+    const auto status = std::filesystem::status(dataFile, ec);
+    if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+      h.fail(*f, "data file", "not a regular file: " + dataFile.string());
   } else if (!headerEnd) {
     h.fail(0, "the header does not end with a blank line and names no 'data file' (truncated?)");
   } else {
