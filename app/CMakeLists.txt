@@ -40,6 +40,7 @@ if(TESSERA_BUILD_TESTS)
                         VTK::IOImage VTK::CommonDataModel gdcmMSFF
                         GTest::gtest_main)
   target_compile_definitions(tessera_app_tests PRIVATE TESSERA_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+                             TESSERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              TESSERA_DICOM_REFERENCE="${TESSERA_DICOM_REFERENCE}")
   gtest_discover_tests(tessera_app_tests DISCOVERY_TIMEOUT 120)
 endif()

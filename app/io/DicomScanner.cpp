@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "app/io/Dicom.h"
+#include "app/io/DicomPrecheck.h"
 #include "app/io/DicomStack.h"
 #include "app/io/DicomTags.h"
 #include "core/util/Error.h"
@@ -44,14 +45,17 @@ bool looksLikeDicom(const fs::path& file) {
   return n >= 8 && ((head[0] == 0x08 && head[1] == 0x00) || (head[0] == 0x00 && head[1] == 0x08));
 }
 
-bool readHeader(gdcm::Reader& reader, const fs::path& file) {
-  if (!looksLikeDicom(file)) return false;
+// "" with the header read into `reader`, else why the file is not read.
+std::string readHeader(gdcm::Reader& reader, const fs::path& file) {
+  const std::string damaged = "not a DICOM file, or its header is damaged";
+  if (!looksLikeDicom(file)) return damaged;
+  if (const std::string why = dicom::checkStructure(file); !why.empty()) return "damaged: " + why;
   reader.SetFileName(file.c_str());
   const gdcm::Tag pixels(tag::PixelData.group, tag::PixelData.element);
   try {
-    return reader.ReadUpToTag(pixels, {pixels});
+    return reader.ReadUpToTag(pixels, {pixels}) ? std::string() : damaged;
   } catch (const std::exception&) {
-    return false;
+    return damaged;
   }
 }
 
@@ -311,7 +315,7 @@ DicomScan scanDicom(const fs::path& path, const Progress& progress) {
     scan.root = path.parent_path();
     if (!fs::is_regular_file(path, ec)) throw util::Error(path.string(), "", "not a regular file");
     gdcm::Reader reader;
-    if (readHeader(reader, path)) {
+    if (readHeader(reader, path).empty()) {
       const TagReader r(reader.GetFile(), reader.GetFile().GetHeader(), path.string());
       if (r.text({0x0002, 0x0002, "MediaStorageSOPClassUID"}) == kDicomDirClass) {
         files = dicomDirFiles(path, reader);
@@ -331,8 +335,8 @@ DicomScan scanDicom(const fs::path& path, const Progress& progress) {
     if (file.filename() == "DICOMDIR") continue;
     ++scan.filesRead;
     gdcm::Reader reader;
-    if (!readHeader(reader, file)) {
-      scan.skipped.push_back(name + ": not a DICOM file, or its header is damaged");
+    if (const std::string why = readHeader(reader, file); !why.empty()) {
+      scan.skipped.push_back(name + ": " + why);
       continue;
     }
     FileImage image;

@@ -134,9 +134,9 @@ TEST(DicomReader, NonVolumesAndBrokenFilesAreRefusedSayingWhat) {
       {"MR_truncated.dcm", "truncated"},
       {"badVR.dcm", "NumberOfFrames"},
       {"no_meta.dcm", "not a DICOM file"},
-      {"meta_missing_tsyntax.dcm", "not a DICOM file"},
+      {"meta_missing_tsyntax.dcm", "damaged"},
       {"emri_small.dcm", "without per-frame positions"},
-      {"emri_small_jpeg_2k_lossless_too_short.dcm", "without per-frame positions"},
+      {"emri_small_jpeg_2k_lossless_too_short.dcm", "no delimiter (truncated?)"},
   };
   for (const auto& [name, part] : cases)
     expectRefused(kData / "dicom-edge" / name, part, [](const fs::path& p) { return readDicom(p); });
