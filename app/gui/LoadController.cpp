@@ -139,18 +139,8 @@ void LoadController::openSource(const io::VolumeSource& source) {
 }
 
 void LoadController::openRaw(const QString& path, const loaders::RawSpec& spec) {
-  if (busy_) return;
-  const fs::path p = path.toStdString();
-  loaders::LoadedVolume v;
-  if (!run(tr("Loading %1").arg(QFileInfo(path).fileName()), [p, spec](const loaders::Progress& pr) {
-        loaders::LoadedVolume l;
-        l.volume = std::make_shared<volume::Volume>(loaders::readRawFile(p, spec, pr));
-        l.format = "raw";
-        return l;
-      }, v))
-    return;
   io::VolumeSource source;
-  source.path = normalised(p);
+  source.path = normalised(path.toStdString());
   source.format = "raw";
   source.dims = spec.dims;
   source.rawType = loaders::rawTypeInfo(spec.type, path.toStdString()).sceneName;
@@ -158,25 +148,15 @@ void LoadController::openRaw(const QString& path, const loaders::RawSpec& spec) 
   source.headerOffset = spec.headerOffset;
   source.spacing = spec.spacing;
   source.origin = spec.origin;
-  finish(std::move(v), source);
+  openSource(source);
 }
 
 void LoadController::openStack(const QString& path, const glm::dvec3& spacing) {
-  if (busy_) return;
-  const fs::path p = path.toStdString();
-  loaders::LoadedVolume v;
-  if (!run(tr("Loading %1").arg(QFileInfo(path).fileName()), [p, spacing](const loaders::Progress& pr) {
-        loaders::LoadedVolume l;
-        l.volume = std::make_shared<volume::Volume>(loaders::readImageStack(p, spacing, pr));
-        l.format = "stack";
-        return l;
-      }, v))
-    return;
   io::VolumeSource source;
-  source.path = normalised(p);
+  source.path = normalised(path.toStdString());
   source.format = "stack";
   source.spacing = spacing;
-  finish(std::move(v), source);
+  openSource(source);
 }
 
 }  // namespace tessera::gui

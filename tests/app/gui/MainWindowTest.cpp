@@ -304,6 +304,24 @@ class MainWindowTest : public QObject {
     QVERIFY(glm::length(restored.viewUp - exported.viewUp) < 1e-6);
   }
 
+  void rawVolumeOpensThroughTheLoader() {
+    const QString path = dir_.filePath("cube.raw");
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    std::vector<std::int16_t> v(20 * 16 * 12);
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = std::int16_t(i % 3000) - 1000;
+    f.write(reinterpret_cast<const char*>(v.data()), qint64(v.size() * 2));
+    f.close();
+    tessera::loaders::RawSpec spec;
+    spec.dims = {20, 16, 12};
+    spec.type = "i16";
+    spec.spacing = {1.0, 1.0, 2.5};
+    window_->loader()->openRaw(path, spec);
+    QCOMPARE(window_->document()->volume()->dims().z, 12);
+    QCOMPARE(QString::fromStdString(window_->document()->source().rawType), QString("int16"));
+    QCOMPARE(window_->document()->volume()->geometry().spacing.z, 2.5);
+  }
+
   void autosaveWritesASessionThatLoads() {
     window_->document()->setWindowLevel(123, 45);
     window_->autosaveNow();
