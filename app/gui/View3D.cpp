@@ -195,6 +195,13 @@ void View3D::setAnnotationVisible(bool visible) {
   marker_->SetEnabled(visible ? 1 : 0);
 }
 
+void View3D::renderInteractiveFrame() {
+  vtkRenderWindowInteractor* interactor = window_->GetInteractor();
+  window_->SetDesiredUpdateRate(interactor->GetDesiredUpdateRate());
+  window_->Render();
+  window_->SetDesiredUpdateRate(interactor->GetStillUpdateRate());
+}
+
 void View3D::renderNow() {
   if (isVisible()) window_->Render();
 }

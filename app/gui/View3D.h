@@ -48,6 +48,8 @@ class View3D : public QVTKOpenGLNativeWidget {
   void setCamera(const render::Camera& c);
   void setAnnotationVisible(bool visible);
   void renderNow();
+  // One frame at the interactive rate (what a mouse drag renders): the mapper subsamples to fit it.
+  void renderInteractiveFrame();
 
   vtkTesseraVolumeMapper* mapper() const { return mapper_; }
   vtkRenderer* renderer() const { return renderer_; }

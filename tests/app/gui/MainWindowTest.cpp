@@ -3,6 +3,7 @@
 // cancelled load, window / level by mouse, the linked crosshair, orientation letters, layouts,
 // presets and undo, and a session saved and restored to the same image.
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QProgressDialog>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
@@ -127,6 +128,33 @@ class MainWindowTest : public QObject {
     poll.stop();
     QVERIFY(cancelled);
     QCOMPARE(window_->document()->volume(), before);
+  }
+
+  void interactiveFramesKeepTheRate() {
+    // The 275-slice chest CT, rotated in 10-degree steps as a drag would: the mapper subsamples so that
+    // a frame fits the interactive budget (15 fps), and a still frame afterwards is full quality.
+    window_->openPath(kData + "/ct-chest-lidc0314");
+    QCOMPARE(window_->document()->volume()->dims().z, 275);
+    View3D* view = window_->view3D();
+    view->renderNow();  // bricks once
+    std::vector<double> ms;
+    int subsampling = 1;
+    for (int i = 0; i < 24; ++i) {
+      view->renderer()->GetActiveCamera()->Azimuth(10.0);
+      QElapsedTimer t;
+      t.start();
+      view->renderInteractiveFrame();
+      ms.push_back(double(t.nsecsElapsed()) / 1e6);
+      subsampling = std::max(subsampling, view->mapper()->GetLastImageSubsampling());
+    }
+    std::sort(ms.begin(), ms.end());
+    const double median = ms[ms.size() / 2];
+    view->renderNow();
+    qInfo() << "interactive frames (" << view->width() << "x" << view->height() << "): median" << median << "ms, max"
+            << ms.back() << "ms, subsampling up to" << subsampling << "; still frame"
+            << view->mapper()->GetLastFrameMs() << "ms";
+    QCOMPARE(view->mapper()->GetLastImageSubsampling(), 1);
+    QVERIFY2(median < 1000.0 / 8.0, "interactive frames stay well above 8 fps even on a loaded machine");
   }
 
   void windowLevelFollowsTheMouse() {
