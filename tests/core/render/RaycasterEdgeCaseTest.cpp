@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "core/render/Raycaster.h"
+#include "core/render/RenderContract.h"
 #include "tests/reference/ImageMetrics.h"
 #include "tests/reference/ReferenceRenderer.h"
 #include "tests/support/TestScenes.h"
@@ -198,6 +199,41 @@ TEST(EdgeCases, NearestInterpolationEveryBlendMode) {
     const Image im = check(e, "nearest, blend " + std::to_string(int(m)));
     EXPECT_GT(totalAlpha(im), 10.0);
   }
+}
+
+}  // namespace
+}  // namespace tessera::render
+
+namespace tessera::render {
+namespace {
+
+// A sample distance far below a voxel: each ray takes its first kMaxSamplesPerRay samples and stops
+// (RenderContract.h), in the engine and the reference alike, instead of running for minutes.
+TEST(EdgeCases, SampleBudgetPerRayIsCapped) {
+  auto vol = testing::fixture("constant", {16, 16, 64}, volume::VoxelType::Float32);
+  transfer::TransferFunction tf;
+  tf.color = {{0.0, {1.0, 1.0, 1.0}}};
+  tf.opacity = {{0.0, 0.01}, {1.0, 0.01}};  // 0.01 per mm everywhere
+  Appearance a = testing::appearance(false, 1e-5);  // 1e-5 mm: 6.4 million samples through 64 mm
+  a.opacityUnitDistance = 1.0;
+  a.terminationThreshold = 1.0;
+  View view;
+  view.width = view.height = 4;
+  const glm::dvec3 c = vol->geometry().centre();
+  view.camera.position = c - glm::dvec3(0, 0, 100);
+  view.camera.focalPoint = c;
+  view.camera.viewUp = {0, 1, 0};
+  view.camera.parallel = true;
+  view.camera.parallelScale = 4.0;
+  Raycaster r;
+  r.setVolume(vol);
+  r.setTransferFunction(tf);
+  const Image im = r.render(a, view);
+  // The first 2^20 samples cover 10.49 mm of the 63 mm: alpha 1 - 0.99^10.49 = 0.100, not 0.47.
+  const double expected = 1.0 - std::pow(0.99, double(kMaxSamplesPerRay) * 1e-5);
+  EXPECT_NEAR(im.pixel(2, 2)[3], expected, 2e-3);
+  const Image ref = reference::renderReference(*vol, tf, a, view, 2);
+  EXPECT_NEAR(ref.pixel(2, 2)[3], expected, 1e-6);
 }
 
 }  // namespace
