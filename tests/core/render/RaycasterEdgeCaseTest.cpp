@@ -238,3 +238,70 @@ TEST(EdgeCases, SampleBudgetPerRayIsCapped) {
 
 }  // namespace
 }  // namespace tessera::render
+
+namespace tessera::render {
+namespace {
+
+// Large single dimensions. A volume one voxel thick along an axis has a voxel-centre box of zero
+// thickness there, so by the contract no ray takes a sample in it: the image is empty (and must not be
+// garbage); two voxels thick, it shows.
+TEST(EdgeCases, WideFlatAndLongThinVolumes) {
+  for (glm::ivec3 d : {glm::ivec3(2048, 2048, 1), glm::ivec3(1, 1, 4096), glm::ivec3(2048, 2048, 2),
+                       glm::ivec3(2, 2, 4096), glm::ivec3(4096, 2, 2)}) {
+    Edge e = sphereCase(d, glm::dvec3(1.0));
+    e.tf.opacity = {{0, 0.5}};
+    e.view = testing::orbitView(e.volume->geometry(), 20.0, 30.0, true, 32);
+    if (d.x * d.y == 4 || d.y * d.z == 4) {  // a needle: look at its middle from the side, 8 mm high
+      Camera& c = e.view.camera;
+      c.focalPoint = e.volume->geometry().centre();
+      c.position = c.focalPoint + glm::dvec3(0.3, 0.2, 0.9) * (d.z > d.x ? glm::dvec3(1, 1, 0) : glm::dvec3(0, 1, 1)) * 500.0;
+      c.viewUp = d.z > d.x ? glm::dvec3(0, 0, 1) : glm::dvec3(1, 0, 0);
+      c.parallelScale = 4.0;
+    }
+    const std::string what = "dims " + std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z);
+    const bool flat = d.x == 1 || d.y == 1 || d.z == 1;
+    const double alpha = totalAlpha(check(e, what));
+    if (flat)
+      EXPECT_EQ(alpha, 0.0) << what;
+    else
+      EXPECT_GT(alpha, 1.0) << what;
+  }
+}
+
+// More than 2^32 voxels (4.3 GB of uint8; about 9 GB with the bricks): a small bright block beyond
+// voxel 2^32 must be found where it is, so no index wraps at 32 bits anywhere on the way.
+TEST(EdgeCases, MoreThanTwoToThe32Voxels) {
+  volume::Geometry g;
+  g.dims = {2048, 2048, 1028};
+  ASSERT_GT(g.voxelCount(), std::size_t(1) << 32);
+  auto vol = std::make_shared<volume::Volume>(volume::VoxelType::UInt8, g);
+  const glm::ivec3 at(1000, 1000, 1024);  // 2^32 voxels are 1024 slices of 2048 x 2048
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) vol->setValue(at.x + i, at.y + j, at.z + k, 255);
+  ASSERT_GT(vol->linearIndex(at.x, at.y, at.z), std::size_t(1) << 32);
+  vol->updateRange();
+  transfer::TransferFunction tf;
+  tf.color = {{0, {1, 1, 1}}};
+  tf.opacity = {{0, 0.0}, {100, 0.0}, {255, 1.0}};
+  Appearance a = testing::appearance(false, 0.5);
+  View view;
+  view.width = view.height = 16;
+  const glm::dvec3 c = g.indexToWorld(glm::dvec3(at) + 1.0);
+  view.camera.position = c - glm::dvec3(0, 0, 3000);
+  view.camera.focalPoint = c;
+  view.camera.viewUp = {0, 1, 0};
+  view.camera.parallel = true;
+  view.camera.parallelScale = 4.0;
+  Raycaster r;
+  r.setVolume(vol);
+  r.setTransferFunction(tf);
+  const Image im = r.render(a, view);
+  EXPECT_GT(im.pixel(8, 8)[3], 0.9f) << "the block beyond voxel 2^32 is where it should be";
+  EXPECT_EQ(im.pixel(0, 0)[3], 0.0f);
+  const Image ref = reference::renderReference(*vol, tf, a, view, 2);
+  EXPECT_LT(reference::maxAbs(im, ref), 0.05);
+}
+
+}  // namespace
+}  // namespace tessera::render
