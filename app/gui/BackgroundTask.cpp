@@ -19,7 +19,9 @@ TaskResult runWithProgress(QWidget* parent, const QString& label, const std::fun
   auto fraction = std::make_shared<std::atomic<int>>(0);
   QProgressDialog dialog(label, QObject::tr("Cancel"), 0, 1000, parent);
   dialog.setWindowModality(Qt::WindowModal);
-  dialog.setMinimumDuration(300);
+  // Short work shows no dialog (Qt shows it once the estimate passes 300 ms); tests that press Cancel
+  // need it at once, whatever the machine's speed.
+  dialog.setMinimumDuration(qEnvironmentVariableIsSet("TESSERA_PROGRESS_AT_ONCE") ? 0 : 300);
   dialog.setAutoReset(false);
   dialog.setAutoClose(false);
   QFutureWatcher<TaskResult> watcher;

@@ -4,6 +4,8 @@
 // dialog with Cancel, keeping the GUI responsive (a local event loop), and returns how it ended. The
 // work reports progress in [0, 1] through the callback it is given, whose false return means "stop";
 // a util::Error whose reason is "cancelled" (or any error after Cancel) counts as cancelled.
+// The dialog appears once the work looks like taking more than 300 ms (at once when the environment
+// sets TESSERA_PROGRESS_AT_ONCE, as the GUI tests do).
 #include <QString>
 #include <functional>
 

@@ -81,6 +81,7 @@ class MainWindowTest : public QObject {
   void initTestCase() {
     QStandardPaths::setTestModeEnabled(true);
     qputenv("TESSERA_NO_DIALOGS", "1");
+    qputenv("TESSERA_PROGRESS_AT_ONCE", "1");  // so that the cancel test finds the dialog on any machine
     window_ = std::make_unique<MainWindow>(false);
     window_->setAutosavePath(dir_.filePath("autosave.tessera-session"));
     window_->resize(1400, 900);
