@@ -182,11 +182,7 @@ TEST(EdgeCases, CameraInsideAndGrazing) {
   check(g, "grazing rays");
 }
 
-}  // namespace
-}  // namespace tessera::render
 
-namespace tessera::render {
-namespace {
 
 // Nearest-neighbour reconstruction (and its nearest-grid-point gradient), shaded, every blend mode.
 TEST(EdgeCases, NearestInterpolationEveryBlendMode) {
@@ -201,11 +197,27 @@ TEST(EdgeCases, NearestInterpolationEveryBlendMode) {
   }
 }
 
-}  // namespace
-}  // namespace tessera::render
 
-namespace tessera::render {
-namespace {
+
+// A parallel camera at `distance` in front of `centre`, looking along +z, `halfHeight` mm half-height.
+View parallelAlongZ(const glm::dvec3& centre, double distance, int size, double halfHeight) {
+  View view;
+  view.width = view.height = size;
+  view.camera.position = centre - glm::dvec3(0, 0, distance);
+  view.camera.focalPoint = centre;
+  view.camera.viewUp = {0, 1, 0};
+  view.camera.parallel = true;
+  view.camera.parallelScale = halfHeight;
+  return view;
+}
+
+Image renderEngine(const std::shared_ptr<const volume::Volume>& vol, const transfer::TransferFunction& tf,
+                   const Appearance& a, const View& view) {
+  Raycaster r;
+  r.setVolume(vol);
+  r.setTransferFunction(tf);
+  return r.render(a, view);
+}
 
 // A sample distance far below a voxel: each ray takes its first kMaxSamplesPerRay samples and stops
 // (RenderContract.h), in the engine and the reference alike, instead of running for minutes.
@@ -217,18 +229,8 @@ TEST(EdgeCases, SampleBudgetPerRayIsCapped) {
   Appearance a = testing::appearance(false, 1e-5);  // 1e-5 mm: 6.4 million samples through 64 mm
   a.opacityUnitDistance = 1.0;
   a.terminationThreshold = 1.0;
-  View view;
-  view.width = view.height = 4;
-  const glm::dvec3 c = vol->geometry().centre();
-  view.camera.position = c - glm::dvec3(0, 0, 100);
-  view.camera.focalPoint = c;
-  view.camera.viewUp = {0, 1, 0};
-  view.camera.parallel = true;
-  view.camera.parallelScale = 4.0;
-  Raycaster r;
-  r.setVolume(vol);
-  r.setTransferFunction(tf);
-  const Image im = r.render(a, view);
+  const View view = parallelAlongZ(vol->geometry().centre(), 100.0, 4, 4.0);
+  const Image im = renderEngine(vol, tf, a, view);
   // The first 2^20 samples cover 10.49 mm of the 63 mm: alpha 1 - 0.99^10.49 = 0.100, not 0.47.
   const double expected = 1.0 - std::pow(0.99, double(kMaxSamplesPerRay) * 1e-5);
   EXPECT_NEAR(im.pixel(2, 2)[3], expected, 2e-3);
@@ -236,11 +238,7 @@ TEST(EdgeCases, SampleBudgetPerRayIsCapped) {
   EXPECT_NEAR(ref.pixel(2, 2)[3], expected, 1e-6);
 }
 
-}  // namespace
-}  // namespace tessera::render
 
-namespace tessera::render {
-namespace {
 
 // Large single dimensions. A volume one voxel thick along an axis has a voxel-centre box of zero
 // thickness there, so by the contract no ray takes a sample in it: the image is empty (and must not be
@@ -285,18 +283,8 @@ TEST(EdgeCases, MoreThanTwoToThe32Voxels) {
   tf.color = {{0, {1, 1, 1}}};
   tf.opacity = {{0, 0.0}, {100, 0.0}, {255, 1.0}};
   Appearance a = testing::appearance(false, 0.5);
-  View view;
-  view.width = view.height = 16;
-  const glm::dvec3 c = g.indexToWorld(glm::dvec3(at) + 1.0);
-  view.camera.position = c - glm::dvec3(0, 0, 3000);
-  view.camera.focalPoint = c;
-  view.camera.viewUp = {0, 1, 0};
-  view.camera.parallel = true;
-  view.camera.parallelScale = 4.0;
-  Raycaster r;
-  r.setVolume(vol);
-  r.setTransferFunction(tf);
-  const Image im = r.render(a, view);
+  const View view = parallelAlongZ(g.indexToWorld(glm::dvec3(at) + 1.0), 3000.0, 16, 4.0);
+  const Image im = renderEngine(vol, tf, a, view);
   EXPECT_GT(im.pixel(8, 8)[3], 0.9f) << "the block beyond voxel 2^32 is where it should be";
   EXPECT_EQ(im.pixel(0, 0)[3], 0.0f);
   const Image ref = reference::renderReference(*vol, tf, a, view, 2);
