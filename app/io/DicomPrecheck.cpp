@@ -141,8 +141,10 @@ class Walker {
       const bool sequence = (h.vr[0] == 'S' && h.vr[1] == 'Q') || (!explicit_ && h.length == kUndefined);
       const bool fragments = h.length == kUndefined && !sequence;  // encapsulated pixel data, UN, OB
       if (h.length == kUndefined) {
-        const bool allowed = sequence || (h.vr[0] == 'O' && (h.vr[1] == 'B' || h.vr[1] == 'W')) ||
-                             (h.vr[0] == 'U' && h.vr[1] == 'N');
+        // Encapsulated pixel data is the one OB / OW element with an undefined length (GDCM asserts
+        // on any other).
+        const bool pixelData = h.tag == 0x7FE00010u && h.vr[0] == 'O' && (h.vr[1] == 'B' || h.vr[1] == 'W');
+        const bool allowed = sequence || pixelData || (h.vr[0] == 'U' && h.vr[1] == 'N');
         if (!allowed) return fail("element " + tagName(h.tag) + " has an undefined length, which its VR does not allow");
         pos = h.valueAt;
         if (!items(pos, end, true, !fragments, depth + 1)) return false;

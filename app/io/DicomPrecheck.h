@@ -5,7 +5,7 @@
 // assertions for some malformed elements, so every file is walked here first, element by element:
 // each declared length must fit in what is left of the file (or of the enclosing sequence or item),
 // undefined lengths are allowed only where DICOM allows them (sequences, items, encapsulated pixel
-// data, UN) and must end in their delimiter, nesting is at most 16 deep. Only element headers are
+// data (7FE0,0010), UN) and must end in their delimiter, nesting is at most 16 deep. Only element headers are
 // read, so the check costs little even for large files. The meta header is explicit VR little
 // endian; the data set follows its transfer syntax (implicit, explicit little or big endian; a
 // deflated data set is not walked). Files without the DICM preamble are walked from the start, in
