@@ -12,73 +12,24 @@
 #include "core/render/RenderContract.h"
 #include "tests/reference/ImageMetrics.h"
 #include "tests/reference/ReferenceRenderer.h"
+#include "tests/support/EngineChecks.h"
 #include "tests/support/TestScenes.h"
 
 namespace tessera::render {
 namespace {
 
-struct Edge {
-  std::shared_ptr<volume::Volume> volume;
-  transfer::TransferFunction tf;
-  Appearance appearance;
-  View view;
-};
-
-Edge sphereCase(glm::ivec3 dims, glm::dvec3 spacing, volume::VoxelType type = volume::VoxelType::UInt8) {
-  volume::FixtureSpec s;
-  s.name = "sphere";
-  s.dims = dims;
-  s.type = type;
-  s.spacing = spacing;
-  Edge e;
-  e.volume = std::make_shared<volume::Volume>(volume::makeFixture(s));
-  const double top = volume::fixtureValueScale(type);
-  e.tf = testing::bandTF(0.2 * top, 1.0 * top);
-  const double minSpacing = std::min({spacing.x, spacing.y, spacing.z});
-  e.appearance = testing::appearance(true, 0.5 * minSpacing);
-  e.appearance.opacityUnitDistance = minSpacing;
-  e.view = testing::orbitView(e.volume->geometry(), 25.0, 15.0, false, 48);
-  return e;
-}
-
-// Engine vs reference, and all accelerations on vs off. Returns the engine image.
-Image check(const Edge& e, const std::string& what, double rmseBound = 2e-3, double maxBound = 0.05) {
-  EngineOptions on;
-  on.threads = 2;
-  on.brickSize = 8;
-  EngineOptions off = on;
-  off.entryPoints = off.cellCache = off.brickSkipping = off.gradientCache = false;
-  Raycaster a(on), b(off);
-  for (Raycaster* r : {&a, &b}) {
-    r->setVolume(e.volume);
-    r->setTransferFunction(e.tf);
-  }
-  const Image fast = a.render(e.appearance, e.view);
-  const Image plain = b.render(e.appearance, e.view);
-  EXPECT_TRUE(reference::identical(fast, plain)) << what << ": accelerations change the image, max abs "
-                                                 << reference::maxAbs(fast, plain);
-  const Image ref = reference::renderReference(*e.volume, e.tf, e.appearance, e.view);
-  const reference::ImageError err = reference::compare(fast, ref);
-  EXPECT_LT(err.rmse, rmseBound) << what << ": " << reference::toString(err);
-  EXPECT_LT(err.maxAbs, maxBound) << what << ": " << reference::toString(err);
-  for (float v : fast.rgba) {
-    EXPECT_TRUE(std::isfinite(v) && v >= 0.0f && v <= 1.0f + 1e-6f) << what << ": pixel value " << v;
-    if (!(std::isfinite(v) && v >= 0.0f && v <= 1.0f + 1e-6f)) break;
-  }
-  return fast;
-}
-
-double totalAlpha(const Image& im) {
-  double a = 0.0;
-  for (std::size_t i = 3; i < im.rgba.size(); i += 4) a += im.rgba[i];
-  return a;
-}
+using testing::checkAgainstReference;
+using testing::EngineCase;
+using testing::parallelAlongZ;
+using testing::renderEngine;
+using testing::sphereCase;
+using testing::totalAlpha;
 
 TEST(EdgeCases, AxisAlignedRaysThroughVoxelPlanes) {
   // Parallel rays along each axis; pixel centres land exactly on voxel centres and brick faces.
   for (int axis = 0; axis < 3; ++axis)
     for (int sign : {-1, 1}) {
-      Edge e = sphereCase({32, 32, 32}, glm::dvec3(1.0));
+      EngineCase e = sphereCase({32, 32, 32}, glm::dvec3(1.0));
       Camera& c = e.view.camera;
       c.parallel = true;
       c.focalPoint = glm::dvec3(15.5);
@@ -89,7 +40,7 @@ TEST(EdgeCases, AxisAlignedRaysThroughVoxelPlanes) {
       c.parallelScale = 16.0;  // 32 pixels over 32 voxels: one ray per voxel column, through voxel planes
       e.view.width = e.view.height = 32;
       e.appearance.sampleDistance = 1.0;  // samples on voxel centres
-      const Image im = check(e, "axis " + std::to_string(axis) + " sign " + std::to_string(sign));
+      const Image im = checkAgainstReference(e, "axis " + std::to_string(axis) + " sign " + std::to_string(sign));
       EXPECT_GT(totalAlpha(im), 50.0);
     }
 }
@@ -97,12 +48,12 @@ TEST(EdgeCases, AxisAlignedRaysThroughVoxelPlanes) {
 // A constant volume has a zero gradient everywhere: it must stay unlit (regression: the float
 // threshold underflowed to 0 and zero gradients were shaded as facing the light).
 TEST(EdgeCases, ConstantVolumeStaysUnlit) {
-  Edge e = sphereCase({12, 12, 12}, glm::dvec3(1.0));
+  EngineCase e = sphereCase({12, 12, 12}, glm::dvec3(1.0));
   e.volume->updateRange();
   std::fill(e.volume->bytes(), e.volume->bytes() + e.volume->byteSize(), std::byte{0});
   e.volume->updateRange();
   e.tf.opacity = {{0, 0.5}};
-  const Image im = check(e, "constant volume");
+  const Image im = checkAgainstReference(e, "constant volume");
   Appearance unshaded = e.appearance;
   unshaded.shading.enabled = false;
   Raycaster rc;
@@ -114,15 +65,15 @@ TEST(EdgeCases, ConstantVolumeStaysUnlit) {
 TEST(EdgeCases, TinyAndFlatVolumes) {
   for (glm::ivec3 d : {glm::ivec3(1, 1, 1), glm::ivec3(2, 2, 2), glm::ivec3(1, 7, 1), glm::ivec3(9, 9, 1),
                        glm::ivec3(31, 33, 2), glm::ivec3(3, 65, 63)}) {
-    Edge e = sphereCase(d, glm::dvec3(1.0));
+    EngineCase e = sphereCase(d, glm::dvec3(1.0));
     e.tf.opacity = {{0, 0.5}};  // everything visible, so flat boxes show whatever they can
-    check(e, "dims " + std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z));
+    checkAgainstReference(e, "dims " + std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z));
   }
 }
 
 TEST(EdgeCases, ExtremeAndAnisotropicSpacing) {
   for (glm::dvec3 s : {glm::dvec3(1e-4), glm::dvec3(1e4), glm::dvec3(0.1, 0.1, 10.0), glm::dvec3(3.0, 0.2, 0.7)}) {
-    Edge e = sphereCase({24, 20, 16}, s);
+    EngineCase e = sphereCase({24, 20, 16}, s);
     if (s.z / s.x > 10.0) {  // a needle 2.3 mm wide and 150 mm long: look at its middle from the front
       Camera& c = e.view.camera;
       c.parallel = true;
@@ -132,45 +83,45 @@ TEST(EdgeCases, ExtremeAndAnisotropicSpacing) {
       c.parallelScale = 2.0;
     }
     const std::string what = "spacing " + std::to_string(s.x) + "," + std::to_string(s.y) + "," + std::to_string(s.z);
-    const Image im = check(e, what);
+    const Image im = checkAgainstReference(e, what);
     EXPECT_GT(totalAlpha(im), 10.0) << what;
   }
 }
 
 TEST(EdgeCases, ObliqueDirectionAndFarOrigin) {
-  Edge e = sphereCase({24, 24, 24}, glm::dvec3(0.8, 0.8, 1.6), volume::VoxelType::Int16);
+  EngineCase e = sphereCase({24, 24, 24}, glm::dvec3(0.8, 0.8, 1.6), volume::VoxelType::Int16);
   const double a = 0.5;
   e.volume->geometry().direction = glm::dmat3(glm::dvec3(std::cos(a), std::sin(a), 0), glm::dvec3(-std::sin(a), std::cos(a), 0),
                                               glm::dvec3(0, 0, 1));
   e.view = testing::orbitView(e.volume->geometry(), 40.0, -20.0, false, 48);
-  check(e, "oblique");
+  checkAgainstReference(e, "oblique");
   // The same scene 1e6 mm away: the engine works relative to each ray's first sample.
   e.volume->geometry().origin = glm::dvec3(1e6, -2e6, 5e5);
   e.view = testing::orbitView(e.volume->geometry(), 40.0, -20.0, false, 48);
-  const Image far = check(e, "origin at 1e6 mm", 5e-3, 0.1);
+  const Image far = checkAgainstReference(e, "origin at 1e6 mm", 5e-3, 0.1);
   EXPECT_GT(totalAlpha(far), 10.0);
 }
 
 TEST(EdgeCases, NonFiniteFloatVoxels) {
-  Edge e = sphereCase({20, 20, 20}, glm::dvec3(1.0), volume::VoxelType::Float32);
+  EngineCase e = sphereCase({20, 20, 20}, glm::dvec3(1.0), volume::VoxelType::Float32);
   float* p = e.volume->data<float>();
   for (std::size_t i = 0; i < e.volume->voxelCount(); i += 37) p[i] = std::numeric_limits<float>::quiet_NaN();
   for (std::size_t i = 5; i < e.volume->voxelCount(); i += 101) p[i] = std::numeric_limits<float>::infinity();
   for (std::size_t i = 9; i < e.volume->voxelCount(); i += 211) p[i] = -std::numeric_limits<float>::infinity();
   e.volume->updateRange();
   ASSERT_TRUE(e.volume->hasNonFinite());
-  const Image im = check(e, "NaN / Inf voxels");
+  const Image im = checkAgainstReference(e, "NaN / Inf voxels");
   EXPECT_GT(totalAlpha(im), 10.0);
 }
 
 TEST(EdgeCases, CameraInsideAndGrazing) {
-  Edge e = sphereCase({40, 40, 40}, glm::dvec3(1.0), volume::VoxelType::UInt16);
+  EngineCase e = sphereCase({40, 40, 40}, glm::dvec3(1.0), volume::VoxelType::UInt16);
   e.view.camera.position = glm::dvec3(19.5, 10.0, 21.0);  // inside the box
   e.view.camera.focalPoint = glm::dvec3(19.5, 30.0, 19.0);
   e.view.camera.viewAngle = 120.0;
-  check(e, "camera inside");
+  checkAgainstReference(e, "camera inside");
   // Parallel rays grazing the box's top face: the top row of pixels lies on the face plane.
-  Edge g = sphereCase({40, 40, 40}, glm::dvec3(1.0), volume::VoxelType::UInt16);
+  EngineCase g = sphereCase({40, 40, 40}, glm::dvec3(1.0), volume::VoxelType::UInt16);
   g.tf.opacity = {{0, 0.3}};
   Camera& c = g.view.camera;
   c.parallel = true;
@@ -179,44 +130,20 @@ TEST(EdgeCases, CameraInsideAndGrazing) {
   c.viewUp = glm::dvec3(0, 0, 1);
   c.parallelScale = 19.5 * 40.0 / 39.0;  // pixel rows at z = 0 .. 39 exactly
   g.view.width = g.view.height = 40;
-  check(g, "grazing rays");
+  checkAgainstReference(g, "grazing rays");
 }
-
-
 
 // Nearest-neighbour reconstruction (and its nearest-grid-point gradient), shaded, every blend mode.
 TEST(EdgeCases, NearestInterpolationEveryBlendMode) {
   for (BlendMode m : {BlendMode::Composite, BlendMode::Maximum, BlendMode::Minimum, BlendMode::Average}) {
-    Edge e = sphereCase({33, 29, 31}, glm::dvec3(0.9, 1.0, 1.3), volume::VoxelType::Int16);
+    EngineCase e = sphereCase({33, 29, 31}, glm::dvec3(0.9, 1.0, 1.3), volume::VoxelType::Int16);
     e.appearance.interpolation = Interpolation::Nearest;
     e.appearance.blend = m;
     if (m == BlendMode::Minimum) e.tf.opacity = {{0, 0.6}, {4095, 0.1}};  // the minimum is the empty outside
     e.view = testing::orbitView(e.volume->geometry(), 70.0, 25.0, true, 48);
-    const Image im = check(e, "nearest, blend " + std::to_string(int(m)));
+    const Image im = checkAgainstReference(e, "nearest, blend " + std::to_string(int(m)));
     EXPECT_GT(totalAlpha(im), 10.0);
   }
-}
-
-
-
-// A parallel camera at `distance` in front of `centre`, looking along +z, `halfHeight` mm half-height.
-View parallelAlongZ(const glm::dvec3& centre, double distance, int size, double halfHeight) {
-  View view;
-  view.width = view.height = size;
-  view.camera.position = centre - glm::dvec3(0, 0, distance);
-  view.camera.focalPoint = centre;
-  view.camera.viewUp = {0, 1, 0};
-  view.camera.parallel = true;
-  view.camera.parallelScale = halfHeight;
-  return view;
-}
-
-Image renderEngine(const std::shared_ptr<const volume::Volume>& vol, const transfer::TransferFunction& tf,
-                   const Appearance& a, const View& view) {
-  Raycaster r;
-  r.setVolume(vol);
-  r.setTransferFunction(tf);
-  return r.render(a, view);
 }
 
 // A sample distance far below a voxel: each ray takes its first kMaxSamplesPerRay samples and stops
@@ -238,15 +165,13 @@ TEST(EdgeCases, SampleBudgetPerRayIsCapped) {
   EXPECT_NEAR(ref.pixel(2, 2)[3], expected, 1e-6);
 }
 
-
-
 // Large single dimensions. A volume one voxel thick along an axis has a voxel-centre box of zero
 // thickness there, so by the contract no ray takes a sample in it: the image is empty (and must not be
 // garbage); two voxels thick, it shows.
 TEST(EdgeCases, WideFlatAndLongThinVolumes) {
   for (glm::ivec3 d : {glm::ivec3(2048, 2048, 1), glm::ivec3(1, 1, 4096), glm::ivec3(2048, 2048, 2),
                        glm::ivec3(2, 2, 4096), glm::ivec3(4096, 2, 2)}) {
-    Edge e = sphereCase(d, glm::dvec3(1.0));
+    EngineCase e = sphereCase(d, glm::dvec3(1.0));
     e.tf.opacity = {{0, 0.5}};
     e.view = testing::orbitView(e.volume->geometry(), 20.0, 30.0, true, 32);
     if (d.x * d.y == 4 || d.y * d.z == 4) {  // a needle: look at its middle from the side, 8 mm high
@@ -258,7 +183,7 @@ TEST(EdgeCases, WideFlatAndLongThinVolumes) {
     }
     const std::string what = "dims " + std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z);
     const bool flat = d.x == 1 || d.y == 1 || d.z == 1;
-    const double alpha = totalAlpha(check(e, what));
+    const double alpha = totalAlpha(checkAgainstReference(e, what));
     if (flat)
       EXPECT_EQ(alpha, 0.0) << what;
     else

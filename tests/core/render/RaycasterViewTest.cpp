@@ -13,49 +13,36 @@
 #include "core/util/Error.h"
 #include "tests/reference/ImageMetrics.h"
 #include "tests/reference/ReferenceRenderer.h"
+#include "tests/support/EngineChecks.h"
 #include "tests/support/TestScenes.h"
 
 namespace tessera::render {
 namespace {
 
-struct Case {
-  std::shared_ptr<const volume::Volume> volume;
-  transfer::TransferFunction tf;
-  Appearance ap;
-  View view;
-};
+using Case = testing::EngineCase;
 
 Case sphere(int size = 48) {
+  volume::FixtureSpec spec;
+  spec.name = "sphere";
+  spec.dims = {40, 36, 30};
+  spec.spacing = {1.0, 1.1, 1.3};
   Case c;
-  c.volume = testing::fixture("sphere", glm::ivec3(40, 36, 30), volume::VoxelType::UInt8, glm::dvec3(1.0, 1.1, 1.3));
+  c.volume = std::make_shared<volume::Volume>(volume::makeFixture(spec));
   c.tf = testing::bandTF(0.2 * 255, 1.0 * 255);
-  c.ap = testing::appearance(true, 0.6);
+  c.appearance = testing::appearance(true, 0.6);
   c.view = testing::orbitView(c.volume->geometry(), 25.0, 15.0, false, size);
   return c;
 }
 
 Image engine(const Case& c, bool accelerations = true, int subsample = 1, bool upsample = true) {
-  EngineOptions o;
-  o.threads = 2;
-  o.brickSize = 8;
+  EngineOptions o = testing::checkOptions(accelerations);
   o.subsample = subsample;
   o.upsample = upsample;
-  o.entryPoints = o.cellCache = o.brickSkipping = o.gradientCache = accelerations;
-  Raycaster r(o);
-  r.setVolume(c.volume);
-  r.setTransferFunction(c.tf);
-  return r.render(c.ap, c.view);
+  return testing::renderEngine(c, o);
 }
 
 // Engine vs reference and on vs off; returns the engine image.
-Image check(const Case& c, const char* what) {
-  const Image fast = engine(c), plain = engine(c, false);
-  EXPECT_TRUE(reference::identical(fast, plain)) << what << ": max abs " << reference::maxAbs(fast, plain);
-  const reference::ImageError e = reference::compare(fast, reference::renderReference(*c.volume, c.tf, c.ap, c.view));
-  EXPECT_LT(e.rmse, 2e-3) << what;
-  EXPECT_LT(e.maxAbs, 0.05) << what;
-  return fast;
-}
+Image check(const Case& c, const char* what) { return testing::checkAgainstReference(c, what); }
 
 double coverage(const Image& img) {
   double a = 0.0;
@@ -158,9 +145,9 @@ TEST(RaycasterView, AbortStopsTheFrameAndTheNextFrameIsWhole) {
   r.setVolume(c.volume);
   r.setTransferFunction(c.tf);
   int polls = 0;
-  r.render(c.ap, c.view, [&] { return ++polls > 1; });
+  r.render(c.appearance, c.view, [&] { return ++polls > 1; });
   EXPECT_TRUE(r.lastStats().aborted);
-  const Image again = r.render(c.ap, c.view);
+  const Image again = r.render(c.appearance, c.view);
   EXPECT_FALSE(r.lastStats().aborted);
   EXPECT_TRUE(reference::identical(again, engine(c, true))) << "an aborted frame must leave no queued rays behind";
 }
