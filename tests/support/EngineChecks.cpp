@@ -66,6 +66,17 @@ render::Image checkAgainstReference(const EngineCase& c, const std::string& what
   return fast;
 }
 
+std::vector<render::Image> checkEveryBlendMode(EngineCase c, const std::string& what, double rmseBound,
+                                               double maxBound) {
+  const char* names[] = {"composite", "maximum", "minimum", "average"};
+  std::vector<render::Image> images;
+  for (int m = 0; m < 4; ++m) {
+    c.appearance.blend = render::BlendMode(m);
+    images.push_back(checkAgainstReference(c, what + " (" + names[m] + ")", rmseBound, maxBound));
+  }
+  return images;
+}
+
 double totalAlpha(const render::Image& image) {
   double a = 0.0;
   for (std::size_t i = 3; i < image.rgba.size(); i += 4) a += image.rgba[i];

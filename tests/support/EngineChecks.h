@@ -6,6 +6,7 @@
 // edge-case, camera, value and split-volume tests build on.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/render/Image.h"
 #include "core/render/RenderSettings.h"
@@ -33,6 +34,11 @@ render::EngineOptions checkOptions(bool accelerations = true);
 // engine image.
 render::Image checkAgainstReference(const EngineCase& c, const std::string& what, double rmseBound = 2e-3,
                                     double maxBound = 0.05);
+
+// checkAgainstReference in each blend mode (composite, maximum, minimum, average: the case's transfer
+// function unchanged). Returns the four engine images, indexed by int(BlendMode).
+std::vector<render::Image> checkEveryBlendMode(EngineCase c, const std::string& what, double rmseBound = 2e-3,
+                                               double maxBound = 0.05);
 
 // One frame of the engine.
 render::Image renderEngine(const std::shared_ptr<const volume::Volume>& volume, const transfer::TransferFunction& tf,

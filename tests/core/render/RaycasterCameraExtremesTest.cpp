@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Cameras at the edges of what a viewer can ask for, each against the reference renderer and for
-// exactness (EngineChecks.h): the eye on the box's faces, edges and corners, an eye a thousandth of a
+// exactness, in every blend mode (EngineChecks.h): the eye on the box's faces, edges and corners, an eye a thousandth of a
 // millimetre from the volume or inside a voxel, a volume a few pixels wide, view angles of 1 and 170
 // degrees, parallel scales of a micrometre and of 100 m, rays exactly through brick corners and
 // edges, and rays that touch the box in a single point.
@@ -17,7 +17,7 @@
 namespace tessera::render {
 namespace {
 
-using testing::checkAgainstReference;
+using testing::checkEveryBlendMode;
 using testing::EngineCase;
 using testing::totalAlpha;
 
@@ -48,11 +48,11 @@ TEST(CameraExtremes, EyeOnTheBoxFacesEdgesAndCorners) {
     EngineCase in = cube32(0.05);
     in.view.camera.viewAngle = 100.0;
     lookAt(in.view.camera, eye, glm::dvec3(15.5, 15.5, 16.0));
-    checkAgainstReference(in, "eye on the surface at " + str(eye) + ", looking in");
+    checkEveryBlendMode(in, "eye on the surface at " + str(eye) + ", looking in");
     EngineCase along = cube32(0.05);
     along.view.camera.viewAngle = 60.0;
     lookAt(along.view.camera, eye, eye + glm::dvec3(0, 1, 0) * (eye.y > 16 ? -1.0 : 1.0), {1, 0, 0});
-    checkAgainstReference(along, "eye on the surface at " + str(eye) + ", looking along it");
+    checkEveryBlendMode(along, "eye on the surface at " + str(eye) + ", looking along it");
   }
 }
 
@@ -64,7 +64,7 @@ TEST(CameraExtremes, EyeAThousandthOfAMillimetreAwayOrInsideAVoxel) {
     EngineCase e = cube32(0.04);
     e.view.camera.viewAngle = 120.0;
     lookAt(e.view.camera, eye, eye + glm::dvec3(0.6, 0.7, 0.4));
-    const Image im = checkAgainstReference(e, "eye at " + str(eye));
+    const Image im = checkEveryBlendMode(e, "eye at " + str(eye))[0];
     EXPECT_GT(totalAlpha(im), 1.0) << "eye at " << str(eye);
   }
 }
@@ -77,7 +77,7 @@ TEST(CameraExtremes, FarAwayVolumeIsAFewPixelsWide) {
     e.view = testing::orbitView(e.volume->geometry(), 30.0, 20.0, false, 64);
     const glm::dvec3 dir = glm::normalize(e.view.camera.position - e.view.camera.focalPoint);
     e.view.camera.position = e.view.camera.focalPoint + dir * distance;
-    const Image im = checkAgainstReference(e, "eye at " + std::to_string(distance) + " mm");
+    const Image im = checkEveryBlendMode(e, "eye at " + std::to_string(distance) + " mm")[0];
     EXPECT_LT(totalAlpha(im), 12.0) << "the volume covers a few pixels at most";
     if (distance < 2000.0) {
       EXPECT_GT(totalAlpha(im), 0.5) << "the volume is visible at " << distance << " mm";
@@ -91,14 +91,14 @@ TEST(CameraExtremes, ViewAnglesOfOneAnd170Degrees) {
   const glm::dvec3 centre = tele.volume->geometry().centre();
   tele.view.camera.viewAngle = 1.0;
   lookAt(tele.view.camera, centre + glm::normalize(glm::dvec3(0.3, -1.0, 0.4)) * 2000.0, centre);
-  const Image narrow = checkAgainstReference(tele, "view angle 1 degree");
+  const Image narrow = checkEveryBlendMode(tele, "view angle 1 degree")[0];
   EXPECT_GT(totalAlpha(narrow), 100.0);
   // 170 degrees, 3 mm in front of a face: the rays at the image's edges run 85 degrees off the axis,
   // nearly along the face, and cross many bricks each.
   EngineCase wide = cube32(0.05);
   wide.view.camera.viewAngle = 170.0;
   lookAt(wide.view.camera, glm::dvec3(15.5, -3.0, 15.5), glm::dvec3(15.5, 10.0, 15.5));
-  const Image fisheye = checkAgainstReference(wide, "view angle 170 degrees");
+  const Image fisheye = checkEveryBlendMode(wide, "view angle 170 degrees")[0];
   EXPECT_GT(totalAlpha(fisheye), 10.0);
 }
 
@@ -110,7 +110,7 @@ TEST(CameraExtremes, ParallelScalesOfAMicrometreAndOf100Metres) {
   micro.view.camera.parallel = true;
   micro.view.camera.parallelScale = 1e-3;
   lookAt(micro.view.camera, glm::dvec3(10.3, -100.0, 12.7), glm::dvec3(10.3, 0.0, 12.7));
-  const Image patch = checkAgainstReference(micro, "parallel scale 1e-3 mm");
+  const Image patch = checkEveryBlendMode(micro, "parallel scale 1e-3 mm")[0];
   const float first = patch.pixel(0, 0)[3];
   EXPECT_GT(first, 0.0f);
   for (std::size_t i = 3; i < patch.rgba.size(); i += 4) EXPECT_NEAR(patch.rgba[i], first, 1e-3f);
@@ -118,7 +118,7 @@ TEST(CameraExtremes, ParallelScalesOfAMicrometreAndOf100Metres) {
   EngineCase huge = cube32(0.3);
   huge.view = testing::orbitView(huge.volume->geometry(), 10.0, 70.0, true, 64);
   huge.view.camera.parallelScale = 1e5;
-  const Image speck = checkAgainstReference(huge, "parallel scale 1e5 mm");
+  const Image speck = checkEveryBlendMode(huge, "parallel scale 1e5 mm")[0];
   EXPECT_LE(totalAlpha(speck), 1.0);
 }
 
@@ -146,7 +146,7 @@ TEST(CameraExtremes, RaysExactlyThroughBrickCornersAndEdges) {
     EngineCase e = cube32(0.05);
     e.view = views[i];
     e.appearance.sampleDistance = 1.0;
-    const Image im = checkAgainstReference(e, names[i]);
+    const Image im = checkEveryBlendMode(e, names[i])[0];
     EXPECT_GT(im.pixel(16, 16)[3], 0.5f) << names[i] << ": the centre ray crosses the whole volume";
   }
 }
@@ -159,7 +159,7 @@ TEST(CameraExtremes, RaysTouchingTheBoxInOnePoint) {
   for (const glm::dvec3 dir : {glm::dvec3(1, -1, 0), glm::dvec3(1, -1, 1)}) {
     EngineCase e = cube32(0.05);
     e.view = rayThrough(corner, dir, glm::dvec3(0, 0, 1) - glm::dot(glm::dvec3(0, 0, 1), glm::normalize(dir)) * glm::normalize(dir), 4.0);
-    const Image im = checkAgainstReference(e, "touching the corner along " + str(dir));
+    const Image im = checkEveryBlendMode(e, "touching the corner along " + str(dir))[0];
     EXPECT_LT(im.pixel(16, 16)[3], 0.05f) << "a single point of contact contributes one sample at most";
     EXPECT_EQ(im.pixel(16, 0)[3], 0.0f) << "rays above the corner miss";
     EXPECT_GT(totalAlpha(im), 1.0) << "rays beside the corner cross the box";

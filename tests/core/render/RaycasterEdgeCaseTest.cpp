@@ -19,6 +19,7 @@ namespace tessera::render {
 namespace {
 
 using testing::checkAgainstReference;
+using testing::checkEveryBlendMode;
 using testing::EngineCase;
 using testing::parallelAlongZ;
 using testing::renderEngine;
@@ -40,7 +41,7 @@ TEST(EdgeCases, AxisAlignedRaysThroughVoxelPlanes) {
       c.parallelScale = 16.0;  // 32 pixels over 32 voxels: one ray per voxel column, through voxel planes
       e.view.width = e.view.height = 32;
       e.appearance.sampleDistance = 1.0;  // samples on voxel centres
-      const Image im = checkAgainstReference(e, "axis " + std::to_string(axis) + " sign " + std::to_string(sign));
+      const Image im = checkEveryBlendMode(e, "axis " + std::to_string(axis) + " sign " + std::to_string(sign))[0];
       EXPECT_GT(totalAlpha(im), 50.0);
     }
 }
@@ -67,7 +68,7 @@ TEST(EdgeCases, TinyAndFlatVolumes) {
                        glm::ivec3(31, 33, 2), glm::ivec3(3, 65, 63)}) {
     EngineCase e = sphereCase(d, glm::dvec3(1.0));
     e.tf.opacity = {{0, 0.5}};  // everything visible, so flat boxes show whatever they can
-    checkAgainstReference(e, "dims " + std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z));
+    checkEveryBlendMode(e, "dims " + std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z));
   }
 }
 
@@ -83,7 +84,7 @@ TEST(EdgeCases, ExtremeAndAnisotropicSpacing) {
       c.parallelScale = 2.0;
     }
     const std::string what = "spacing " + std::to_string(s.x) + "," + std::to_string(s.y) + "," + std::to_string(s.z);
-    const Image im = checkAgainstReference(e, what);
+    const Image im = checkEveryBlendMode(e, what)[0];
     EXPECT_GT(totalAlpha(im), 10.0) << what;
   }
 }
@@ -94,11 +95,11 @@ TEST(EdgeCases, ObliqueDirectionAndFarOrigin) {
   e.volume->geometry().direction = glm::dmat3(glm::dvec3(std::cos(a), std::sin(a), 0), glm::dvec3(-std::sin(a), std::cos(a), 0),
                                               glm::dvec3(0, 0, 1));
   e.view = testing::orbitView(e.volume->geometry(), 40.0, -20.0, false, 48);
-  checkAgainstReference(e, "oblique");
+  checkEveryBlendMode(e, "oblique");
   // The same scene 1e6 mm away: the engine works relative to each ray's first sample.
   e.volume->geometry().origin = glm::dvec3(1e6, -2e6, 5e5);
   e.view = testing::orbitView(e.volume->geometry(), 40.0, -20.0, false, 48);
-  const Image far = checkAgainstReference(e, "origin at 1e6 mm", 5e-3, 0.1);
+  const Image far = checkEveryBlendMode(e, "origin at 1e6 mm", 5e-3, 0.1)[0];
   EXPECT_GT(totalAlpha(far), 10.0);
 }
 
@@ -110,7 +111,7 @@ TEST(EdgeCases, NonFiniteFloatVoxels) {
   for (std::size_t i = 9; i < e.volume->voxelCount(); i += 211) p[i] = -std::numeric_limits<float>::infinity();
   e.volume->updateRange();
   ASSERT_TRUE(e.volume->hasNonFinite());
-  const Image im = checkAgainstReference(e, "NaN / Inf voxels");
+  const Image im = checkEveryBlendMode(e, "NaN / Inf voxels")[0];
   EXPECT_GT(totalAlpha(im), 10.0);
 }
 
@@ -119,7 +120,7 @@ TEST(EdgeCases, CameraInsideAndGrazing) {
   e.view.camera.position = glm::dvec3(19.5, 10.0, 21.0);  // inside the box
   e.view.camera.focalPoint = glm::dvec3(19.5, 30.0, 19.0);
   e.view.camera.viewAngle = 120.0;
-  checkAgainstReference(e, "camera inside");
+  checkEveryBlendMode(e, "camera inside");
   // Parallel rays grazing the box's top face: the top row of pixels lies on the face plane.
   EngineCase g = sphereCase({40, 40, 40}, glm::dvec3(1.0), volume::VoxelType::UInt16);
   g.tf.opacity = {{0, 0.3}};
@@ -130,7 +131,7 @@ TEST(EdgeCases, CameraInsideAndGrazing) {
   c.viewUp = glm::dvec3(0, 0, 1);
   c.parallelScale = 19.5 * 40.0 / 39.0;  // pixel rows at z = 0 .. 39 exactly
   g.view.width = g.view.height = 40;
-  checkAgainstReference(g, "grazing rays");
+  checkEveryBlendMode(g, "grazing rays");
 }
 
 // Nearest-neighbour reconstruction (and its nearest-grid-point gradient), shaded, every blend mode.
@@ -183,7 +184,7 @@ TEST(EdgeCases, WideFlatAndLongThinVolumes) {
     }
     const std::string what = "dims " + std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z);
     const bool flat = d.x == 1 || d.y == 1 || d.z == 1;
-    const double alpha = totalAlpha(checkAgainstReference(e, what));
+    const double alpha = totalAlpha(checkEveryBlendMode(e, what)[0]);
     if (flat)
       EXPECT_EQ(alpha, 0.0) << what;
     else
