@@ -18,6 +18,12 @@ option(TESSERA_BUILD_BENCH "Build the benchmark programs" ON)
 option(TESSERA_WERROR "Treat warnings as errors" OFF)
 
 add_compile_options(-Wall -Wextra)
+# Sanitizer builds (scripts/sanitize.sh): e.g. "address,undefined" or "thread". Any finding aborts.
+set(TESSERA_SANITIZE "" CACHE STRING "Sanitizers to build with (-fsanitize=...), empty for none")
+if(TESSERA_SANITIZE)
+  add_compile_options(-fsanitize=${TESSERA_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${TESSERA_SANITIZE})
+endif()
 if(TESSERA_WERROR)
   add_compile_options(-Werror)
 endif()
@@ -26,6 +32,9 @@ find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
 # VTK 9.1 (Debian 12): the mapper plugin (plugins/), its tests and VTK's own mappers as peers.
 include(GNUInstallDirs)
+# Installed programs find the VTK module's library (ours) beside them, wherever the tree is unpacked.
+file(RELATIVE_PATH TESSERA_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${TESSERA_BIN_TO_LIB}")
 option(TESSERA_WRAP_PYTHON "Wrap the VTK module for Python (Debian's python3-vtk9)" ON)
 set(TESSERA_VTK_PYTHON_COMPONENTS)
 if(TESSERA_WRAP_PYTHON)
@@ -57,3 +66,5 @@ add_subdirectory(plugins)
 add_subdirectory(app)
 # tests/ always provides the reference renderer (tessera-render --renderer reference uses it).
 add_subdirectory(tests)
+# The .deb, the desktop entry, icons, MIME type and AppStream data (packaging/README.md).
+add_subdirectory(packaging)

@@ -38,6 +38,9 @@ if(TESSERA_WRAP_PYTHON)
     CMAKE_DESTINATION lib/cmake/TesseraVTK
     BUILD_STATIC OFF
     DEPENDS VTK::RenderingVolume)
+  # Installed, the extension finds libtesseraVTK in the library folder above it (an unpacked package too).
+  file(RELATIVE_PATH _python_to_lib /${TESSERA_PYTHON_DIR}/tessera_vtk /${CMAKE_INSTALL_LIBDIR})
+  set_target_properties(tesseraVTKPython PROPERTIES INSTALL_RPATH "$ORIGIN/${_python_to_lib}")
   # The package's __init__.py: import VTK first (its modules are the wrapped base classes).
   file(WRITE ${CMAKE_BINARY_DIR}/${TESSERA_PYTHON_DIR}/tessera_vtk/__init__.py
        "import vtkmodules.vtkRenderingVolume  # base classes first\nfrom .tesseraVTK import *\n")

@@ -7,6 +7,7 @@ add_executable(tessera-render RenderMain.cpp)
 target_link_libraries(tessera-render PRIVATE tessera_core tessera_reference tessera_image tessera_loaders
                       OpenImageIO::OpenImageIO)
 target_compile_definitions(tessera-render PRIVATE TESSERA_VERSION="${PROJECT_VERSION}")
+install(TARGETS tessera-render RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(TESSERA_BUILD_TESTS)
   # End-to-end runs of the program. RunRenderTest.cmake checks the exit code, the files written and the

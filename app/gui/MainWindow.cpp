@@ -413,7 +413,9 @@ void MainWindow::dropEvent(QDropEvent* event) {
 }
 
 void MainWindow::applyPresetByName(const QString& name) {
-  if (!panel_->applyPreset(name)) statusBar()->showMessage(tr("No preset named %1").arg(name), 8000);
+  if (panel_->applyPreset(name)) return;
+  statusBar()->showMessage(tr("No preset named %1").arg(name), 8000);
+  qWarning("tessera: no preset named %s", qUtf8Printable(name));  // for scripts and package checks
 }
 
 // ---- status --------------------------------------------------------------------------------------

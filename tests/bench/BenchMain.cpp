@@ -31,6 +31,9 @@
 #ifndef TESSERA_BENCH_BUILD_TYPE
 #define TESSERA_BENCH_BUILD_TYPE "unknown"
 #endif
+#ifndef TESSERA_VERSION
+#define TESSERA_VERSION "unknown"
+#endif
 
 namespace tessera::bench {
 namespace {
@@ -75,7 +78,8 @@ Output:
   --out DIR               CSV files and summary.md (default bench-results)
   --data DIR              sample data folder holding ct-head/ct-head.nrrd (default: the build's)
   --check-output          re-read the CSV files after writing and fail (exit 3) if one is malformed
-  -h, --help
+  -h, --help              this text
+  --version               the program's version
 )";
 
 // ---------------------------------------------------------------------------------------------------
@@ -120,7 +124,7 @@ constexpr IntOption kIntOptions[] = {
 };
 
 // Returns an error message, or nothing when the arguments were understood.
-std::optional<std::string> parseArguments(int argc, char** argv, Config& cfg, bool& help) {
+std::optional<std::string> parseArguments(int argc, char** argv, Config& cfg, bool& help, bool& version) {
   std::vector<std::string_view> args(argv + 1, argv + argc);
   cfg.commandLine = shellQuote(argv[0]);
   for (auto a : args) cfg.commandLine.append(" ").append(shellQuote(a));
@@ -170,6 +174,8 @@ std::optional<std::string> parseArguments(int argc, char** argv, Config& cfg, bo
     } else if (a == "--quick" || a == "--full") {
     } else if (a == "-h" || a == "--help") {
       help = true;
+    } else if (a == "--version") {
+      version = true;
     } else if (a == "--scene" || a == "--ablation-scene" || a == "--scaling-scene") {
       if (!value(v)) return std::string(a) + " needs a list of scenes";
       auto list = splitList(v);
@@ -351,13 +357,17 @@ std::string Bench::summary(double seconds) const {
 int main(int argc, char** argv) {
   using namespace tessera::bench;
   Config cfg;
-  bool help = false;
-  if (auto err = parseArguments(argc, argv, cfg, help)) {
+  bool help = false, version = false;
+  if (auto err = parseArguments(argc, argv, cfg, help, version)) {
     std::cerr << "tessera-bench: " << *err << "\n\n" << kUsage;
     return kExitUsage;
   }
   if (help) {
     std::cout << kUsage;
+    return 0;
+  }
+  if (version) {
+    std::cout << "tessera-bench " << TESSERA_VERSION << '\n';
     return 0;
   }
   try {

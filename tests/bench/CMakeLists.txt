@@ -26,7 +26,10 @@ target_link_libraries(tessera-bench PRIVATE tessera_core tessera_reference)
 target_compile_definitions(tessera-bench PRIVATE
   TESSERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TESSERA_SAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/data-cache"
-  TESSERA_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+  TESSERA_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  TESSERA_VERSION="${PROJECT_VERSION}")
+# Packaged with the programs (packaging/); installed, it finds the sample data through --data.
+install(TARGETS tessera-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(TESSERA_BUILD_TESTS)
   # Smoke test: the quick mode at a tiny size must run through and write well-formed CSV (the bench
