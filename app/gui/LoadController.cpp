@@ -7,7 +7,9 @@
 
 #include "app/gui/BackgroundTask.h"
 #include "app/gui/SeriesDialog.h"
+#include "app/gui/VtkBridge.h"
 #include "app/io/Dicom.h"
+#include "core/render/PreparedVolume.h"
 #include "core/util/Error.h"
 
 namespace tessera::gui {
@@ -35,21 +37,29 @@ bool isDicomPath(const QString& path) {
 
 LoadController::LoadController(QWidget* parentWindow) : QObject(parentWindow), window_(parentWindow) {}
 
-bool LoadController::run(const QString& label, const Job& job, loaders::LoadedVolume& out) {
+bool LoadController::runTask(const QString& label, const std::function<void(const TaskProgress&)>& work) {
   busy_ = true;
-  loaders::LoadedVolume result;
-  const TaskResult r = runWithProgress(window_, label, [&](const TaskProgress& progress) { result = job(progress); });
+  const TaskResult r = runWithProgress(window_, label, work);
   busy_ = false;
-  if (!r.ok) {
-    if (!r.cancelled) emit failed(r.error);
-    return false;
-  }
+  if (!r.ok && !r.cancelled) emit failed(r.error);
+  return r.ok;
+}
+
+bool LoadController::run(const QString& label, const Job& job, loaders::LoadedVolume& out) {
+  loaders::LoadedVolume result;
+  if (!runTask(label, [&](const TaskProgress& progress) { result = job(progress); })) return false;
   out = std::move(result);
   return true;
 }
 
 void LoadController::finish(loaders::LoadedVolume v, const io::VolumeSource& source) {
-  emit loaded(v, source, titleFor(v, source.path));
+  const QString title = titleFor(v, source.path);
+  std::shared_ptr<const render::PreparedVolume> prepared;
+  if (!runTask(tr("Preparing %1 for 3D").arg(title), [&](const TaskProgress& progress) {
+        prepared = render::prepareVolume(imageVolume(v.volume), brickSize_, 0, progress);
+      }))
+    return;  // cancelled or failed: the current volume stays
+  emit loaded(v, source, title, prepared);
 }
 
 void LoadController::open(const QString& path) {

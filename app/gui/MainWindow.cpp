@@ -77,6 +77,7 @@ MainWindow::MainWindow(bool askToRestore, QWidget* parent) : QMainWindow(parent)
   grid_ = new ViewGrid({view3d_, slices_[0], slices_[1], slices_[2]}, this);
   setCentralWidget(grid_);
   loader_ = new LoadController(this);
+  loader_->setBrickSize(view3d_->mapper()->GetBrickSize());
   panel_ = new TransferPanel(doc_, this);
   auto* dock = new QDockWidget(tr("Transfer function"), this);
   dock->setObjectName("transferDock");
@@ -346,8 +347,10 @@ void MainWindow::openStackDialog() {
   loader_->openStack(path, {s[0]->value(), s[1]->value(), s[2]->value()});
 }
 
-void MainWindow::onLoaded(const loaders::LoadedVolume& v, const io::VolumeSource& source, const QString& title) {
+void MainWindow::onLoaded(const loaders::LoadedVolume& v, const io::VolumeSource& source, const QString& title,
+                          std::shared_ptr<const render::PreparedVolume> prepared) {
   const bool first = !doc_->hasVolume();
+  view3d_->mapper()->SetPreparedVolume(std::move(prepared));  // the first frame shows it without bricking
   doc_->setVolume(v, source, title);
   setWindowTitle(tr("%1 - Tessera").arg(title));
   addRecent(QString::fromStdString(source.path.string()));

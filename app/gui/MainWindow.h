@@ -8,6 +8,7 @@
 #include <QString>
 #include <QTimer>
 #include <glm/glm.hpp>
+#include <memory>
 
 #include "app/export/ImageExport.h"
 #include "app/gui/SessionFile.h"
@@ -17,6 +18,10 @@ class QAction;
 class QActionGroup;
 class QLabel;
 class QMenu;
+
+namespace tessera::render {
+struct PreparedVolume;
+}
 
 namespace tessera::gui {
 
@@ -70,7 +75,8 @@ class MainWindow : public QMainWindow {
  private:
   void createActions();
   void createMenus();
-  void onLoaded(const loaders::LoadedVolume& v, const io::VolumeSource& source, const QString& title);
+  void onLoaded(const loaders::LoadedVolume& v, const io::VolumeSource& source, const QString& title,
+                std::shared_ptr<const render::PreparedVolume> prepared);
   void onFailed(const QString& message);
   void onHover(const glm::dvec3& world, double value);
   void onFrame(double ms, int subsampling);

@@ -52,6 +52,13 @@ vtkSmartPointer<vtkImageData> wrapVolume(const std::shared_ptr<const volume::Vol
   return image;
 }
 
+std::shared_ptr<const volume::Volume> imageVolume(const std::shared_ptr<const volume::Volume>& v) {
+  volume::Geometry g;
+  g.dims = v->dims();
+  g.spacing = v->geometry().spacing;
+  return std::make_shared<const volume::Volume>(volume::Volume::placedAs(v, g));
+}
+
 vtkSmartPointer<vtkMatrix4x4> patientMatrix(const volume::Geometry& g) {
   auto m = vtkSmartPointer<vtkMatrix4x4>::New();
   for (int r = 0; r < 3; ++r) {

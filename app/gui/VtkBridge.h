@@ -21,8 +21,12 @@ class vtkVolumeProperty;
 
 namespace tessera::gui {
 
-// The image keeps `volume` alive for as long as VTK holds its scalars.
+// The image keeps `volume` alive for as long as VTK holds its scalars. It has the volume's spacing, origin
+// 0 and no direction: patientMatrix places it.
 vtkSmartPointer<vtkImageData> wrapVolume(const std::shared_ptr<const volume::Volume>& volume);
+// The voxels as the mapper sees the wrapped image (spacing only; no copy): what to brick ahead of time
+// (render::prepareVolume) for the 3D view.
+std::shared_ptr<const volume::Volume> imageVolume(const std::shared_ptr<const volume::Volume>& volume);
 
 // world (LPS mm) = matrix * (spacing-scaled index, 1): the direction columns and the origin.
 vtkSmartPointer<vtkMatrix4x4> patientMatrix(const volume::Geometry& geometry);

@@ -8,6 +8,7 @@
 
 #include "core/render/BlockOrder.h"
 #include "core/render/EntryPointBuffer.h"
+#include "core/render/PreparedVolume.h"
 #include "core/render/RayKernel.h"
 #include "core/render/RenderContract.h"
 #include "core/util/Error.h"
@@ -49,7 +50,7 @@ struct Raycaster::Impl {
   EngineOptions options;
   std::unique_ptr<util::ThreadPool> pool;
   std::shared_ptr<const volume::Volume> volume;
-  std::unique_ptr<volume::BrickedVolume> bricked;
+  std::shared_ptr<const volume::BrickedVolume> bricked;  // shared with a PreparedVolume it came from
   transfer::TransferFunction tf;
   std::unique_ptr<transfer::TransferTable> table;
   std::vector<std::uint8_t> brickClass;
@@ -73,11 +74,16 @@ struct Raycaster::Impl {
 
   void rebrick(const std::shared_ptr<const volume::Volume>& v, const ProgressCallback& progress) {
     util::Timer t;
-    auto b = std::make_unique<volume::BrickedVolume>(*v, options.brickSize, *pool, progress);
+    auto b = std::make_shared<const volume::BrickedVolume>(*v, options.brickSize, *pool, progress);
     // Commit only after success: a failed or cancelled build keeps the previous volume.
+    commit(v, std::move(b), t.ms());
+  }
+
+  void commit(const std::shared_ptr<const volume::Volume>& v, std::shared_ptr<const volume::BrickedVolume> b,
+              double ms) {
     bricked = std::move(b);
     volume = v;
-    brickingMs = t.ms();
+    brickingMs = ms;
     cells.reset(bricked->layout().brickCount(), options.brickSize);
     queues.assign(bricked->layout().brickCount() * workers.size(), {});
     order = BlockOrder();
@@ -160,6 +166,16 @@ const EngineOptions& Raycaster::options() const { return impl_->options; }
 void Raycaster::setVolume(std::shared_ptr<const volume::Volume> volume, const ProgressCallback& progress) {
   if (!volume) throw util::Error("<engine>", "volume", "no volume given");
   impl_->rebrick(volume, progress);
+}
+
+void Raycaster::setVolume(std::shared_ptr<const PreparedVolume> prepared) {
+  if (!prepared || !prepared->volume || !prepared->bricked)
+    throw util::Error("<engine>", "volume", "no prepared volume given");
+  if (prepared->brickSize != impl_->options.brickSize) {
+    impl_->rebrick(prepared->volume, {});
+    return;
+  }
+  impl_->commit(prepared->volume, prepared->bricked, prepared->brickingMs);
 }
 
 void Raycaster::setTransferFunction(const transfer::TransferFunction& tf) {

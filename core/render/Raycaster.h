@@ -22,6 +22,8 @@
 
 namespace tessera::render {
 
+struct PreparedVolume;
+
 // Progress in [0, 1] for long work (bricking), called on the thread that called setVolume; return
 // false to cancel (setVolume then throws
 // util::Error("cancelled") and keeps the previous volume).
@@ -53,6 +55,9 @@ class Raycaster {
   const EngineOptions& options() const;
 
   void setVolume(std::shared_ptr<const volume::Volume> volume, const ProgressCallback& progress = {});
+  // A volume bricked ahead of time (PreparedVolume.h): no bricking here when its brick size is this
+  // engine's (otherwise it is rebricked from prepared->volume, as setVolume above).
+  void setVolume(std::shared_ptr<const PreparedVolume> prepared);
   void setTransferFunction(const transfer::TransferFunction& tf);
 
   Image render(const Appearance& appearance, const View& view, const AbortCheck& abort = {});

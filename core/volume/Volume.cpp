@@ -36,6 +36,16 @@ Volume Volume::wrap(VoxelType type, const Geometry& geometry, std::shared_ptr<vo
   return v;
 }
 
+Volume Volume::placedAs(const std::shared_ptr<const Volume>& source, const Geometry& geometry) {
+  if (geometry.dims != source->dims()) throw util::Error("<volume>", "dims", "a placement must keep the dims");
+  Volume v = wrap(source->type(), geometry, std::const_pointer_cast<Volume>(source),
+                  const_cast<std::byte*>(source->bytes()));
+  v.min_ = source->min_;
+  v.max_ = source->max_;
+  v.nonFinite_ = source->nonFinite_;
+  return v;
+}
+
 Volume::Volume(const Volume& other)
     : type_(other.type_), geometry_(other.geometry_), bytes_(other.size_), size_(other.size_), min_(other.min_),
       max_(other.max_), nonFinite_(other.nonFinite_) {

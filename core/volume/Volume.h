@@ -30,6 +30,9 @@ class Volume {
   // Wraps voxels owned elsewhere (a VTK array, a memory map) without copying; `owner` keeps them
   // alive. The bytes must hold dims' voxels of the type and must not change while the volume is used.
   static Volume wrap(VoxelType type, const Geometry& geometry, std::shared_ptr<void> owner, std::byte* data);
+  // The same voxels placed by another geometry of the same dims, without copying; the range is kept.
+  // Throws util::Error when the dims differ.
+  static Volume placedAs(const std::shared_ptr<const Volume>& source, const Geometry& geometry);
   bool wrapsExternalMemory() const { return external_ != nullptr; }
   // Copies are deep (a copy of a wrapped volume owns its voxels).
   Volume(const Volume& other);

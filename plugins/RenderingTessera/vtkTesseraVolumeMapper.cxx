@@ -10,6 +10,7 @@
 
 #include "TesseraImageDisplay.h"
 #include "TesseraVtkConversion.h"
+#include "core/render/PreparedVolume.h"
 #include "core/render/Raycaster.h"
 #include "core/render/RenderContract.h"
 #include "core/render/SubsampleController.h"
@@ -70,6 +71,7 @@ struct vtkTesseraVolumeMapper::Internals {
   render::EngineOptions options;
   render::Raycaster engine;
   std::shared_ptr<const volume::Volume> volume;
+  std::shared_ptr<const render::PreparedVolume> prepared;  // SetPreparedVolume, until the next data change
   vtkImageData* builtInput = nullptr;
   vtkDataArray* builtScalars = nullptr;
   vtkMTimeType builtTime = 0;
@@ -141,6 +143,10 @@ void vtkTesseraVolumeMapper::SetBrickSize(int size) {
 }
 int vtkTesseraVolumeMapper::GetBrickSize() const { return Impl->options.brickSize; }
 
+void vtkTesseraVolumeMapper::SetPreparedVolume(std::shared_ptr<const render::PreparedVolume> prepared) {
+  Impl->prepared = std::move(prepared);
+}
+
 void vtkTesseraVolumeMapper::SetAccelerations(bool on) {
   render::EngineOptions& o = Impl->options;
   o.entryPoints = o.cellCache = o.brickSkipping = o.gradientCache = on;
@@ -199,21 +205,28 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
       const double convertStart = nowMs();
       auto v = plugin::volumeFromImage(input, scalars);
       this->LastConversionMs = nowMs() - convertStart;
-      this->AbortBuild = false;
-      this->InvokeEvent(vtkCommand::StartEvent, nullptr);
-      I.engine.setVolume(v, [this](double p) {
-        this->UpdateProgress(p);
-        return !this->AbortBuild;
-      });
-      this->InvokeEvent(vtkCommand::EndEvent, nullptr);
-      this->LastBrickingMs = I.engine.lastBrickingMs();
+      const auto prepared = std::move(I.prepared);
+      const bool adopt = prepared && prepared->brickSize == I.options.brickSize && prepared->holds(*v);
+      if (adopt) {
+        I.engine.setVolume(prepared);
+        this->LastBrickingMs = 0.0;
+      } else {
+        this->AbortBuild = false;
+        this->InvokeEvent(vtkCommand::StartEvent, nullptr);
+        I.engine.setVolume(v, [this](double p) {
+          this->UpdateProgress(p);
+          return !this->AbortBuild;
+        });
+        this->InvokeEvent(vtkCommand::EndEvent, nullptr);
+        this->LastBrickingMs = I.engine.lastBrickingMs();
+      }
       I.volume = std::move(v);
       I.builtInput = input;
       I.builtScalars = scalars;
       I.builtTime = dataTime;
       I.haveTf = false;
       I.controller.reset();
-      ++this->BrickBuildCount;
+      ++(adopt ? this->AdoptedVolumeCount : this->BrickBuildCount);
       rebuilt = true;
     } catch (const util::Error& e) {
       this->InvokeEvent(vtkCommand::EndEvent, nullptr);
@@ -345,5 +358,6 @@ void vtkTesseraVolumeMapper::PrintSelf(ostream& os, vtkIndent indent) {
      << indent << "BrickSize: " << Impl->options.brickSize << "\n"
      << indent << "NumberOfThreads: " << Impl->options.threads << "\n"
      << indent << "BrickBuildCount: " << this->BrickBuildCount << "\n"
+     << indent << "AdoptedVolumeCount: " << this->AdoptedVolumeCount << "\n"
      << indent << "ClassificationCount: " << this->ClassificationCount << "\n";
 }

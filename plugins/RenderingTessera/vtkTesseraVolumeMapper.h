@@ -31,8 +31,11 @@
  *   CheckAbortStatus() says so (VTK throttles its AbortCheckEvent to 5 per second; AbortRender set by
  *   anyone counts at once).
  *
- * Counters (GetBrickBuildCount, GetClassificationCount) let tests and applications check that only what
- * changed was rebuilt.
+ * - Bricking ahead of time: SetPreparedVolume hands the mapper its input already bricked (on an
+ *   application's loading thread, with its own progress and Cancel), so the first frame does not brick.
+ *
+ * Counters (GetBrickBuildCount, GetAdoptedVolumeCount, GetClassificationCount) let tests and applications
+ * check that only what changed was rebuilt.
  */
 #ifndef vtkTesseraVolumeMapper_h
 #define vtkTesseraVolumeMapper_h
@@ -44,6 +47,11 @@
 
 class vtkImageData;
 class vtkRenderWindow;
+#ifndef __VTK_WRAP__
+namespace tessera::render {
+struct PreparedVolume;
+}
+#endif
 
 class TESSERAVTK_EXPORT vtkTesseraVolumeMapper : public vtkVolumeMapper
 {
@@ -113,9 +121,22 @@ public:
   vtkGetMacro(AbortBuild, bool);
   ///@}
 
+#ifndef __VTK_WRAP__
+  /**
+   * The input, bricked ahead of time (tessera::render::prepareVolume in core/render/PreparedVolume.h).
+   * The next Render that finds the input changed uses these bricks instead of building them when they
+   * hold exactly the input's voxels (the same memory, type, dims and geometry: a vtkImageData that wraps
+   * the prepared volume's buffer) at this mapper's brick size; otherwise it bricks as usual. Kept until
+   * that Render, then released by the mapper.
+   */
+  void SetPreparedVolume(std::shared_ptr<const tessera::render::PreparedVolume> prepared);
+#endif
+
   ///@{
   /** What was rebuilt, and how long the last frame took (ms: whole Render, raycast part). */
   vtkGetMacro(BrickBuildCount, int);
+  /** Input changes shown from a prepared volume (SetPreparedVolume), without bricking. */
+  vtkGetMacro(AdoptedVolumeCount, int);
   vtkGetMacro(ClassificationCount, int);
   vtkGetMacro(LastFrameMs, double);
   vtkGetMacro(LastRaycastMs, double);
@@ -144,6 +165,7 @@ protected:
   bool IntermixIntersectingGeometry = true;
   bool AbortBuild = false;
   int BrickBuildCount = 0;
+  int AdoptedVolumeCount = 0;
   int ClassificationCount = 0;
   double LastFrameMs = 0.0;
   double LastRaycastMs = 0.0;

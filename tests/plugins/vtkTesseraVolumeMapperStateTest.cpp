@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: MIT
 // What vtkTesseraVolumeMapper rebuilds and when: transfer-function edits reclassify without rebricking,
 // data changes rebrick, interactive frames subsample to fit the allotted time, bricking reports
-// progress and can be cancelled (keeping the previous volume), bad input is refused with a message.
+// progress and can be cancelled (keeping the previous volume), a volume bricked ahead of time is used
+// instead of bricking, bad input is refused with a message.
 #include <algorithm>
+#include <thread>
 #include <vector>
 
+#include "core/render/PreparedVolume.h"
 #include "tests/plugins/support/MapperChecks.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
@@ -141,6 +144,42 @@ TEST(vtkTesseraVolumeMapperState, BrickingReportsProgressAndCanBeCancelled) {
   const render::Image rebuilt = vs.renderAndCapture();
   EXPECT_EQ(mapperOf(vs)->GetBrickBuildCount(), 2);
   EXPECT_LT(litFraction(rebuilt), 0.01) << "all voxels are air now";
+}
+
+// An application bricks on its loading thread and hands the bricks over: the first frame does not
+// brick and shows what bricking would have shown. Bricks of other voxels are not used.
+TEST(vtkTesseraVolumeMapperState, PreparedVolumeIsUsedInsteadOfBricking) {
+  Scene s = headScene(true, false, 96);
+  VtkScene vs(exactMapper(), s.volume, s.tf, s.ap, s.view);
+  vtkImageData* img = vtkImageData::SafeDownCast(vs.mapper->GetInput());
+  // The core volume that the input wraps (as the GUI's image wraps the loaded volume).
+  auto input = std::make_shared<volume::Volume>(volume::Volume::wrap(
+      s.volume->type(), s.volume->geometry(), nullptr, static_cast<std::byte*>(img->GetScalarPointer())));
+  input->updateRange();
+  std::shared_ptr<const render::PreparedVolume> prepared;
+  std::thread([&] { prepared = render::prepareVolume(input, mapperOf(vs)->GetBrickSize()); }).join();
+  mapperOf(vs)->SetPreparedVolume(prepared);
+  const render::Image adopted = vs.renderAndCapture();
+  EXPECT_EQ(mapperOf(vs)->GetAdoptedVolumeCount(), 1);
+  EXPECT_EQ(mapperOf(vs)->GetBrickBuildCount(), 0);
+  EXPECT_EQ(mapperOf(vs)->GetLastBrickingMs(), 0.0);
+  expectClose(adopted, reference(s), "from the prepared volume");
+
+  VtkScene own(exactMapper(), s.volume, s.tf, s.ap, s.view);
+  EXPECT_EQ(compareColor(adopted, own.renderAndCapture()).pixelsOver, 0u) << "the same image as bricking";
+  EXPECT_EQ(mapperOf(own)->GetBrickBuildCount(), 1);
+
+  // Bricks of the same values in other memory, or of another brick size, are not taken.
+  mapperOf(vs)->SetPreparedVolume(render::prepareVolume(s.volume, mapperOf(vs)->GetBrickSize()));
+  img->Modified();
+  vs.renderAndCapture();
+  EXPECT_EQ(mapperOf(vs)->GetAdoptedVolumeCount(), 1);
+  EXPECT_EQ(mapperOf(vs)->GetBrickBuildCount(), 1);
+  mapperOf(vs)->SetPreparedVolume(render::prepareVolume(input, mapperOf(vs)->GetBrickSize() / 2));
+  img->Modified();
+  vs.renderAndCapture();
+  EXPECT_EQ(mapperOf(vs)->GetAdoptedVolumeCount(), 1);
+  EXPECT_EQ(mapperOf(vs)->GetBrickBuildCount(), 2);
 }
 
 void abortFromInside(vtkObject*, unsigned long, void* clientData, void*) {

@@ -98,7 +98,9 @@ class MainWindowTest : public QObject {
     QVERIFY(!doc->transfer().opacity.empty());  // a CT preset was applied
     const auto p = pixels(window_->view3D());
     QVERIFY2(nonBlackFraction(p) > 0.02, "the 3D view shows the volume");
-    QVERIFY(window_->view3D()->mapper()->GetBrickBuildCount() >= 1);
+    // Bricked on the loader's worker behind its dialog, not in the first frame on the GUI thread.
+    QCOMPARE(window_->view3D()->mapper()->GetAdoptedVolumeCount(), 1);
+    QCOMPARE(window_->view3D()->mapper()->GetBrickBuildCount(), 0);
     saveScreenshot(window_.get(), "main-window-j2k");
   }
 
@@ -129,6 +131,34 @@ class MainWindowTest : public QObject {
     poll.stop();
     QVERIFY(cancelled);
     QCOMPARE(window_->document()->volume(), before);
+  }
+
+  void cancellingThePreparationKeepsTheVolume() {
+    // Cancel only the second dialog: the volume has been read, the bricks for the 3D view are being
+    // built. Nothing changes: the document keeps its volume and the 3D view its bricks.
+    const auto before = window_->document()->volume();
+    const int adopted = window_->view3D()->mapper()->GetAdoptedVolumeCount();
+    QTimer poll;
+    QStringList labels;
+    bool cancelled = false;
+    connect(&poll, &QTimer::timeout, [&] {
+      for (QWidget* w : QApplication::topLevelWidgets())
+        if (auto* d = qobject_cast<QProgressDialog*>(w); d && d->isVisible() && !d->wasCanceled()) {
+          if (!labels.contains(d->labelText())) labels << d->labelText();
+          if (d->labelText().startsWith("Preparing")) {
+            d->cancel();
+            cancelled = true;
+          }
+        }
+    });
+    poll.start(5);
+    window_->openPath(kData + "/ct-chest-lidc0314");  // 275 slices: bricking takes a few tenths of a second
+    poll.stop();
+    QVERIFY2(cancelled, qPrintable(labels.join(" | ")));
+    QCOMPARE(window_->document()->volume(), before);
+    window_->view3D()->renderNow();
+    QCOMPARE(window_->view3D()->mapper()->GetAdoptedVolumeCount(), adopted);
+    QCOMPARE(window_->view3D()->mapper()->GetBrickBuildCount(), 0);
   }
 
   void interactiveFramesKeepTheRate() {
