@@ -9,6 +9,9 @@
 #ifndef TESSERA_SAMPLE_DATA_DIR
 #define TESSERA_SAMPLE_DATA_DIR "data-cache"
 #endif
+#ifndef TESSERA_SHARED_DATA_DIR
+#define TESSERA_SHARED_DATA_DIR "../shared/data"
+#endif
 
 namespace tessera::bench {
 
@@ -30,9 +33,11 @@ struct Config {
   int accuracySize = 128;
   int accuracyViews = 3;
   int firstFrameRepeats = 1;
-  bool scaling = true, ablation = true, accuracy = true, firstFrame = true, reclassify = true;
+  bool scaling = true, ablation = true, accuracy = true, firstFrame = true, reclassify = true,
+       roofline = true;
   std::filesystem::path out = "bench-results";
   std::filesystem::path dataDir = TESSERA_SAMPLE_DATA_DIR;
+  std::filesystem::path sharedDataDir = TESSERA_SHARED_DATA_DIR;  // the chest series (BenchSharedData.h)
   bool checkOutput = false;
   std::string commandLine;
 };

@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "tests/bench/BenchMachine.h"
+#include "tests/bench/BenchRoofline.h"
 #include "tests/reference/ImageMetrics.h"
 #include "tests/reference/ReferenceRenderer.h"
 
@@ -433,6 +434,24 @@ void Bench::runScene(const BenchVolume& v) {
     if (cfg_.accuracy) {
       progress(v.name + ": accuracy against the reference (" + std::to_string(cfg_.accuracySize) + "^2)");
       accuracy(v, presets, parallel);
+    }
+  }
+}
+
+void Bench::roofline(const BenchVolume& head) {
+  const BenchVolume block = rooflineVolume(head);
+  results_.scenes.push_back({block.name, block.description, block.preparation, block.preparationMs});
+  for (bool parallel : cfg_.projections) {
+    const auto views =
+        makeOrbit(block.volume->geometry(), cfg_.views, cfg_.allSegments, parallel, cfg_.size, cfg_.zoom);
+    render::Raycaster rc(mainOptions());
+    rc.setVolume(block.volume);
+    // Finer steps keep the rays in the block long (~250-450 samples), so that per-ray set-up does not
+    // hide the per-sample cost the real runs are compared with.
+    for (const Preset& p : presetsFor(block, sampleDistance(block) / kRooflineStepDivisor)) {
+      if (!isRooflinePreset(p.name)) continue;
+      const RunSummary r = orbit(rc, block, p, views, "roofline", "in-cache", parallel, cfg_.subBudget);
+      progress("  roofline " + p.name + ": " + millions(r.rate) + " Msamples/s/core");
     }
   }
 }

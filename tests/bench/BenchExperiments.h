@@ -46,6 +46,8 @@ class Bench {
   void ablation(const BenchVolume& v, const std::vector<Preset>& presets, const std::vector<OrbitView>& views,
                 bool parallel);
   void accuracy(const BenchVolume& v, const std::vector<Preset>& presets, bool parallel);
+  // The in-cache roofline (BenchRoofline.h): the kernel on a 32^3 block of the head, per projection.
+  void roofline(const BenchVolume& head);
   void recordMemory(const render::Raycaster& rc, const BenchVolume& v, const std::string& preset,
                     const std::string& setting);
   void memoryByBrickSize(const BenchVolume& v, const Preset& p, const render::View& view);

@@ -27,6 +27,7 @@
 #include "tests/bench/BenchMachine.h"
 #include "tests/bench/BenchReport.h"
 #include "tests/bench/BenchScenes.h"
+#include "tests/bench/BenchSharedData.h"
 
 #ifndef TESSERA_BENCH_BUILD_TYPE
 #define TESSERA_BENCH_BUILD_TYPE "unknown"
@@ -47,12 +48,13 @@ Frame-level benchmarks of the engine (docs/benchmarks.md): orbit frame times, fi
 reclassification, memory, thread scaling, ablation of the accelerations, error against the reference.
 Modes:
   --quick                 CT head only, 6 views, 256x256, small sub-experiments (< 2 minutes, 2 cores)
-  (default)               head and the 512x512x432 resampled head, 36 views about the vertical axis;
+  (default)               head, the 512x512x432 resampled head and the chest series, 36 views about the vertical axis;
                           thread scaling and ablation on the head; time budgets per orbit (< 10 minutes)
-  --full                  also Marschner-Lobb, 4 orbit segments (y, x, z, skew: 144 views), both
+  --full                  also the 1 GiB chest and Marschner-Lobb, 4 orbit segments (y, x, z, skew: 144 views), both
                           projections, scaling and ablation on every scene, no time budgets
 Selection (override the mode's choice):
-  --scene LIST            head, big, ml (comma-separated)
+  --scene LIST            head, big, chest, chest-big, ml (comma-separated); chest: the LIDC chest CT series,
+                          chest-big: the chest resampled to 1024x1024x512 int16 (1 GiB)
   --views N               views per orbit segment (360/N degrees apart)
   --size N                image N x N (default 512)
   --threads N             worker threads of the main experiments (default: all hardware threads)
@@ -74,9 +76,11 @@ Selection (override the mode's choice):
   --accuracy-views N      views per preset compared with the reference (default 3; quick 1)
   --first-frame-repeats N fresh engines per preset for the first-frame time (default 1)
   --no-scaling  --no-ablation  --no-accuracy  --no-first-frame  --no-reclassify
+  --no-roofline           skip the in-cache roofline (the kernel on a 32^3 block of the head, in L2)
 Output:
   --out DIR               CSV files and summary.md (default bench-results)
   --data DIR              sample data folder holding ct-head/ct-head.nrrd (default: the build's)
+  --shared-data DIR       the shared data holding ct-chest-lidc0314/ (default: ../shared/data)
   --check-output          re-read the CSV files after writing and fail (exit 3) if one is malformed
   -h, --help              this text
   --version               the program's version
@@ -145,15 +149,15 @@ std::optional<std::string> parseArguments(int argc, char** argv, Config& cfg, bo
     cfg.budget = 3.0;
     cfg.subBudget = 1.0;
   } else if (cfg.mode == "full") {
-    cfg.scenes = {"head", "big", "ml"};
-    cfg.ablationScenes = cfg.scalingScenes = cfg.scenes;
+    cfg.scenes = {"head", "big", "chest", "chest-big", "ml"};
+    cfg.ablationScenes = cfg.scalingScenes = {"head", "big", "chest", "ml"};
     cfg.allSegments = true;
     cfg.projections = {false, true};
     cfg.scalingViews = 0;
     cfg.ablationViews = 12;
     cfg.budget = cfg.subBudget = 0.0;
   } else {
-    cfg.scenes = {"head", "big"};
+    cfg.scenes = {"head", "big", "chest"};
   }
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string_view a = args[i];
@@ -180,7 +184,8 @@ std::optional<std::string> parseArguments(int argc, char** argv, Config& cfg, bo
       if (!value(v)) return std::string(a) + " needs a list of scenes";
       auto list = splitList(v);
       for (const auto& s : list)
-        if (s != "head" && s != "big" && s != "ml") return "unknown scene '" + s + "' (head, big, ml)";
+        if (s != "head" && s != "big" && s != "chest" && s != "chest-big" && s != "ml")
+          return "unknown scene '" + s + "' (head, big, chest, chest-big, ml)";
       if (list.empty()) return std::string(a) + " needs a list of scenes";
       (a == "--scene" ? cfg.scenes : a == "--ablation-scene" ? cfg.ablationScenes : cfg.scalingScenes) = list;
     } else if (a == "--threads-list") {
@@ -222,9 +227,11 @@ std::optional<std::string> parseArguments(int argc, char** argv, Config& cfg, bo
       cfg.firstFrame = false;
     } else if (a == "--no-reclassify") {
       cfg.reclassify = false;
-    } else if (a == "--out" || a == "--data") {
+    } else if (a == "--no-roofline") {
+      cfg.roofline = false;
+    } else if (a == "--out" || a == "--data" || a == "--shared-data") {
       if (!value(v)) return std::string(a) + " needs a folder";
-      (a == "--out" ? cfg.out : cfg.dataDir) = fs::path(v);
+      (a == "--out" ? cfg.out : a == "--data" ? cfg.dataDir : cfg.sharedDataDir) = fs::path(v);
     } else if (a == "--check-output") {
       cfg.checkOutput = true;
     } else {
@@ -262,7 +269,8 @@ int Bench::run() {
     return *head;
   };
   // Fail before creating anything when the sample data is missing.
-  if (std::any_of(cfg_.scenes.begin(), cfg_.scenes.end(), [](const std::string& n) { return n != "ml"; }))
+  if (std::any_of(cfg_.scenes.begin(), cfg_.scenes.end(),
+                  [](const std::string& n) { return n == "head" || n == "big"; }))
     needHead();
   fs::create_directories(cfg_.out);
   for (const std::string& name : cfg_.scenes) {
@@ -273,6 +281,13 @@ int Bench::run() {
       const BenchVolume& h = needHead();
       progress("resampling the head to 512x512x432");
       v = resampleVolume(h, glm::ivec3(512, 512, 432), "big", cfg_.threads);
+    } else if (name == "chest" || name == "chest-big") {
+      progress("reading the chest series from " + cfg_.sharedDataDir.string());
+      v = loadSharedScene("chest", cfg_.sharedDataDir);
+      if (name == "chest-big") {
+        progress("resampling the chest to 1024x1024x512");
+        v = resampleVolume(v, glm::ivec3(1024, 1024, 512), "chest-big", cfg_.threads);
+      }
     } else {
       v = marschnerLobb(128);
     }
@@ -280,12 +295,16 @@ int Bench::run() {
         .set("experiment", "prepare")
         .set("scene", v.name)
         .set("what", v.preparation)
-        .set("threads", v.name == "big" ? cfg_.threads : 1)
+        .set("threads", v.name == "big" || v.name == "chest-big" ? cfg_.threads : 1)
         .set("total_ms", v.preparationMs);
     runScene(v);
     results_.scenes.push_back({v.name, v.description, v.preparation, v.preparationMs});
   }
 
+  if (cfg_.roofline && head) {
+    progress("in-cache roofline: the kernel on a 32^3 block of the head");
+    roofline(*head);
+  }
   for (const CsvTable* t : {&frames_, &setup_, &memory_, &accuracy_}) t->write(cfg_.out);
   otherCores_ = otherCores(cpuStart, sampleCpu());
   loadEnd_ = loadAverage();

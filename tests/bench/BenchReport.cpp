@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "core/util/Error.h"
+#include "tests/bench/BenchRoofline.h"
 
 namespace tessera::bench {
 namespace {
@@ -459,9 +460,11 @@ std::string summaryMarkdown(const RunInfo& info, const Results& results) {
     md.table({"scene", "preset", "projection", "RMSE x1e-3", "max abs x1e-3", "PSNR dB", "SSIM"}, rows, 3);
   }
 
+  rooflineSection(md, results);
+
   md.heading(2, "Targets (issue 2)");
   {
-    std::vector<std::vector<std::string>> rows;
+    std::vector<std::vector<std::string>> rows = rooflineTargets(results);
     // Acceleration structures, at the default brick size, the largest over presets per scene.
     for (const auto& s : results.scenes) {
       double worst = -1.0;

@@ -19,13 +19,17 @@ add_executable(tessera-bench
   BenchMachine.cpp
   BenchScenes.cpp
   BenchReport.cpp
+  BenchRoofline.cpp
+  BenchSharedData.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/TestScenes.cpp)
 target_include_directories(tessera-bench PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_dependencies(tessera-bench tessera-bench-build-info)
-target_link_libraries(tessera-bench PRIVATE tessera_core tessera_reference)
+# The chest series comes through the application's DICOM loader (app/io, GDCM): core stays free of it.
+target_link_libraries(tessera-bench PRIVATE tessera_core tessera_reference tessera_loaders)
 target_compile_definitions(tessera-bench PRIVATE
   TESSERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TESSERA_SAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/data-cache"
+  TESSERA_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
   TESSERA_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   TESSERA_VERSION="${PROJECT_VERSION}")
 # Packaged with the programs (packaging/); installed, it finds the sample data through --data.
@@ -37,7 +41,7 @@ if(TESSERA_BUILD_TESTS)
   add_test(NAME Bench_quickSmoke
            COMMAND tessera-bench --quick --views 2 --size 64 --first-frame-repeats 1
                    --out ${CMAKE_BINARY_DIR}/bench-smoke --check-output)
-  set_tests_properties(Bench_quickSmoke PROPERTIES TIMEOUT 600 LABELS bench)
+  set_tests_properties(Bench_quickSmoke PROPERTIES TIMEOUT 600 LABELS bench FIXTURES_SETUP bench_engine_smoke)
 endif()
 
 # tessera-vtk-bench: the VTK mappers side by side (vtk/CMakeLists.txt).

@@ -28,4 +28,15 @@ int accuracySize(const Config& c) {
   return c.accuracySize > 0 ? std::min(c.accuracySize, c.size) : 0;
 }
 
+OrbitSpec orbitSpec(const Config& c, const Job& job, int size, int views) {
+  OrbitSpec o;
+  o.views = views;
+  o.elevations = c.elevations;
+  o.allSegments = c.allSegments;
+  o.parallel = job.parallel();
+  o.size = size;
+  o.zoom = c.zoom;
+  return o;
+}
+
 }  // namespace tessera::vtkbench

@@ -45,7 +45,8 @@ std::vector<JobResult> runJobs(const Config& c) {
 
 std::map<std::string, SceneData> loadScenes(const Config& c) {
   std::map<std::string, SceneData> scenes;
-  for (const auto& name : c.scenes) scenes.emplace(name, loadScene(name, c.dataDir, c.threads));
+  for (const auto& name : c.scenes)
+    scenes.emplace(name, loadScene(name, c.dataDir, c.sharedDataDir, c.threads));
   return scenes;
 }
 

@@ -61,6 +61,7 @@ struct FrameWriter {
     setJobKey(table.add(), job, shaded)
         .set("frame", frame)
         .set("view", o.index)
+        .set("segment", o.segment)
         .set("azimuth", o.azimuth)
         .set("elevation", o.elevation)
         .set("width", size)
@@ -108,7 +109,7 @@ std::string captureAccuracyView(const Config& c, const Job& job, const volume::G
                                 testing::VtkScene& vs) {
   const int size = accuracySize(c);
   if (size <= 0) return "";
-  vs.setView(makeOrbit(g, 1, c.elevations, job.parallel(), size)[0].view);
+  vs.setView(makeOrbit(g, orbitSpec(c, job, size, 1))[0].view);
   const std::string image = job.id() + ".ppm";
   fs::create_directories(c.out / "images");
   writePpm(vs.renderAndCapture(), c.out / "images" / image);
@@ -126,17 +127,18 @@ void writeJobRow(const Config& c, const Job& job, bool shaded, const Measured& m
       .set("brick_builds", tesseraBrickBuilds(vs.mapper))
       .set("other_cpu", m.otherCpu)
       .set("gl_renderer", glRenderer(vs.window))
-      .set("accuracy_image", image);
+      .set("accuracy_image", image)
+      .set("sample_distance", c.sampleDistance * mapperSpec(job.mapper).stepFactor);
   info.write(c.out / "jobs");
 }
 
 }  // namespace
 
 int runJob(const Config& c, const Job& job) {
-  SceneData scene = loadScene(job.scene, c.dataDir, c.threads);
-  const Preset preset = makePreset(job.preset, scene, c.sampleDistance);
+  SceneData scene = loadScene(job.scene, c.dataDir, c.sharedDataDir, c.threads);
+  const Preset preset = makePreset(job.preset, scene, c.sampleDistance * mapperSpec(job.mapper).stepFactor);
   const volume::Geometry geometry = scene.volume->geometry();
-  const auto orbit = makeOrbit(geometry, c.views, c.elevations, job.parallel(), c.size);
+  const auto orbit = makeOrbit(geometry, orbitSpec(c, job, c.size, c.views));
   testing::VtkScene vs(makeMapper(job.mapper, c.sampleDistance, c.threads), scene.volume, preset.tf,
                        preset.appearance, orbit[0].view);
   scene.volume.reset();  // the window holds its own vtkImageData copy

@@ -8,13 +8,13 @@
 #include <thread>
 
 #include "tests/bench/BenchMachine.h"
+#include "tests/bench/vtk/VtkBenchMappers.h"
+#include "tests/bench/vtk/VtkBenchScenes.h"
 
 namespace tessera::vtkbench {
 namespace {
 
-const std::vector<std::string> kScenes{"head", "big"};
-const std::vector<std::string> kPresets{"bone", "soft-tissue", "xray"};
-const std::vector<std::string> kMappers{"tessera", "fixed-point", "gpu"};
+const std::vector<std::string> kPresets{"bone", "soft-tissue", "xray", "mip"};
 
 std::vector<std::string> splitList(const std::string& text) {
   std::vector<std::string> out;
@@ -30,14 +30,26 @@ std::vector<std::string> splitList(const std::string& text) {
   return out;
 }
 
-std::vector<std::string> namesFrom(const std::string& option, const std::string& text,
-                                   const std::vector<std::string>& allowed) {
+template <typename Valid>
+std::vector<std::string> namesFrom(const std::string& option, const std::string& text, Valid valid) {
   const std::vector<std::string> names = splitList(text);
   if (names.empty()) throw std::invalid_argument(option + " needs at least one name");
   for (const auto& n : names)
-    if (std::find(allowed.begin(), allowed.end(), n) == allowed.end())
-      throw std::invalid_argument(option + ": unknown name '" + n + "'");
+    if (!valid(n)) throw std::invalid_argument(option + ": unknown name '" + n + "'");
   return names;
+}
+
+bool knownPreset(const std::string& n) {
+  return std::find(kPresets.begin(), kPresets.end(), n) != kPresets.end();
+}
+
+bool knownMapper(const std::string& n) {
+  try {
+    mapperSpec(n);
+    return true;
+  } catch (const std::invalid_argument&) {
+    return false;
+  }
 }
 
 double number(const std::string& option, const std::string& text) {
@@ -70,10 +82,21 @@ std::string today() {
 
 void applyQuick(Config& c) {
   c.mode = "quick";
-  c.scenes = {"head"};
-  c.presets = {"bone"};
+  c.scenes = {"head", "ml"};
+  c.presets = {"bone", "mip"};
+  c.mappers = {"tessera", "tessera-step2", "fixed-point", "gpu"};
   c.views = 4;
   c.size = 128;
+  c.mlExactFactor = 2;
+}
+
+void applyFull(Config& c) {
+  c.mode = "full";
+  c.scenes = allSceneNames();
+  c.mappers = {"tessera", "tessera-step0.5", "tessera-step2", "tessera-noaccel", "fixed-point", "gpu"};
+  c.projections = {"perspective", "parallel"};
+  c.views = 36;  // per segment: 144 views
+  c.allSegments = true;
 }
 
 // One option (and its value, when it takes one) at args[i]; advances i past what it used.
@@ -83,7 +106,7 @@ void applyOption(Config& c, const std::vector<std::string>& args, std::size_t& i
     help = true;
     return;
   }
-  if (a == "--quick") return;  // applied first
+  if (a == "--quick" || a == "--full") return;  // applied first
   if (a == "--check-output") {
     c.checkOutput = true;
     return;
@@ -91,11 +114,25 @@ void applyOption(Config& c, const std::vector<std::string>& args, std::size_t& i
   if (i + 1 >= args.size()) throw std::invalid_argument("unknown option or missing value: " + a);
   const std::string& v = args[++i];
   if (a == "--scene")
-    c.scenes = namesFrom(a, v, kScenes);
+    c.scenes = namesFrom(a, v, knownScene);
   else if (a == "--preset")
-    c.presets = namesFrom(a, v, kPresets);
+    c.presets = namesFrom(a, v, knownPreset);
   else if (a == "--mapper" || a == "--only-mapper")
-    c.mappers = namesFrom(a, v, kMappers);
+    c.mappers = namesFrom(a, v, knownMapper);
+  else if (a == "--segments") {
+    if (v != "y" && v != "all") throw std::invalid_argument("--segments wants y or all");
+    c.allSegments = v == "all";
+  } else if (a == "--zoom") {
+    c.zoom = number(a, v);
+    if (!(c.zoom > 0.0 && c.zoom <= 100.0)) throw std::invalid_argument("--zoom wants a number in (0, 100]");
+  } else if (a == "--truth-step") {
+    c.truthStep = number(a, v);
+    if (!(c.truthStep > 0.0 && c.truthStep <= 1.0))
+      throw std::invalid_argument("--truth-step wants a number in (0, 1]");
+  } else if (a == "--ml-exact-factor")
+    c.mlExactFactor = count(a, v, 1);
+  else if (a == "--shared-data")
+    c.sharedDataDir = v;
   else if (a == "--projection")
     c.projections = projectionsFrom(v);
   else if (a == "--views")
@@ -134,21 +171,35 @@ renderer. Every scene x preset x projection x mapper runs in a child process of 
 Modes:
   (default)               head and the 512x512x432 resampled head, bone, soft tissue and X-ray ramp,
                           perspective and parallel, 36 views, 512x512
-  --quick                 head only, bone only, 4 views, 128x128 (well under a minute)
+  (default)               every scene but chest-big, bone, soft tissue, X-ray ramp and MIP, perspective,
+                          12 views about the vertical axis, 512x512; Tessera at 1, 0.5 and 2 x the sample
+                          distance, fixed point and GPU at 1 x
+  --quick                 head and ml, bone and mip, Tessera at 1 and 2 x, 4 views, 128x128 (CI smoke)
+  --full                  every scene (chest-big: the chest resampled to 1024x1024x512 int16, 1 GiB),
+                          both projections, orbits about y, x, z and a skewed axis (36 views each),
+                          and Tessera with its accelerations off
 Options (override the mode):
-  --scene LIST            head, big
-  --preset LIST           bone, soft-tissue, xray (xray is unshaded)
-  --mapper LIST           tessera, fixed-point, gpu (alias --only-mapper)
-  --projection P          perspective, parallel or both (default both)
-  --views N               views of the orbit, azimuths 360/N degrees apart (default 36)
+  --scene LIST            head, big, chest, chest-big, ml, bonsai, engine, heptane, fuel
+  --preset LIST           bone, soft-tissue, xray, mip (xray and mip are unshaded; the non-CT scenes
+                          have their own transfer functions under these names, see the summary)
+  --mapper LIST           tessera, tessera-stepF (F x the sample distance), tessera-noaccel, fixed-point,
+                          gpu (alias --only-mapper)
+  --projection P          perspective, parallel or both (default perspective)
+  --views N               views per orbit segment (default 12)
+  --segments y|all        y: azimuths 360/N apart at the elevations below (the bounding sphere fits the
+                          image); all: tessera-bench's orbit about y, x, z and a skewed axis (the box fits)
   --elevations LIST       elevations in degrees, view i takes the (i mod count)-th (default 0,20,-20)
+  --zoom Z                zoom of every view (default 1)
   --size N                window N x N (default 512)
   --sample-distance D     sample distance in world units (mm) for every mapper (default 1)
+  --truth-step F          the ground truth is the reference at F x the sample distance (default 0.25)
+  --ml-exact-factor N     ml's ground truth samples the exact field N times finer (default 3)
   --accuracy-size N       image size of the comparison with the reference on the first view of the
                           orbit (default 512, at most --size; 0: no comparison)
   --threads N             threads of Tessera, fixed point and the reference (default: all hardware threads)
   --out DIR               output folder (default bench-results/vtk-<date>)
   --data DIR              sample data folder (default: the source tree's data-cache)
+  --shared-data DIR       the shared data (chest series, scivis volumes; default ../shared/data)
   --check-output          re-read the CSV files written and exit 3 if one is malformed
 Exit status: 0 success, 1 error, 2 bad arguments, 3 malformed output, 4 a job failed (the rest is
 still reported).
@@ -161,6 +212,7 @@ Config parseOptions(int argc, char** argv, bool& help) {
   c.commandLine = bench::shellQuote(argc > 0 ? argv[0] : "tessera-vtk-bench");
   for (const auto& a : c.args) c.commandLine.append(" ").append(bench::shellQuote(a));
   if (std::find(c.args.begin(), c.args.end(), "--quick") != c.args.end()) applyQuick(c);
+  if (std::find(c.args.begin(), c.args.end(), "--full") != c.args.end()) applyFull(c);
   for (std::size_t i = 0; i < c.args.size(); ++i) applyOption(c, c.args, i, help);
   if (c.threads == 0) c.threads = int(std::max(1u, std::thread::hardware_concurrency()));
   if (c.out.empty()) c.out = std::filesystem::path("bench-results") / std::string("vtk-").append(today());

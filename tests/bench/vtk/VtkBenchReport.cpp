@@ -54,6 +54,13 @@ void addSummaryRow(bench::CsvTable& t, const JobResult& r, int accuracySize) {
       .set("psnr", r.error ? psnrValue(*r.error) : nan)
       .set("pixels_over", r.error ? double(r.error->pixelsOver) : nan)
       .set("reference_ms", r.error ? r.referenceMs : nan)
+      .set("sample_distance", r.sampleDistance)
+      .set("ssim", r.error ? r.ssim : nan)
+      .set("truth_rmse", r.truth ? r.truth->rmse : nan)
+      .set("truth_max_abs", r.truth ? r.truth->maxAbs : nan)
+      .set("truth_psnr", r.truth ? psnrValue(*r.truth) : nan)
+      .set("truth_ssim", r.truth ? r.truthSsim : nan)
+      .set("truth_ms", r.truth ? r.truthMs : nan)
       .set("ratio_median_vs_tessera", r.hasRatio ? r.ratioMedian : nan)
       .set("ratio_per_view_min", r.hasRatio ? r.ratioViewMin : nan)
       .set("ratio_per_view_max", r.hasRatio ? r.ratioViewMax : nan);
@@ -84,42 +91,53 @@ double maxOtherCpu(const std::vector<JobResult>& results) {
 void runSection(bench::Markdown& md, const Config& c, const RunInfo& info,
                 const std::vector<JobResult>& results) {
   const int acc = accuracySize(c);
-  md.table({"", ""},
-           {{"command", "`" + info.commandLine + "`"},
-            {"mode", info.mode},
-            {"machine", info.machine},
-            {"commit", info.commit},
-            {"build", info.build},
-            {"OpenGL renderer (GPU mapper)", glRenderers(results)},
-            {"date", info.date},
-            {"machine load", "load average " + info.loadStart + " at the start, " + info.loadEnd +
-                                 " at the end; other processes (Xvfb included) used up to " +
-                                 bench::fixed(maxOtherCpu(results), 2) + " cores during a job's frames"},
-            {"run time", bench::fixed(info.seconds, 1) + " s"},
-            {"window", std::to_string(c.size) + " x " + std::to_string(c.size) +
-                           ", a real render window on Xvfb (tests/plugins/with-xvfb.sh), no multisampling"},
-            {"views", std::to_string(c.views) + " azimuths " + bench::fixed(360.0 / c.views, 1) +
-                          " degrees apart about the vertical axis, view i at elevation number i mod " +
-                          std::to_string(c.elevations.size()) + " of (" + joined(c.elevations) +
-                          ") degrees; testing::orbitView, zoom 1 (the bounding sphere fits the image)"},
-            {"sampling", "sample distance " + bench::fixed(c.sampleDistance, 3) +
-                             " mm for every mapper and the reference; opacity unit distance 1 mm; trilinear"},
-            {"threads", std::to_string(c.threads) +
-                            " for Tessera, fixed point and the reference; the GPU "
-                            "mapper runs on llvmpipe's own threads (LP_NUM_THREADS, default one per core)"},
-            {"accuracy", acc > 0 ? "first view of each orbit at " + std::to_string(acc) + " x " +
-                                       std::to_string(acc) + ", window capture vs reference::renderReference"
-                                 : "not measured (--accuracy-size 0)"}},
-           2);
+  md.table(
+      {"", ""},
+      {{"command", "`" + info.commandLine + "`"},
+       {"mode", info.mode},
+       {"machine", info.machine},
+       {"commit", info.commit},
+       {"build", info.build},
+       {"OpenGL renderer (GPU mapper)", glRenderers(results)},
+       {"date", info.date},
+       {"machine load", "load average " + info.loadStart + " at the start, " + info.loadEnd +
+                            " at the end; other processes (Xvfb included) used up to " +
+                            bench::fixed(maxOtherCpu(results), 2) + " cores during a job's frames"},
+       {"run time", bench::fixed(info.seconds, 1) + " s"},
+       {"window", std::to_string(c.size) + " x " + std::to_string(c.size) +
+                      ", a real render window on Xvfb (tests/plugins/with-xvfb.sh), no multisampling"},
+       {"views", c.allSegments
+                     ? std::to_string(4 * c.views) + ": tessera-bench's orbit, " + std::to_string(c.views) +
+                           " views about each of y, x, z and a skewed axis (the box fits the image), zoom " +
+                           bench::fixed(c.zoom, 2)
+                     : std::to_string(c.views) + " azimuths " + bench::fixed(360.0 / c.views, 1) +
+                           " degrees apart about the vertical axis, view i at elevation number i mod " +
+                           std::to_string(c.elevations.size()) + " of (" + joined(c.elevations) +
+                           ") degrees; testing::orbitView (the bounding sphere fits the image), zoom " +
+                           bench::fixed(c.zoom, 2)},
+       {"sampling", "sample distance " + bench::fixed(c.sampleDistance, 3) +
+                        " mm for every mapper and the reference (Tessera's step variants: that times their "
+                        "factor); opacity unit distance 1 mm; trilinear"},
+       {"ground truth", "reference::renderReference at " + bench::fixed(c.sampleDistance * c.truthStep, 3) +
+                            " mm; ml: on the exact Marschner-Lobb field sampled " +
+                            std::to_string(c.mlExactFactor) + " times finer over the same box"},
+       {"threads", std::to_string(c.threads) +
+                       " for Tessera, fixed point and the reference; the GPU "
+                       "mapper runs on llvmpipe's own threads (LP_NUM_THREADS, default one per core)"},
+       {"accuracy", acc > 0 ? "first view of each orbit at " + std::to_string(acc) + " x " +
+                                  std::to_string(acc) + ", window capture vs reference::renderReference"
+                            : "not measured (--accuracy-size 0)"}},
+      2);
 }
 
 void sceneSection(bench::Markdown& md, const std::map<std::string, SceneData>& scenes) {
   Rows rows;
   for (const auto& [name, s] : scenes)
-    rows.push_back({name, s.description, s.preparation, bench::fixed(s.preparationMs, 1),
-                    bench::fixed(s.headLo, 0) + " to " + bench::fixed(s.headHi, 0)});
+    rows.push_back({name, s.kind, s.description, s.preparation, bench::fixed(s.preparationMs, 1),
+                    bench::fixed(s.dataLo, s.kind == "field" ? 3 : 0) + " to " +
+                        bench::fixed(s.dataHi, s.kind == "field" ? 3 : 0)});
   md.heading(2, "Scenes");
-  md.table({"scene", "volume", "prepared by", "ms", "X-ray ramp (HU)"}, rows, 3);
+  md.table({"scene", "kind", "volume", "prepared by", "ms", "data range (X-ray ramp)"}, rows, 4);
 }
 
 std::vector<std::string> timesRow(const JobResult& r) {
@@ -127,7 +145,7 @@ std::vector<std::string> timesRow(const JobResult& r) {
   std::vector<std::string> row{r.job.scene, r.job.preset, r.job.projection, mapperLabel(r.job.mapper)};
   if (!r.ok) {
     row.push_back("failed");
-    row.resize(16, dash);
+    row.resize(19, dash);
     return row;
   }
   const bench::Stats s = r.ms(), ray = bench::summarize(r.raycastMs);
@@ -138,6 +156,10 @@ std::vector<std::string> timesRow(const JobResult& r) {
   row.push_back(r.error ? (std::isfinite(r.error->psnr) ? bench::fixed(r.error->psnr, 1) : "identical")
                         : dash);
   row.push_back(r.error ? bench::fixed(r.error->maxAbs * 255.0, 0) : dash);
+  row.push_back(r.error ? bench::fixed(r.ssim, 4) : dash);
+  row.push_back(r.truth ? (std::isfinite(r.truth->psnr) ? bench::fixed(r.truth->psnr, 1) : "identical")
+                        : dash);
+  row.push_back(r.truth ? bench::fixed(r.truthSsim, 4) : dash);
   return row;
 }
 
@@ -153,12 +175,14 @@ void timesSection(bench::Markdown& md, const std::vector<JobResult>& results) {
       "RSS: VmRSS before the first frame (the vtkImageData copy of the volume and the window), the peak "
       "(VmHWM, reset just before the first frame) and the increase; each job is a process of its own. "
       "PSNR and max abs (8-bit steps): RGB of the window against the reference renderer over black, "
-      "first view at the accuracy size. other CPU: cores' worth of CPU time other processes (Xvfb "
+      "first view at the accuracy size; SSIM with OpenCV (tests/bench/BenchSsim.h). truth: the same against "
+      "the ground truth (the reference at a finer sample distance; for ml on the exact field sampled finer). "
+      "other CPU: cores' worth of CPU time other processes (Xvfb "
       "included) used during the job's frames (/proc/stat): near 1 on 2 cores means the times are inflated.");
-  md.table(
-      {"scene", "preset", "projection", "mapper", "views", "median ms", "min ms", "max ms", "raycast ms",
-       "first frame ms", "RSS before MiB", "peak RSS MiB", "increase MiB", "other CPU", "PSNR dB", "max abs"},
-      rows, 4);
+  md.table({"scene", "preset", "projection", "mapper", "views", "median ms", "min ms", "max ms", "raycast ms",
+            "first frame ms", "RSS before MiB", "peak RSS MiB", "increase MiB", "other CPU", "PSNR dB",
+            "max abs", "SSIM", "truth PSNR dB", "truth SSIM"},
+           rows, 4);
 }
 
 const JobResult* find(const std::vector<JobResult>& results, const JobResult& like,
@@ -203,7 +227,9 @@ void ratioSection(bench::Markdown& md, const std::vector<JobResult>& results) {
 void notesSection(bench::Markdown& md, const Config& c, const std::vector<JobResult>& results) {
   md.heading(2, "Presets and mappers");
   std::string text;
-  for (const auto& p : c.presets) text += "- " + p + ": " + presetDescription(p) + "\n";
+  for (const char* kind : {"ct", "field", "scivis"})
+    for (const auto& p : c.presets)
+      text += "- " + p + " (" + kind + "): " + presetDescription(p, kind) + "\n";
   for (const auto& m : c.mappers) text += "- " + mapperLabel(m) + ": " + mapperSettings(m) + "\n";
   md.paragraph(text);
   std::string failed;

@@ -8,6 +8,7 @@
 
 #include "core/util/Error.h"
 #include "tests/bench/BenchMachine.h"
+#include "tests/bench/BenchSsim.h"
 #include "tests/bench/vtk/VtkBenchImage.h"
 #include "tests/bench/vtk/VtkBenchTables.h"
 #include "tests/reference/ReferenceRenderer.h"
@@ -46,6 +47,7 @@ void readJob(const fs::path& file, JobResult& r) {
   r.otherCpu = numberOf(row, "other_cpu");
   r.glRenderer = row.at("gl_renderer");
   r.image = row.at("accuracy_image");
+  r.sampleDistance = numberOf(row, "sample_distance");
 }
 
 const JobResult* tesseraOf(const std::vector<JobResult>& results, const JobResult& r) {
@@ -58,16 +60,20 @@ bool hasCapture(const JobResult& r) {
   return r.ok && !r.image.empty();
 }
 
-// The reference of the job's scene, preset and projection (view 0 at `size`), also written to
-// <out>/images/<scene>-<preset>-<projection>-reference.ppm.
-render::Image referenceImage(const Config& c, const SceneData& scene, const Job& job, int size) {
-  const Preset preset = makePreset(job.preset, scene, c.sampleDistance);
-  const auto view = makeOrbit(scene.volume->geometry(), 1, c.elevations, job.parallel(), size)[0].view;
-  std::cerr << "tessera-vtk-bench: reference " << job.scene << " " << job.preset << " " << job.projection
-            << " at " << size << "x" << size << "\n";
-  render::Image ref =
-      reference::renderReference(*scene.volume, preset.tf, preset.appearance, view, c.threads);
-  writePpm(ref, c.out / "images" / (job.scene + "-" + job.preset + "-" + job.projection + "-reference.ppm"));
+// The reference of the job's scene, preset and projection (view 0 at `size`) rendered from `volume` at
+// `sampleDistance`, also written to <out>/images/<scene>-<preset>-<projection>-<what>.ppm; the time in ms.
+render::Image referenceImage(const Config& c, const SceneData& scene, const volume::Volume& volume,
+                             const Job& job, int size, double sampleDistance, const std::string& what,
+                             double& ms) {
+  const auto t0 = bench::Clock::now();
+  const Preset preset = makePreset(job.preset, scene, sampleDistance);
+  const auto view = makeOrbit(volume.geometry(), orbitSpec(c, job, size, 1))[0].view;
+  std::cerr << "tessera-vtk-bench: " << what << " " << job.scene << " " << job.preset << " " << job.projection
+            << " at " << size << "x" << size << ", sample distance " << sampleDistance << "\n";
+  render::Image ref = reference::renderReference(volume, preset.tf, preset.appearance, view, c.threads);
+  writePpm(ref,
+           c.out / "images" / (job.scene + "-" + job.preset + "-" + job.projection + "-" + what + ".ppm"));
+  ms = bench::msSince(t0);
   return ref;
 }
 
@@ -77,7 +83,7 @@ JobResult loadJobResult(const fs::path& out, const Job& job, int exitStatus) {
   JobResult r;
   r.job = job;
   r.exitStatus = exitStatus;
-  r.shaded = job.preset != "xray";  // as makePreset sets it; the child's row says the same
+  r.shaded = job.preset != "xray" && job.preset != "mip";  // as makePreset sets it; the child's row says so
   if (exitStatus != 0) {
     r.problem = "child exited with status " + std::to_string(exitStatus);
     return r;
@@ -110,19 +116,30 @@ void addAccuracy(const Config& c, const std::map<std::string, SceneData>& scenes
                  std::vector<JobResult>& results) {
   const int size = accuracySize(c);
   if (size <= 0) return;
+  std::map<std::string, std::shared_ptr<const volume::Volume>> truths;  // by scene
   for (std::size_t i = 0; i < results.size(); ++i) {
     bool first = true;  // the first job of its scene, preset and projection renders the reference
     for (std::size_t k = 0; k < i; ++k) first = first && !results[k].sameScene(results[i]);
     bool captured = false;  // any capture to compare with
     for (const auto& r : results) captured = captured || (r.sameScene(results[i]) && hasCapture(r));
     if (!first || !captured) continue;
-    const auto t0 = bench::Clock::now();
-    const render::Image ref = referenceImage(c, scenes.at(results[i].job.scene), results[i].job, size);
-    const double refMs = bench::msSince(t0);
+    const SceneData& scene = scenes.at(results[i].job.scene);
+    auto& truthVol = truths[scene.name];
+    if (!truthVol) truthVol = truthVolume(scene, c.mlExactFactor);
+    double refMs = 0.0, truthMs = 0.0;
+    const render::Image ref =
+        referenceImage(c, scene, *scene.volume, results[i].job, size, c.sampleDistance, "reference", refMs);
+    const render::Image truth = referenceImage(c, scene, *truthVol, results[i].job, size,
+                                               c.sampleDistance * c.truthStep, "truth", truthMs);
     for (auto& r : results) {
       if (!r.sameScene(results[i]) || !hasCapture(r)) continue;
-      r.error = testing::compareColor(readPpm(c.out / "images" / r.image), ref);
+      const render::Image capture = readPpm(c.out / "images" / r.image);
+      r.error = testing::compareColor(capture, ref);
+      r.truth = testing::compareColor(capture, truth);
+      r.ssim = bench::ssimOpenCv(capture, ref);
+      r.truthSsim = bench::ssimOpenCv(capture, truth);
       r.referenceMs = refMs;
+      r.truthMs = truthMs;
     }
   }
 }

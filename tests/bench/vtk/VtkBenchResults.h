@@ -27,8 +27,12 @@ struct JobResult {
   int brickBuilds = -1;
   std::string glRenderer, image;
   std::vector<std::map<std::string, std::string>> frameRows;  // as the child wrote them
-  std::optional<testing::ColorError> error;                   // window vs reference, first view
-  double referenceMs = 0.0;
+  double sampleDistance = 0.0;                                // this mapper's, world units
+  // The first view's capture against the reference at the run's sample distance (error, ssim) and
+  // against the ground truth (truth: the reference at truthStep x that distance; for ml the exact field).
+  std::optional<testing::ColorError> error, truth;
+  double ssim = 0.0, truthSsim = 0.0;  // OpenCV SSIM (tests/bench/BenchSsim.h)
+  double referenceMs = 0.0, truthMs = 0.0;
   // Against Tessera on the same scene, preset and projection (time ratios: above 1, Tessera is faster).
   double ratioMedian = 0.0, ratioViewMin = 0.0, ratioViewMax = 0.0;
   bool hasRatio = false;

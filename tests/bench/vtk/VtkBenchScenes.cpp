@@ -1,11 +1,15 @@
 // SPDX-License-Identifier: MIT
 #include "tests/bench/vtk/VtkBenchScenes.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
 
+#include "core/volume/Fixtures.h"
 #include "tests/bench/BenchScenes.h"
+#include "tests/bench/BenchSharedData.h"
 #include "tests/support/TestScenes.h"
 
 namespace tessera::vtkbench {
@@ -47,64 +51,157 @@ volume::Volume withIdentityDirection(const volume::Volume& v) {
   return out;
 }
 
-SceneData loadScene(const std::string& name, const std::filesystem::path& dataDir, int threads) {
-  bench::BenchVolume head = bench::loadHead(dataDir);
+const std::vector<std::string>& allSceneNames() {
+  static const std::vector<std::string> names{"head",   "big",    "chest",   "chest-big", "ml",
+                                              "bonsai", "engine", "heptane", "fuel"};
+  return names;
+}
+
+bool knownScene(const std::string& name) {
+  const auto& n = allSceneNames();
+  return std::find(n.begin(), n.end(), name) != n.end();
+}
+
+namespace {
+
+bench::BenchVolume loadSource(const std::string& name, const std::filesystem::path& dataDir,
+                              const std::filesystem::path& sharedDir) {
+  if (name == "head" || name == "big") return bench::loadHead(dataDir);
+  if (name == "chest" || name == "chest-big") return bench::loadSharedScene("chest", sharedDir);
+  if (name == "ml") return bench::marschnerLobb(128);
+  if (bench::isScivisScene(name)) return bench::loadSharedScene(name, sharedDir);
+  throw std::invalid_argument("unknown scene " + name);
+}
+
+}  // namespace
+
+SceneData loadScene(const std::string& name, const std::filesystem::path& dataDir,
+                    const std::filesystem::path& sharedDir, int threads) {
+  bench::BenchVolume source = loadSource(name, dataDir, sharedDir);
   SceneData s;
-  if (head.volume->geometry().direction != glm::dmat3(1.0)) {
-    head.volume = std::make_shared<volume::Volume>(withIdentityDirection(*head.volume));
+  s.kind = name == "ml" ? "field" : bench::isScivisScene(name) ? "scivis" : "ct";
+  if (source.volume->geometry().direction != glm::dmat3(1.0)) {
+    source.volume = std::make_shared<volume::Volume>(withIdentityDirection(*source.volume));
     s.reoriented = true;
   }
-  s.headLo = head.volume->minValue();
-  s.headHi = head.volume->maxValue();
+  s.dataLo = source.volume->minValue();
+  s.dataHi = source.volume->maxValue();
   bench::BenchVolume v;
-  if (name == "head")
-    v = std::move(head);
-  else if (name == "big")
-    v = bench::resampleVolume(head, glm::ivec3(512, 512, 432), "big", threads);
+  if (name == "big")
+    v = bench::resampleVolume(source, glm::ivec3(512, 512, 432), "big", threads);
+  else if (name == "chest-big")
+    v = bench::resampleVolume(source, glm::ivec3(1024, 1024, 512), "chest-big", threads);
   else
-    throw std::invalid_argument("unknown scene " + name);
-  s.name = v.name;
+    v = std::move(source);
+  s.name = name;
   s.description = v.description;
   if (s.reoriented)
-    s.description += "; voxels reordered to an identity direction matrix (same world positions; VTK 9.1's "
-                     "fixed-point and GPU mappers do not render the NRRD's diag(1, -1, 1) correctly)";
+    s.description +=
+        "; voxels reordered to an identity direction matrix (same world positions; VTK 9.1's "
+        "fixed-point and GPU mappers do not render other direction matrices correctly)";
   s.preparation = v.preparation;
   s.preparationMs = v.preparationMs;
   s.volume = std::move(v.volume);
   return s;
 }
 
+std::shared_ptr<const volume::Volume> truthVolume(const SceneData& scene, int factor) {
+  if (scene.kind != "field" || factor <= 1) return scene.volume;
+  const volume::Geometry& g = scene.volume->geometry();
+  volume::FixtureSpec spec;
+  spec.name = "marschner-lobb";
+  spec.type = volume::VoxelType::Float32;
+  spec.dims = (g.dims - 1) * factor + 1;
+  spec.spacing = g.spacing / double(factor);
+  spec.origin = g.origin;
+  return std::make_shared<volume::Volume>(volume::makeFixture(spec));
+}
+
+namespace {
+
+transfer::TransferFunction ramp(double lo, double hi, double opacity, std::array<double, 3> colour) {
+  transfer::TransferFunction tf;
+  tf.color = {{lo, colour}};
+  tf.opacity = {{lo, 0.0}, {hi, opacity}};
+  return tf;
+}
+
+// Non-CT transfer functions in fractions of the data range [lo, hi] (uint8 0..255 for scivis, the
+// field's [0, 1] for ml): an opaque surface, a translucent layer under an opaque core.
+transfer::TransferFunction fractionTF(const SceneData& s, const std::string& name) {
+  const double lo = s.dataLo, w = s.dataHi - s.dataLo;
+  auto at = [&](double f) { return lo + f * w; };
+  if (name == "bone" && s.kind == "field") return testing::bandTF(0.4, 0.6);
+  transfer::TransferFunction tf;
+  if (name == "bone") {
+    tf.color = {{at(0.0), {0.9, 0.8, 0.6}}, {at(1.0), {1.0, 1.0, 0.95}}};
+    tf.opacity = {{at(0.0), 0.0}, {at(0.35), 0.0}, {at(0.6), 0.8}, {at(1.0), 0.8}};
+  } else {
+    tf.color = {{at(0.0), {0.8, 0.4, 0.3}}, {at(0.5), {0.9, 0.8, 0.6}}, {at(1.0), {1.0, 1.0, 1.0}}};
+    tf.opacity = {{at(0.0), 0.0}, {at(0.08), 0.0}, {at(0.3), 0.1}, {at(0.6), 0.6}, {at(1.0), 0.6}};
+  }
+  return tf;
+}
+
+}  // namespace
+
 Preset makePreset(const std::string& name, const SceneData& scene, double sampleDistance) {
   Preset p;
   p.name = name;
-  if (name == "bone")
-    p.tf = testing::boneTF();
-  else if (name == "soft-tissue")
-    p.tf = testing::softTissueTF();
-  else if (name == "xray")
-    p.tf = testing::xrayRampTF(scene.headLo, scene.headHi);
-  else
+  const bool ct = scene.kind == "ct";
+  if (name == "xray")
+    p.tf = ct ? testing::xrayRampTF(scene.dataLo, scene.dataHi)
+              : ramp(scene.dataLo, scene.dataHi, 0.05, {1, 1, 1});
+  else if (name == "mip")
+    p.tf = ramp(ct ? -1000.0 : scene.dataLo, ct ? 2000.0 : scene.dataHi, 1.0, {1, 1, 1});
+  else if (name != "bone" && name != "soft-tissue")
     throw std::invalid_argument("unknown preset " + name);
-  p.appearance = testing::appearance(name != "xray", sampleDistance);
+  else if (ct)
+    p.tf = name == "bone" ? testing::boneTF() : testing::softTissueTF();
+  else
+    p.tf = fractionTF(scene, name);
+  p.appearance = testing::appearance(name != "xray" && name != "mip", sampleDistance);
+  if (name == "mip") p.appearance.blend = render::BlendMode::Maximum;
   return p;
 }
 
-std::string presetDescription(const std::string& name) {
-  if (name == "bone") return "boneTF(), shaded";
-  if (name == "soft-tissue") return "softTissueTF(), shaded";
-  if (name == "xray") return "xrayRampTF(head min, head max): white, opacity 0 to 0.05; unshaded";
+std::string presetDescription(const std::string& name, const std::string& kind) {
+  const bool ct = kind == "ct";
+  if (name == "bone")
+    return ct                ? "boneTF(), shaded"
+           : kind == "field" ? "bandTF(0.4, 0.6): an opaque band around 0.5, shaded"
+                             : "opaque surface: opacity 0 up to 35% of the range, 0.8 from 60%, shaded";
+  if (name == "soft-tissue")
+    return ct ? "softTissueTF(), shaded"
+              : "translucent layer: opacity 0 to 8%, 0.1 at 30%, 0.6 from 60% of the range, shaded";
+  if (name == "xray")
+    return std::string(ct ? "xrayRampTF(min, max)" : "a ramp over the data range") +
+           ": white, opacity 0 to 0.05; unshaded";
+  if (name == "mip")
+    return std::string("maximum intensity, white, opacity 0 to 1 over ") +
+           (ct ? "-1000 to 2000 HU" : "the data range") + "; unshaded";
   return name;
 }
 
-std::vector<OrbitStep> makeOrbit(const volume::Geometry& g, int views, const std::vector<double>& elevations,
-                                 bool parallel, int size) {
+std::vector<OrbitStep> makeOrbit(const volume::Geometry& g, const OrbitSpec& spec) {
   std::vector<OrbitStep> out;
-  for (int i = 0; i < views; ++i) {
+  if (spec.allSegments) {
+    for (auto& v : bench::makeOrbit(g, spec.views, true, spec.parallel, spec.size, spec.zoom)) {
+      OrbitStep o;
+      o.index = v.index;
+      o.segment = v.segment;
+      o.azimuth = v.angle;
+      o.view = std::move(v.view);
+      out.push_back(std::move(o));
+    }
+    return out;
+  }
+  for (int i = 0; i < spec.views; ++i) {
     OrbitStep o;
     o.index = i;
-    o.azimuth = 360.0 * i / views;
-    o.elevation = elevations.empty() ? 0.0 : elevations[std::size_t(i) % elevations.size()];
-    o.view = testing::orbitView(g, o.azimuth, o.elevation, parallel, size, 1.0);
+    o.azimuth = 360.0 * i / spec.views;
+    o.elevation = spec.elevations.empty() ? 0.0 : spec.elevations[std::size_t(i) % spec.elevations.size()];
+    o.view = testing::orbitView(g, o.azimuth, o.elevation, spec.parallel, spec.size, spec.zoom);
     out.push_back(std::move(o));
   }
   return out;

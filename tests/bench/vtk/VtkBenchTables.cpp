@@ -11,9 +11,9 @@
 namespace tessera::vtkbench {
 
 const std::vector<std::string>& frameColumns() {
-  static const std::vector<std::string> c{
-      "scene", "preset", "shaded",    "projection",        "mapper", "frame", "view", "azimuth", "elevation",
-      "width", "height", "render_ms", "tessera_raycast_ms"};
+  static const std::vector<std::string> c{"scene", "preset", "shaded",    "projection",        "mapper",
+                                          "frame", "view",   "segment",   "azimuth",           "elevation",
+                                          "width", "height", "render_ms", "tessera_raycast_ms"};
   return c;
 }
 
@@ -24,10 +24,10 @@ const std::vector<std::string>& frameNumericColumns() {
 }
 
 const std::vector<std::string>& jobColumns() {
-  static const std::vector<std::string> c{"scene",         "preset",         "shaded",         "projection",
-                                          "mapper",        "first_frame_ms", "rss_before_mib", "peak_rss_mib",
-                                          "peak_reset",    "brick_builds",   "other_cpu",      "gl_renderer",
-                                          "accuracy_image"};
+  static const std::vector<std::string> c{
+      "scene",          "preset",         "shaded",         "projection",     "mapper",
+      "first_frame_ms", "rss_before_mib", "peak_rss_mib",   "peak_reset",     "brick_builds",
+      "other_cpu",      "gl_renderer",    "accuracy_image", "sample_distance"};
   return c;
 }
 
@@ -54,6 +54,13 @@ const std::vector<std::string>& summaryColumns() {
                                           "psnr",
                                           "pixels_over",
                                           "reference_ms",
+                                          "sample_distance",
+                                          "ssim",
+                                          "truth_rmse",
+                                          "truth_max_abs",
+                                          "truth_psnr",
+                                          "truth_ssim",
+                                          "truth_ms",
                                           "ratio_median_vs_tessera",
                                           "ratio_per_view_min",
                                           "ratio_per_view_max",

@@ -1,0 +1,255 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: MIT
+"""The benchmark results page (docs/benchmark-results.md) from a bench results folder (scripts/bench.sh):
+the run (machine, commit, load, exact command), Tessera against VTK's mappers per scene and preset, the
+Pareto and orbit plots, the in-cache roofline, the ablation and the targets of issue 6 (met / missed and
+by how much).
+
+Usage: results_page.py RESULTS --page FILE --command TEXT [--load TEXT] [--plots-rel PATH]"""
+import argparse
+import math
+import os
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import benchdata as bd  # noqa: E402
+
+
+def f(v, d=1):
+    return "-" if not bd.finite(v) else f"{v:.{d}f}"
+
+
+def table(header, rows, text_cols=1):
+    out = ["| " + " | ".join(header) + " |",
+           "| " + " | ".join("---" if i < text_cols else "---:" for i in range(len(header))) + " |"]
+    out += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
+    return "\n".join(out) + "\n"
+
+
+def cpu():
+    model, n = "unknown", 0
+    with open("/proc/cpuinfo") as fh:
+        for line in fh:
+            if line.startswith("model name") and model == "unknown":
+                model = line.split(":", 1)[1].strip()
+            n += line.startswith("processor")
+    return f"{model}, {n} hardware threads"
+
+
+def git(*args):
+    try:
+        return subprocess.run(["git", *args], capture_output=True, text=True, check=True,
+                              cwd=os.path.dirname(os.path.abspath(__file__))).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def verdict(met, how):
+    return ("met" if met else "**missed**") + f" ({how})"
+
+
+def peers_section(rows):
+    out = []
+    for t in rows:
+        if t["mapper"] != bd.TESSERA:
+            continue
+        fp, gpu = bd.find(rows, "fixed-point", t), bd.find(rows, "gpu", t)
+
+        def cell(r):
+            if not r:
+                return "-"
+            return f'{f(bd.num(r, "median_ms"), 0)} ({f(bd.num(r, "min_ms"), 0)}-{f(bd.num(r, "max_ms"), 0)})'
+
+        def psnr(r):
+            return f(bd.num(r, "truth_psnr")) if r else "-"
+
+        out.append([t["scene"], t["preset"], t["projection"], cell(t), cell(fp), cell(gpu),
+                    f(bd.num(fp, "ratio_median_vs_tessera"), 2) + "x" if fp else "-",
+                    f(bd.num(t, "first_frame_ms"), 0) + " / " + (f(bd.num(fp, "first_frame_ms"), 0) if fp else "-"),
+                    " / ".join(psnr(r) for r in (t, fp, gpu)),
+                    " / ".join(f(bd.num(r, "truth_ssim"), 3) if r else "-" for r in (t, fp, gpu)),
+                    " / ".join(f(bd.num(r, "peak_rss_mib"), 0) if r else "-" for r in (t, fp, gpu))])
+    return table(["scene", "preset", "projection", "Tessera ms", "FP ms", "GPU ms", "FP / Tessera",
+                  "first frame T / FP ms", "PSNR vs truth T / FP / GPU dB", "SSIM vs truth T / FP / GPU",
+                  "peak RSS T / FP / GPU MiB"], out, 3)
+
+
+def pareto_section(rows):
+    out = []
+    for r in rows:
+        if not bd.finite(bd.num(r, "truth_rmse")):
+            continue
+        out.append([r["scene"], r["preset"], r["projection"], bd.label(r["mapper"]),
+                    f(bd.num(r, "sample_distance"), 2), f(bd.num(r, "median_ms")),
+                    f(bd.num(r, "truth_rmse") * 1e3, 2), f(bd.num(r, "truth_psnr")), f(bd.num(r, "truth_ssim"), 4),
+                    f(bd.num(r, "psnr")), f(bd.num(r, "ssim"), 4)])
+    return table(["scene", "preset", "projection", "renderer", "sample distance mm", "median ms",
+                  "RMSE vs truth x1e-3", "PSNR vs truth dB", "SSIM vs truth", "PSNR vs reference dB",
+                  "SSIM vs reference"], out, 4)
+
+
+def targets(vtk_rows, engine):
+    out = []
+    ratios = [(bd.num(fp, "ratio_median_vs_tessera"), fp, bd.find(vtk_rows, bd.TESSERA, fp))
+              for fp in vtk_rows if fp["mapper"] == "fixed-point" and bd.finite(bd.num(fp, "ratio_median_vs_tessera"))]
+    if ratios:
+        worst = min(ratios, key=lambda x: x[0])
+        n_met = sum(r >= 5 for r, _, _ in ratios)
+        out.append(["at least 5x faster than fixed point on every preset, shaded and unshaded (orbit medians)",
+                    f"{f(worst[0], 2)}x worst ({worst[1]['scene']} {worst[1]['preset']} {worst[1]['projection']}); "
+                    f"best {f(max(r for r, _, _ in ratios), 2)}x",
+                    verdict(worst[0] >= 5, f"{n_met} of {len(ratios)} rows; worst is {f(5 / worst[0], 1)}x short")])
+        lower = [(t, fp) for _, fp, t in ratios if t and bd.finite(bd.num(t, "truth_rmse"))]
+        n_lower = sum(bd.num(t, "truth_rmse") < bd.num(fp, "truth_rmse") for t, fp in lower)
+        out.append(["... at lower error (RMSE vs ground truth, Tessera at the same sample distance as fixed point)",
+                    f"lower on {n_lower} of {len(lower)} rows", verdict(bool(lower) and n_lower == len(lower), "Tessera at 1 x; the step variants are in the Pareto plots")])
+    per_view = [(bd.num(r, "ratio_per_view_min"), r) for r in vtk_rows
+                if r["mapper"] in bd.PEERS and bd.finite(bd.num(r, "ratio_per_view_min"))]
+    if per_view:
+        w = min(per_view, key=lambda x: x[0])
+        n = sum(v > 1 for v, _ in per_view)
+        out.append(["faster than each peer on every orbit view",
+                    f"worst view {f(w[0], 2)}x ({bd.label(w[1]['mapper'])}, {w[1]['scene']} {w[1]['preset']})",
+                    verdict(n == len(per_view), f"{n} of {len(per_view)} scene/preset/peer rows")])
+    spreads = [(bd.num(r, "max_ms") / bd.num(r, "min_ms"), r) for r in vtk_rows if r["mapper"] == bd.TESSERA]
+    if spreads:
+        w = max(spreads, key=lambda x: x[0])
+        n = sum(s <= 1.5 for s, _ in spreads)
+        out.append(["orbit spread (max / min frame time) <= 1.5, Tessera",
+                    f"worst {f(w[0], 2)} ({w[1]['scene']} {w[1]['preset']} {w[1]['projection']})",
+                    verdict(w[0] <= 1.5, f"{n} of {len(spreads)} rows")])
+    firsts = []
+    for t in vtk_rows:
+        fp = bd.find(vtk_rows, "fixed-point", t) if t["mapper"] == bd.TESSERA and t["shaded"] == "1" else None
+        if fp:
+            firsts.append((bd.num(fp, "first_frame_ms") / bd.num(t, "first_frame_ms"), t))
+    if firsts:
+        w = min(firsts, key=lambda x: x[0])
+        n = sum(x >= 15 for x, _ in firsts)
+        out.append(["first frame <= 1/15 of fixed point's shaded first frame",
+                    f"worst: FP's first frame {f(w[0], 1)}x Tessera's ({w[1]['scene']} {w[1]['preset']}); best "
+                    f"{f(max(x for x, _ in firsts), 1)}x", verdict(w[0] >= 15, f"{n} of {len(firsts)} shaded rows")])
+    if engine:
+        orbit, roof = bd.engine_rates(engine, "orbit"), bd.engine_rates(engine, "roofline")
+        for (scene, preset, proj, _), (rate, shaded, _, _) in sorted(orbit.items()):
+            if preset not in ("xray", "xray-unshaded"):
+                continue
+            top = [v[0] for k, v in roof.items() if k[1] == bd.roofline_of(preset, shaded) and k[2] == proj]
+            if top:
+                frac = rate / top[0]
+                out.append([f"samples/s/core >= 1/2 of the in-cache roofline ({scene}, {preset}, {proj})",
+                            f"{f(rate, 2)} of {f(top[0], 2)} Msamples/s/core = {f(100 * frac, 0)}%",
+                            verdict(frac >= 0.5, "tessera-bench, same run")])
+        worst = {}
+        for r in bd.read_csv(os.path.join(engine, "memory.csv")):
+            if r["setting"] == "all-on" and r["brick_size"] == "32":
+                worst[r["scene"]] = max(worst.get(r["scene"], 0.0), bd.num(r, "acceleration_fraction"))
+        for scene, fr in sorted(worst.items()):
+            out.append([f"acceleration structures <= 12% of the volume ({scene})", f"{f(100 * fr, 1)}%",
+                        verdict(fr <= 0.12, f"{f(fr / 0.12, 1)}x the limit" if fr > 0.12 else "within")])
+    return table(["target (issue 6, 2 cores, same run)", "measured", "status"], out, 1)
+
+
+def ablation_section(engine):
+    rates = bd.engine_rates(engine, "ablation") if engine else {}
+    if not rates:
+        return "Not run.\n"
+    presets = list(dict.fromkeys(k[1] for k in rates))
+    settings = list(dict.fromkeys(k[3] for k in rates))
+    scenes = list(dict.fromkeys((k[0], k[2]) for k in rates))
+    text = ""
+    for scene, proj in scenes:
+        rows = []
+        for s in settings:
+            row = [s]
+            for p in presets:
+                v, base = rates.get((scene, p, proj, s)), rates.get((scene, p, proj, "all-on"))
+                row.append(f"{f(v[2])} ({f(v[2] / base[2], 2)}x)" if v and base else "-")
+            rows.append(row)
+        text += f"**{scene}**, {proj} (median ms, time / all-on):\n\n" + table(["setting"] + presets, rows)
+    return text
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("results")
+    ap.add_argument("--page", required=True)
+    ap.add_argument("--command", required=True)
+    ap.add_argument("--load", default="not recorded")
+    ap.add_argument("--mode", default="default")
+    a = ap.parse_args()
+    page_dir = os.path.dirname(os.path.abspath(a.page))
+    rel = os.path.relpath(os.path.abspath(a.results), page_dir)
+    vtk = bd.vtk_folders(a.results)
+    engines = dict(bd.engine_folders(a.results))
+    engine = engines.get("1")
+    md = ["<!-- Generated by tests/bench/results_page.py (scripts/bench.sh --publish): do not edit by hand. -->\n",
+          "# Benchmark results: Tessera against VTK's mappers\n",
+          "How the programs measure is in [benchmarks.md](benchmarks.md) (tessera-bench) and "
+          "[benchmarks-vtk.md](benchmarks-vtk.md) (tessera-vtk-bench); this page is the latest run of the whole "
+          f"suite. Every CSV file, summary and plot of the run is under [{rel}]({rel}/).\n",
+          table(["", ""], [["command", f"`{a.command}`"], ["mode", a.mode], ["machine", cpu()],
+                           ["commit", git("rev-parse", "--short", "HEAD") +
+                            (" (tracked files had uncommitted changes)" if git("status", "--porcelain", "-uno") else "")],
+                           ["machine load", a.load]]),
+          "Compare ratios within this run only: the machine is shared and every number is wall-clock time.\n"]
+    for zoom, folder in vtk:
+        rows = bd.vtk_summary(folder)
+        md.append(f"## Tessera, fixed point and GPU, zoom {zoom}\n")
+        md.append("Orbit medians in ms (min-max), FP / Tessera ratio of the medians (above 1: Tessera faster), "
+                  "first frame after SetInput, error of the first view against the ground truth (the "
+                  "reference renderer at a quarter of the sample distance; for ml the exact field), peak RSS "
+                  "of each mapper's process. Parameters were matched as "
+                  "[benchmarks-vtk.md](benchmarks-vtk.md#how-the-mappers-are-matched) says.\n")
+        md.append(peers_section(rows))
+        md.append("### Time against error\n")
+        for s in dict.fromkeys(r["scene"] for r in rows):
+            for p in dict.fromkeys(r["projection"] for r in rows):
+                name = f"pareto-{s}-{p}" + ("" if zoom == "1" else f"-zoom{zoom}") + ".png"
+                if os.path.exists(os.path.join(a.results, "plots", name)):
+                    md.append(f"![Pareto {s} {p}]({rel}/plots/{name})\n")
+        md.append("<details><summary>Every renderer and setting</summary>\n\n" + pareto_section(rows) +
+                  "\n</details>\n")
+        if zoom == "1":
+            md.append("### Frame time over the orbit\n")
+            for s in dict.fromkeys(r["scene"] for r in rows):
+                for p in dict.fromkeys(r["projection"] for r in rows):
+                    name = f"orbit-{s}-{p}.png"
+                    if os.path.exists(os.path.join(a.results, "plots", name)):
+                        md.append(f"![orbit {s} {p}]({rel}/plots/{name})\n")
+    md.append("## In-cache roofline (tessera-bench)\n")
+    if os.path.exists(os.path.join(a.results, "plots", "roofline.png")):
+        md.append(f"![roofline]({rel}/plots/roofline.png)\n")
+    md.append("The same kernel on a 32^3 int16 block of the head (in L2); the table is in "
+              f"[engine/summary.md]({rel}/engine/summary.md#in-cache-roofline).\n")
+    md.append("## Ablation (tessera-bench)\n")
+    if os.path.exists(os.path.join(a.results, "plots", "ablation.png")):
+        md.append(f"![ablation]({rel}/plots/ablation.png)\n")
+    md.append(ablation_section(engine))
+    md.append("## Targets\n")
+    md.append(targets(bd.vtk_summary(vtk[0][1]) if vtk else [], engine))
+    md.append("\n## Notes\n")
+    md.append("- Speed: the kernel is scalar (one ray at a time through a brick), so Tessera is about as fast as "
+              "fixed point; the 5x target needs packets of rays across SIMD lanes (shared/DESIGN.md, performance "
+              "notes). This suite measures it; it does not change it.\n"
+              "- Error: RMSE, PSNR and SSIM of the window's 8-bit RGB over black against the reference renderer's "
+              "image; SSIM with OpenCV's primitives (tests/bench/BenchSsim.h). Ground truth: the reference at a "
+              "quarter of the sample distance; for ml the exact Marschner-Lobb field sampled 3 times finer.\n"
+              "- Roofline: the same kernel on a 32^3 block in L2 at 1/8 of the sample distance, per-ray set-up "
+              "included; judged on the X-ray presets, where samples dominate. It is measured after the orbits, "
+              "on few views: on a loaded machine a fraction above 100% says the roofline was taken under more "
+              "load or with shorter rays than the real run, not that the real run beat the cache - read such "
+              "rows as 'close to the kernel's in-cache speed', not as a precise fraction.\n"
+              "- First frame: the mapper's first Render after SetInput in a process of its own (Tessera: bricking "
+              "and octrees; fixed point: gradient and normal encoding, its slow shaded first frame).\n"
+              "- Memory: acceleration structures from tessera-bench (Raycaster::memory, brick 32, all presets); "
+              "peak RSS of each mapper's process from tessera-vtk-bench.\n")
+    with open(a.page, "w") as fh:
+        fh.write("\n".join(md))
+    print(a.page)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
