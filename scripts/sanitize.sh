@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: MIT
 # Runs the test suite under sanitizers (issue 7), each in its own build folder:
 #   address   AddressSanitizer + UndefinedBehaviorSanitizer (leaks included): the engine's and the
-#             app layer's unit tests (tessera_core_tests, tessera_app_tests), all of them;
+#             app layer's unit tests (tessera_core_tests, tessera_app_tests), all but the 9 GB one;
 #   thread    ThreadSanitizer: the tests that run the engine's worker threads (thread pool, thread
 #             counts, random scenes on 1-2 threads, abort, the large and camera tests).
 # Any sanitizer report aborts the test program, so the run fails. The GUI's and the VTK module's tests
@@ -57,9 +57,13 @@ for kind in "${kinds[@]}"; do
       export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
       export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
       export LSAN_OPTIONS=suppressions=$root/tests/sanitize/lsan.supp:print_suppressions=0
+      # All tests but the 9 GB one (more than 2^32 voxels: a minute under ASan, and its point - indices
+      # beyond 32 bits - is an arithmetic property the plain run already checks).
+      args=("${test_args[@]}")
+      ((${#args[@]} > 0)) || args=("--gtest_filter=-EdgeCases.MoreThanTwoToThe32Voxels")
       for exe in "$dir/tests/tessera_core_tests" "$dir/app/tessera_app_tests"; do
         printf '\n--> %s\n' "${exe#"$root"/}"
-        (cd "$dir" && "$exe" --gtest_brief=1 "${test_args[@]}") || status=1
+        (cd "$dir" && "$exe" --gtest_brief=1 "${args[@]}") || status=1
       done
       unset ASAN_OPTIONS UBSAN_OPTIONS LSAN_OPTIONS
       ;;
