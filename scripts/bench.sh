@@ -10,7 +10,9 @@
 #   --quick        a few scenes and views (a few minutes; CI runs the programs' quick modes)
 #   (default)      tessera-bench's default mode, tessera-vtk-bench's default scenes, and zoom 0.5 and 2 on
 #                  head and big (~30-40 min on 2 cores)
-#   --full         everything: 4 orbit segments, both projections, zoom 0.5 / 1 / 2, the 1 GiB chest (hours)
+#   --full         tessera-bench --full (every scene, 4 orbit segments, both projections), the default VTK
+#                  run, the long orbits (tessera-vtk-bench --full: 104 views, both projections, the 1 GiB
+#                  chest) and zoom 0.5 / 2 on the head (~70-80 min on 2 cores)
 #   --publish      results into docs/bench-results/<date>-<commit>-<mode>/ and the page into
 #                  docs/benchmark-results.md (else build/bench-suite/<mode>/ and results.md inside it)
 #   --build DIR    the build folder (default build/, configured by scripts/setup.sh or here)
@@ -81,15 +83,15 @@ case "$mode" in
         --out "$out/vtk-zoom$z" --check-output >"$out/vtk-zoom$z.log" 2>&1
     done ;;
   full)
+    # tessera-bench over every scene and both projections; the default VTK run (every scene, preset and
+    # mapper, 12 views); the long orbits (104 views, both projections, Tessera and fixed point, up to the
+    # 1 GiB chest); zoom 0.5 and 2 on the head.
     "$engine" --full --out "$out/engine" --check-output >"$out/engine.log" 2>&1
+    "$xvfb" "$vtk" --out "$out/vtk" --check-output >"$out/vtk.log" 2>&1
+    "$xvfb" "$vtk" --full --out "$out/vtk-orbit" --check-output >"$out/vtk-orbit.log" 2>&1
     for z in 0.5 2; do
-      "$engine" --full --zoom "$z" --no-scaling --no-ablation --no-reclassify --out "$out/engine-zoom$z" \
-        --check-output >"$out/engine-zoom$z.log" 2>&1
-    done
-    "$xvfb" "$vtk" --full --out "$out/vtk" --check-output >"$out/vtk.log" 2>&1
-    for z in 0.5 2; do
-      "$xvfb" "$vtk" --full --zoom "$z" --scene head,big,chest,ml --out "$out/vtk-zoom$z" --check-output \
-        >"$out/vtk-zoom$z.log" 2>&1
+      "$xvfb" "$vtk" --zoom "$z" --scene head --mapper tessera,tessera-step2,fixed-point \
+        --out "$out/vtk-zoom$z" --check-output >"$out/vtk-zoom$z.log" 2>&1
     done ;;
 esac
 # The captures (PPM) stay in the build folder only: the CSV files hold every number.

@@ -7,7 +7,8 @@
 #     tree (through $ORIGIN), nothing missing;
 #   - tessera-render --help / --version, tessera --help / --version (no display), tessera-bench --version;
 #   - the installed tessera-render renders the sample CT head (resources/scenes/ct-head-bone.json, data
-#     from scripts/fetch-sample-data.sh, copied beside the scene) to a PNG that must not be blank.
+#     from scripts/fetch-sample-data.sh, copied beside the scene) to a PNG that must not be blank, and
+#     the installed tessera opens it on Xvfb with its installed bone preset: the 3D view must show it.
 #   Where the kernel allows it (unshare), the programs run with the build and source trees hidden under
 #   empty mounts, so that a path into either would fail.
 #   - plugins/examples/consumer builds against the unpacked tree with find_package(TesseraVTK), and the
@@ -173,10 +174,13 @@ if installed "$prefix/bin/tessera-render" "$tmp/scene/ct-head-bone.json" -o "$pn
 else
   fail "the installed tessera-render failed on the sample scene"
 fi
-# lit_share PNG: fails unless more than 5% of the pixels are away from the black background (a PNG reader
-# in a few lines, filters undone; 8-bit RGB or RGBA).
+# lit_share PNG [bone]: fails unless more than 5% of the pixels are away from the black background (a PNG
+# reader in a few lines, filters undone; 8-bit RGB or RGBA). With "bone": unless more than 5% of the left
+# half of the window (the 3D view; the transfer-function dock, whose colour bar has the same colours, is on
+# the right) has the bone preset's warm colour (red above blue by 24 or more, red at least 80): the grey
+# widgets and the dark background cannot pass that, only a rendered volume can.
 lit_share() {
-  python3 - "$1" <<'EOF'
+  python3 - "$1" "${2:-lit}" <<'EOF'
 import struct, sys, zlib
 data = open(sys.argv[1], "rb").read()
 assert data[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
@@ -199,10 +203,13 @@ for y in range(h):
         p = a + b - c
         pred = [0, a, b, (a + b) // 2, a if abs(p - a) <= min(abs(p - b), abs(p - c)) else (b if abs(p - b) <= abs(p - c) else c)][f]
         line[i] = (line[i] + pred) & 255
-    lit += sum(1 for x in range(0, stride, bpp) if max(line[x:x + 3]) > 32)
+    if sys.argv[2] == "bone":
+        lit += sum(1 for x in range(0, (w // 2) * bpp, bpp) if line[x] >= 80 and line[x] - line[x + 2] >= 24)
+    else:
+        lit += sum(1 for x in range(0, stride, bpp) if max(line[x:x + 3]) > 32)
     prev = line
-share = lit / (w * h)
-print(f"{w}x{h}, {100 * share:.1f}% of the pixels lit")
+share = lit / ((w // 2 if sys.argv[2] == "bone" else w) * h)
+print(f"{w}x{h}, {100 * share:.1f}% of the " + ("3D view's pixels bone-coloured" if sys.argv[2] == "bone" else "pixels lit"))
 sys.exit(0 if share > 0.05 else 1)
 EOF
 }
@@ -214,22 +221,22 @@ else
 fi
 
 # The application itself: on a private Xvfb display, open the scene with the bone preset (read from the
-# package's share/tessera/presets), save the window and quit.
+# package's share/tessera/presets) in the one-view layout (the 3D view), save the window and quit.
 if command -v Xvfb >/dev/null 2>&1; then
   export -f installed
   export tmp hide build_dir root
   shot=$tmp/out/gui.png
   if log=$("$root/tests/plugins/with-xvfb.sh" bash -c 'installed "$@"' _ "$prefix/bin/tessera" \
-    --preset ct-bone --screenshot "$shot" "$tmp/scene/ct-head-bone.json" 2>&1); then
+    --preset ct-bone --layout 1x1 --screenshot "$shot" "$tmp/scene/ct-head-bone.json" 2>&1); then
     ok "the installed tessera opened the sample scene and saved its window"
   else
     fail "the installed tessera failed on the sample scene: $log"
   fi
   [[ $log != *"no preset named"* ]] || fail "the installed tessera did not find its presets: $log"
-  if [[ -s $shot ]] && lit_share "$shot"; then
-    ok "the window is not blank ($(stat -c %s "$shot") bytes)"
+  if [[ -s $shot ]] && lit_share "$shot" bone; then
+    ok "the window shows the head in the bone preset's colours ($(stat -c %s "$shot") bytes)"
   else
-    fail "tessera saved no window image, or it is blank"
+    fail "tessera saved no window image, or it shows no bone-coloured volume"
   fi
 else
   printf 'note: Xvfb not installed; the application was not started\n'

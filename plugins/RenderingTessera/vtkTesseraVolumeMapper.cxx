@@ -240,6 +240,7 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
       vtkWarningMacro(<< "keeping the previous volume: " << e.what());
     }
   }
+  I.prepared.reset();  // used above or not, a prepared volume lives until the next Render only
 
   // 2. Classification: only when the transfer functions really changed.
   vtkVolumeProperty* property = vol->GetProperty();

@@ -126,8 +126,9 @@ public:
    * The input, bricked ahead of time (tessera::render::prepareVolume in core/render/PreparedVolume.h).
    * The next Render that finds the input changed uses these bricks instead of building them when they
    * hold exactly the input's voxels (the same memory, type, dims and geometry: a vtkImageData that wraps
-   * the prepared volume's buffer) at this mapper's brick size; otherwise it bricks as usual. Kept until
-   * that Render, then released by the mapper.
+   * the prepared volume's buffer) at this mapper's brick size; otherwise it bricks as usual. Held until
+   * the next Render only, which releases it whether it used it or not (so set the input first or
+   * right after, before rendering).
    */
   void SetPreparedVolume(std::shared_ptr<const tessera::render::PreparedVolume> prepared);
 #endif

@@ -11,6 +11,7 @@
 
 #include "tests/bench/BenchMachine.h"
 #include "tests/bench/BenchRoofline.h"
+#include "tests/bench/BenchSsim.h"
 #include "tests/reference/ImageMetrics.h"
 #include "tests/reference/ReferenceRenderer.h"
 
@@ -369,7 +370,8 @@ void Bench::accuracy(const BenchVolume& v, const std::vector<Preset>& presets, b
       const render::Image ref =
           reference::renderReference(*v.volume, p.tf, p.appearance, ov.view, cfg_.threads);
       const double refMs = msSince(t1);
-      const reference::ImageError e = reference::compare(engine, ref);
+      reference::ImageError e = reference::compare(engine, ref);
+      e.ssim = ssimOpenCv(engine, ref);  // OpenCV's (reference::ssim agrees to about 1e-3, BenchSsim.h)
       worst.error.rmse = std::max(worst.error.rmse, e.rmse);
       worst.error.maxAbs = std::max(worst.error.maxAbs, e.maxAbs);
       worst.error.psnr = std::min(worst.error.psnr, e.psnr);

@@ -50,8 +50,8 @@ Modes:
   --quick                 CT head only, 6 views, 256x256, small sub-experiments (< 2 minutes, 2 cores)
   (default)               head, the 512x512x432 resampled head and the chest series, 36 views about the vertical axis;
                           thread scaling and ablation on the head; time budgets per orbit (< 10 minutes)
-  --full                  also the 1 GiB chest and Marschner-Lobb, 4 orbit segments (y, x, z, skew: 144 views), both
-                          projections, scaling and ablation on every scene, no time budgets
+  --full                  also the 1 GiB chest and Marschner-Lobb, 4 orbit segments (y, x, z, skew: 104 views, taken
+                          in coverage order, 8 s per orbit, 2 s sub-budget), both projections (~20-25 minutes)
 Selection (override the mode's choice):
   --scene LIST            head, big, chest, chest-big, ml (comma-separated); chest: the LIDC chest CT series,
                           chest-big: the chest resampled to 1024x1024x512 int16 (1 GiB)
@@ -149,13 +149,14 @@ std::optional<std::string> parseArguments(int argc, char** argv, Config& cfg, bo
     cfg.budget = 3.0;
     cfg.subBudget = 1.0;
   } else if (cfg.mode == "full") {
+    // About 20-25 minutes on 2 cores: every scene and both projections under time budgets (the
+    // 104-view orbits that time every view are tessera-vtk-bench --full's, beside fixed point).
     cfg.scenes = {"head", "big", "chest", "chest-big", "ml"};
-    cfg.ablationScenes = cfg.scalingScenes = {"head", "big", "chest", "ml"};
     cfg.allSegments = true;
+    cfg.views = 26;
     cfg.projections = {false, true};
-    cfg.scalingViews = 0;
-    cfg.ablationViews = 12;
-    cfg.budget = cfg.subBudget = 0.0;
+    cfg.budget = 8.0;
+    cfg.subBudget = 2.0;
   } else {
     cfg.scenes = {"head", "big", "chest"};
   }

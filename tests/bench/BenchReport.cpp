@@ -24,7 +24,6 @@ std::string cleanText(std::string_view text) {
   return s;
 }
 
-
 bool parsesAsFiniteNumber(const std::string& s) {
   double v = 0.0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
@@ -214,36 +213,45 @@ void Markdown::table(const std::vector<std::string>& header,
   out_ << '\n';
 }
 
+std::vector<std::vector<std::string>> runInfoRows(const RunIdentity& id,
+                                                  std::vector<std::vector<std::string>> extra) {
+  std::vector<std::vector<std::string>> rows{{"command", "`" + id.commandLine + "`"},
+                                             {"mode", id.mode},
+                                             {"machine", id.machine},
+                                             {"commit", id.commit},
+                                             {"build", id.build},
+                                             {"date", id.date}};
+  for (auto& row : extra) rows.push_back(std::move(row));
+  rows.push_back({"run time", fixed(id.seconds, 1) + " s"});
+  return rows;
+}
+
 std::string summaryMarkdown(const RunInfo& info, const Results& results) {
   Markdown md;
   md.heading(1, "tessera-bench summary");
   md.table(
       {"", ""},
-      {{"command", "`" + info.commandLine + "`"},
-       {"mode", info.mode},
-       {"machine", info.machine},
-       {"commit", info.commit},
-       {"build", info.build},
-       {"date", info.date},
-       {"machine load", info.load},
-       {"run time", fixed(info.seconds, 1) + " s"},
-       {"image", std::to_string(info.size) + " x " + std::to_string(info.size) + ", zoom " +
-                     fixed(info.zoom, 2) + " (the volume's box fits the image with a 2% margin at zoom 1)"},
-       {"views", std::to_string(info.views) + " per orbit segment (" + fixed(360.0 / info.views, 1) +
-                     " degrees apart), segments " + (info.allSegments ? "y, x, z, skew" : "y only")},
-       {"sampling", "sample distance " + fixed(info.step, 2) +
-                        " x the smallest voxel spacing, opacity unit distance 1 mm, trilinear, "
-                        "termination at alpha 0.99"},
-       {"threads", std::to_string(info.threads) + " (main experiments); scaling " +
-                       [&] {
-                         std::string t;
-                         for (int n : info.threadsList) t += (t.empty() ? "" : ", ") + std::to_string(n);
-                         return t;
-                       }()},
-       {"time budget", info.budget > 0.0 || info.subBudget > 0.0
-                           ? fixed(info.budget, 0) + " s per main orbit, " + fixed(info.subBudget, 0) +
-                                 " s per scaling / ablation orbit (0: none); views in coverage order"
-                           : "none"}},
+      runInfoRows(
+          info,
+          {{"machine load", info.load},
+           {"image", std::to_string(info.size) + " x " + std::to_string(info.size) + ", zoom " +
+                         fixed(info.zoom, 2) +
+                         " (the volume's box fits the image with a 2% margin at zoom 1)"},
+           {"views", std::to_string(info.views) + " per orbit segment (" + fixed(360.0 / info.views, 1) +
+                         " degrees apart), segments " + (info.allSegments ? "y, x, z, skew" : "y only")},
+           {"sampling", "sample distance " + fixed(info.step, 2) +
+                            " x the smallest voxel spacing, opacity unit distance 1 mm, trilinear, "
+                            "termination at alpha 0.99"},
+           {"threads", std::to_string(info.threads) + " (main experiments); scaling " +
+                           [&] {
+                             std::string t;
+                             for (int n : info.threadsList) t += (t.empty() ? "" : ", ") + std::to_string(n);
+                             return t;
+                           }()},
+           {"time budget", info.budget > 0.0 || info.subBudget > 0.0
+                               ? fixed(info.budget, 0) + " s per main orbit, " + fixed(info.subBudget, 0) +
+                                     " s per scaling / ablation orbit (0: none); views in coverage order"
+                               : "none"}}),
       2);
 
   md.heading(2, "Scenes");

@@ -145,9 +145,18 @@ struct Results {
   bool linearCapped = false;  // the ablation's "linear" brick hit the engine's 256 limit
 };
 
-struct RunInfo {
-  std::string commandLine, mode, machine, commit, build, date, outDir, load;
-  double seconds = 0.0;
+// What both programs' summaries open with: the command and where and when it ran.
+struct RunIdentity {
+  std::string commandLine, mode, machine, commit, build, date;
+  double seconds = 0.0;  // the whole run
+};
+// The identity as rows of a two-column table: command, mode, machine, commit, build, date, then
+// `extra` (the program's own rows: load, scenes, views ...), then the run time.
+std::vector<std::vector<std::string>> runInfoRows(const RunIdentity& id,
+                                                  std::vector<std::vector<std::string>> extra);
+
+struct RunInfo : RunIdentity {
+  std::string outDir, load;
   int size = 512, views = 36, threads = 1, firstFrameRepeats = 1, accuracySize = 128, accuracyViews = 3;
   bool allSegments = false;
   double zoom = 1.0, step = 1.0, budget = 0.0, subBudget = 0.0;

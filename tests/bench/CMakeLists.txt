@@ -21,11 +21,16 @@ add_executable(tessera-bench
   BenchReport.cpp
   BenchRoofline.cpp
   BenchSharedData.cpp
+  BenchSsim.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/TestScenes.cpp)
 target_include_directories(tessera-bench PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_dependencies(tessera-bench tessera-bench-build-info)
 # The chest series comes through the application's DICOM loader (app/io, GDCM): core stays free of it.
-target_link_libraries(tessera-bench PRIVATE tessera_core tessera_reference tessera_loaders)
+# SSIM of the accuracy table through OpenCV (BenchSsim.h), as in tessera-vtk-bench.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+target_include_directories(tessera-bench SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(tessera-bench PRIVATE tessera_core tessera_reference tessera_loaders opencv_core
+                      opencv_imgproc)
 target_compile_definitions(tessera-bench PRIVATE
   TESSERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TESSERA_SAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/data-cache"

@@ -57,6 +57,12 @@ def vtk_folders(results):
     return zoom_folders(results, "vtk")
 
 
+def long_orbit_folder(results):
+    """The long orbits of scripts/bench.sh --full (tessera-vtk-bench --full in vtk-orbit/), or None."""
+    path = os.path.join(results, "vtk-orbit")
+    return path if os.path.exists(os.path.join(path, "summary.csv")) else None
+
+
 def engine_folders(results):
     """The tessera-bench outputs: engine/ and engine-zoomZ/."""
     return zoom_folders(results, "engine")

@@ -167,6 +167,15 @@ def main():
                     p = os.path.join(out, f"orbit-{scene}-{proj}.png")
                     orbit_plot(orbits, scene, presets[scene], proj, p)
                     written.append(p)
+    long_orbits = bd.long_orbit_folder(a.results)
+    if long_orbits:
+        rows, orbits = bd.vtk_summary(long_orbits), bd.vtk_orbits(long_orbits)
+        scenes, presets = scenes_presets(rows)
+        for scene in scenes:
+            for proj in sorted({r["projection"] for r in rows}):
+                p = os.path.join(out, f"orbit-long-{scene}-{proj}.png")
+                orbit_plot(orbits, scene, presets[scene], proj, p)
+                written.append(p)
     for zoom, folder in bd.engine_folders(a.results):
         if zoom != "1":
             continue

@@ -67,11 +67,13 @@ def peers_section(rows):
         out.append([t["scene"], t["preset"], t["projection"], cell(t), cell(fp), cell(gpu),
                     f(bd.num(fp, "ratio_median_vs_tessera"), 2) + "x" if fp else "-",
                     f(bd.num(t, "first_frame_ms"), 0) + " / " + (f(bd.num(fp, "first_frame_ms"), 0) if fp else "-"),
+                    " / ".join(f(bd.num(r, "tf_edit_ms"), 0) if r and bd.finite(bd.num(r, "tf_edit_ms")) else "-"
+                               for r in (t, fp, gpu)),
                     " / ".join(psnr(r) for r in (t, fp, gpu)),
                     " / ".join(f(bd.num(r, "truth_ssim"), 3) if r else "-" for r in (t, fp, gpu)),
                     " / ".join(f(bd.num(r, "peak_rss_mib"), 0) if r else "-" for r in (t, fp, gpu))])
     return table(["scene", "preset", "projection", "Tessera ms", "FP ms", "GPU ms", "FP / Tessera",
-                  "first frame T / FP ms", "PSNR vs truth T / FP / GPU dB", "SSIM vs truth T / FP / GPU",
+                  "first frame T / FP ms", "TF edit T / FP / GPU ms", "PSNR vs truth T / FP / GPU dB", "SSIM vs truth T / FP / GPU",
                   "peak RSS T / FP / GPU MiB"], out, 3)
 
 
@@ -89,8 +91,13 @@ def pareto_section(rows):
                   "SSIM vs reference"], out, 4)
 
 
-def targets(vtk_rows, engine):
+def targets(vtk_rows, engine, orbit_rows=None):
+    """The targets of issue 6. Per-view and spread targets use the long orbits when there are some; the
+    others take the long orbits' scenes that the default run lacks (the 1 GiB chest) as well."""
     out = []
+    view_rows = orbit_rows or vtk_rows
+    vtk_rows = vtk_rows + [r for r in orbit_rows or [] if r["scene"] not in {v["scene"] for v in vtk_rows}]
+    views_note = " (long orbits)" if orbit_rows else ""
     ratios = [(bd.num(fp, "ratio_median_vs_tessera"), fp, bd.find(vtk_rows, bd.TESSERA, fp))
               for fp in vtk_rows if fp["mapper"] == "fixed-point" and bd.finite(bd.num(fp, "ratio_median_vs_tessera"))]
     if ratios:
@@ -104,19 +111,19 @@ def targets(vtk_rows, engine):
         n_lower = sum(bd.num(t, "truth_rmse") < bd.num(fp, "truth_rmse") for t, fp in lower)
         out.append(["... at lower error (RMSE vs ground truth, Tessera at the same sample distance as fixed point)",
                     f"lower on {n_lower} of {len(lower)} rows", verdict(bool(lower) and n_lower == len(lower), "Tessera at 1 x; the step variants are in the Pareto plots")])
-    per_view = [(bd.num(r, "ratio_per_view_min"), r) for r in vtk_rows
+    per_view = [(bd.num(r, "ratio_per_view_min"), r) for r in view_rows
                 if r["mapper"] in bd.PEERS and bd.finite(bd.num(r, "ratio_per_view_min"))]
     if per_view:
         w = min(per_view, key=lambda x: x[0])
         n = sum(v > 1 for v, _ in per_view)
-        out.append(["faster than each peer on every orbit view",
+        out.append(["faster than each peer on every orbit view" + views_note,
                     f"worst view {f(w[0], 2)}x ({bd.label(w[1]['mapper'])}, {w[1]['scene']} {w[1]['preset']})",
                     verdict(n == len(per_view), f"{n} of {len(per_view)} scene/preset/peer rows")])
-    spreads = [(bd.num(r, "max_ms") / bd.num(r, "min_ms"), r) for r in vtk_rows if r["mapper"] == bd.TESSERA]
+    spreads = [(bd.num(r, "max_ms") / bd.num(r, "min_ms"), r) for r in view_rows if r["mapper"] == bd.TESSERA]
     if spreads:
         w = max(spreads, key=lambda x: x[0])
         n = sum(s <= 1.5 for s, _ in spreads)
-        out.append(["orbit spread (max / min frame time) <= 1.5, Tessera",
+        out.append(["orbit spread (max / min frame time) <= 1.5, Tessera" + views_note,
                     f"worst {f(w[0], 2)} ({w[1]['scene']} {w[1]['preset']} {w[1]['projection']})",
                     verdict(w[0] <= 1.5, f"{n} of {len(spreads)} rows")])
     firsts = []
@@ -198,7 +205,8 @@ def main():
         rows = bd.vtk_summary(folder)
         md.append(f"## Tessera, fixed point and GPU, zoom {zoom}\n")
         md.append("Orbit medians in ms (min-max), FP / Tessera ratio of the medians (above 1: Tessera faster), "
-                  "first frame after SetInput, error of the first view against the ground truth (the "
+                  "first frame after SetInput, the Render after a transfer-function edit (every opacity node moved by 1% "
+                  "of the range; median of 6), error of the first view against the ground truth (the "
                   "reference renderer at a quarter of the sample distance; for ml the exact field), peak RSS "
                   "of each mapper's process. Parameters were matched as "
                   "[benchmarks-vtk.md](benchmarks-vtk.md#how-the-mappers-are-matched) says.\n")
@@ -218,6 +226,21 @@ def main():
                     name = f"orbit-{s}-{p}.png"
                     if os.path.exists(os.path.join(a.results, "plots", name)):
                         md.append(f"![orbit {s} {p}]({rel}/plots/{name})\n")
+    long_orbits = bd.long_orbit_folder(a.results)
+    orbit_rows = bd.vtk_summary(long_orbits) if long_orbits else None
+    if orbit_rows:
+        n_views = max(int(bd.num(r, "views")) for r in orbit_rows)
+        acc = max(int(bd.num(r, "accuracy_size")) for r in orbit_rows)
+        md.append("## Long orbits: Tessera and fixed point, both projections\n")
+        md.append(f"tessera-vtk-bench --full: {n_views} views about y, x, z and a skewed axis (the box fits the "
+                  "image), every view timed, on the CT scenes up to the 1 GiB chest (chest-big), the opaque and the "
+                  f"fully translucent preset. Columns as above; the error is of the first view at {acc} x {acc}.\n")
+        md.append(peers_section(orbit_rows))
+        for s in dict.fromkeys(r["scene"] for r in orbit_rows):
+            for p in dict.fromkeys(r["projection"] for r in orbit_rows):
+                name = f"orbit-long-{s}-{p}.png"
+                if os.path.exists(os.path.join(a.results, "plots", name)):
+                    md.append(f"![long orbit {s} {p}]({rel}/plots/{name})\n")
     md.append("## In-cache roofline (tessera-bench)\n")
     if os.path.exists(os.path.join(a.results, "plots", "roofline.png")):
         md.append(f"![roofline]({rel}/plots/roofline.png)\n")
@@ -228,7 +251,7 @@ def main():
         md.append(f"![ablation]({rel}/plots/ablation.png)\n")
     md.append(ablation_section(engine))
     md.append("## Targets\n")
-    md.append(targets(bd.vtk_summary(vtk[0][1]) if vtk else [], engine))
+    md.append(targets(bd.vtk_summary(vtk[0][1]) if vtk else [], engine, orbit_rows))
     md.append("\n## Notes\n")
     md.append("- Speed: the kernel is scalar (one ray at a time through a brick), so Tessera is about as fast as "
               "fixed point; the 5x target needs packets of rays across SIMD lanes (shared/DESIGN.md, performance "

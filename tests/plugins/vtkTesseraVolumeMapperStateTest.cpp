@@ -22,7 +22,9 @@
 namespace tessera::testing {
 namespace {
 
-vtkTesseraVolumeMapper* mapperOf(VtkScene& vs) { return vtkTesseraVolumeMapper::SafeDownCast(vs.mapper); }
+vtkTesseraVolumeMapper* mapperOf(VtkScene& vs) {
+  return vtkTesseraVolumeMapper::SafeDownCast(vs.mapper);
+}
 
 TEST(vtkTesseraVolumeMapperState, TransferFunctionEditReclassifiesAndKeepsTheBricks) {
   Scene s = headScene(true, false, 128);
@@ -88,8 +90,8 @@ TEST(vtkTesseraVolumeMapperState, InteractiveFramesFitTheAllottedTime) {
   }
   std::sort(frames.begin(), frames.end());
   const double median = frames[frames.size() / 2];
-  std::cout << "[ measured ] full " << fullMs << " ms, budget " << budgetMs << " ms, interactive median " << median
-            << " ms, factor up to " << maxFactor << "\n";
+  std::cout << "[ measured ] full " << fullMs << " ms, budget " << budgetMs << " ms, interactive median "
+            << median << " ms, factor up to " << maxFactor << "\n";
   EXPECT_GT(maxFactor, 1);
   EXPECT_LE(median, 1.25 * budgetMs) << "the frame rate target must hold";
   vs.window->SetDesiredUpdateRate(0.0001);
@@ -180,6 +182,15 @@ TEST(vtkTesseraVolumeMapperState, PreparedVolumeIsUsedInsteadOfBricking) {
   vs.renderAndCapture();
   EXPECT_EQ(mapperOf(vs)->GetAdoptedVolumeCount(), 1);
   EXPECT_EQ(mapperOf(vs)->GetBrickBuildCount(), 2);
+
+  // Held until the next Render only: a frame without a data change releases it unused, so that it
+  // neither keeps its bricks in memory nor stands in for a later input.
+  mapperOf(vs)->SetPreparedVolume(render::prepareVolume(input, mapperOf(vs)->GetBrickSize()));
+  vs.renderAndCapture();
+  img->Modified();
+  vs.renderAndCapture();
+  EXPECT_EQ(mapperOf(vs)->GetAdoptedVolumeCount(), 1) << "released by the frame before the change";
+  EXPECT_EQ(mapperOf(vs)->GetBrickBuildCount(), 3);
 }
 
 void abortFromInside(vtkObject*, unsigned long, void* clientData, void*) {

@@ -34,8 +34,7 @@ target_include_directories(tessera-vtk-bench PRIVATE ${PROJECT_SOURCE_DIR} ${TES
 target_include_directories(tessera-vtk-bench SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 add_dependencies(tessera-vtk-bench tessera-bench-build-info)
 # The chest series and the scivis volumes come through the application's loaders (GDCM, VTK's NIfTI
-# reader); SSIM through OpenCV (tests/bench/BenchSsim.h).
-find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+# reader); SSIM through OpenCV (tests/bench/BenchSsim.h; find_package in ../CMakeLists.txt).
 target_link_libraries(tessera-vtk-bench PRIVATE tessera_vtk_test_support tessera_loaders opencv_core opencv_imgproc
                       Tessera::RenderingTessera
                       VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)

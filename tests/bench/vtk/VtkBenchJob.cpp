@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "tests/bench/vtk/VtkBenchJob.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -15,9 +17,11 @@
 #include "tests/bench/vtk/VtkBenchTables.h"
 #include "tests/plugins/support/VtkScene.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkRenderWindow.h"
 #include "vtkVolume.h"
 #include "vtkVolumeMapper.h"
+#include "vtkVolumeProperty.h"
 
 namespace tessera::vtkbench {
 namespace {
@@ -80,7 +84,7 @@ void prepareWindow(testing::VtkScene& vs, const render::View& view0) {
 }
 
 struct Measured {
-  double firstMs = 0.0, otherCpu = 0.0;
+  double firstMs = 0.0, otherCpu = 0.0, tfEditMs = 0.0;
   MemorySample before, after;
   bool peakReset = false;
 };
@@ -104,6 +108,36 @@ Measured timeOrbit(testing::VtkScene& vs, const std::vector<OrbitStep>& orbit, i
   return m;
 }
 
+// The latency of a transfer-function edit, as when a user drags the opacity ramp: every opacity node
+// moves by 1% of the scalar range, then back, kTfEdits times on view 0; the median of the Render after
+// each edit. The last edit restores the nodes exactly, so the accuracy capture sees the preset's function.
+double timeTfEdits(testing::VtkScene& vs, const OrbitStep& view0, int size, FrameWriter& frames) {
+  constexpr int kTfEdits = 6;
+  vtkPiecewiseFunction* opacity = vs.volume->GetProperty()->GetScalarOpacity();
+  const int n = opacity->GetSize();
+  std::vector<std::array<double, 4>> nodes(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) opacity->GetNodeValue(i, nodes[std::size_t(i)].data());
+  double range[2];
+  opacity->GetRange(range);
+  const double shift = 0.01 * std::max(range[1] - range[0], 1.0);
+  vs.setView(view0.view);
+  timedRender(vs.window);  // the view itself is not part of the edit's cost
+  std::vector<double> ms;
+  for (int k = 0; k < kTfEdits; ++k) {
+    // Shifting every node keeps them ordered; the nodes are set from the last one down when moving
+    // right so that no node passes its neighbour.
+    for (int j = 0; j < n; ++j) {
+      const int i = k % 2 == 0 ? n - 1 - j : j;
+      std::array<double, 4> node = nodes[std::size_t(i)];
+      if (k % 2 == 0) node[0] += shift;
+      opacity->SetNodeValue(i, node.data());
+    }
+    ms.push_back(timedRender(vs.window));
+    frames.add("tf-edit", view0, size, ms.back(), tesseraRaycastMs(vs.mapper));
+  }
+  return bench::summarize(ms).median;
+}
+
 // View 0 at the accuracy size, captured to <out>/images/<id>.ppm; the file name, or "" without accuracy.
 std::string captureAccuracyView(const Config& c, const Job& job, const volume::Geometry& g,
                                 testing::VtkScene& vs) {
@@ -121,6 +155,7 @@ void writeJobRow(const Config& c, const Job& job, bool shaded, const Measured& m
   bench::CsvTable info(job.id() + "-job", jobColumns());
   setJobKey(info.add(), job, shaded)
       .set("first_frame_ms", m.firstMs)
+      .set("tf_edit_ms", m.tfEditMs)
       .set("rss_before_mib", m.before.rssMiB)
       .set("peak_rss_mib", m.after.peakMiB)
       .set("peak_reset", m.peakReset)
@@ -144,7 +179,8 @@ int runJob(const Config& c, const Job& job) {
   scene.volume.reset();  // the window holds its own vtkImageData copy
   prepareWindow(vs, orbit[0].view);
   FrameWriter frames{bench::CsvTable(job.id() + "-frames", frameColumns()), job, preset.shaded()};
-  const Measured m = timeOrbit(vs, orbit, c.size, frames);
+  Measured m = timeOrbit(vs, orbit, c.size, frames);
+  m.tfEditMs = timeTfEdits(vs, orbit[0], c.size, frames);
   const std::string image = captureAccuracyView(c, job, geometry, vs);
   fs::create_directories(c.out / "jobs");
   frames.table.write(c.out / "jobs");

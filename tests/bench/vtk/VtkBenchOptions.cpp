@@ -90,13 +90,18 @@ void applyQuick(Config& c) {
   c.mlExactFactor = 2;
 }
 
+// The long orbits: Tessera and fixed point (the targets' peer) on the CT scenes up to 1 GiB, the opaque
+// and the fully translucent preset, both projections, 104 views (about 30-40 minutes on 2 cores). The
+// default run holds the other scenes, presets, settings and the GPU mapper.
 void applyFull(Config& c) {
   c.mode = "full";
-  c.scenes = allSceneNames();
-  c.mappers = {"tessera", "tessera-step0.5", "tessera-step2", "tessera-noaccel", "fixed-point", "gpu"};
+  c.scenes = {"head", "chest", "chest-big"};
+  c.presets = {"bone", "xray"};
+  c.mappers = {"tessera", "fixed-point"};
   c.projections = {"perspective", "parallel"};
-  c.views = 36;  // per segment: 144 views
+  c.views = 26;  // per segment: 104 views
   c.allSegments = true;
+  c.accuracySize = 256;
 }
 
 // One option (and its value, when it takes one) at args[i]; advances i past what it used.
@@ -169,15 +174,14 @@ vtkGPUVolumeRayCastMapper in real render windows (run it under a display: tests/
 and reports frame times over an orbit, the first frame, peak RSS and the error against the reference
 renderer. Every scene x preset x projection x mapper runs in a child process of its own.
 Modes:
-  (default)               head and the 512x512x432 resampled head, bone, soft tissue and X-ray ramp,
-                          perspective and parallel, 36 views, 512x512
   (default)               every scene but chest-big, bone, soft tissue, X-ray ramp and MIP, perspective,
                           12 views about the vertical axis, 512x512; Tessera at 1, 0.5 and 2 x the sample
                           distance, fixed point and GPU at 1 x
   --quick                 head and ml, bone and mip, Tessera at 1 and 2 x, 4 views, 128x128 (CI smoke)
-  --full                  every scene (chest-big: the chest resampled to 1024x1024x512 int16, 1 GiB),
-                          both projections, orbits about y, x, z and a skewed axis (36 views each),
-                          and Tessera with its accelerations off
+  --full                  the long orbits: head, chest and chest-big (the chest resampled to 1024x1024x512
+                          int16, 1 GiB), bone and X-ray ramp, Tessera and fixed point, both projections,
+                          orbits about y, x, z and a skewed axis (26 views each: 104), accuracy at 256x256
+                          (30-40 min on 2 cores; scripts/bench.sh --full adds the default run)
 Options (override the mode):
   --scene LIST            head, big, chest, chest-big, ml, bonsai, engine, heptane, fuel
   --preset LIST           bone, soft-tissue, xray, mip (xray and mip are unshaded; the non-CT scenes

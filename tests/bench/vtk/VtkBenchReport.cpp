@@ -43,6 +43,7 @@ void addSummaryRow(bench::CsvTable& t, const JobResult& r, int accuracySize) {
       .set("min_ms", s.min)
       .set("max_ms", s.max)
       .set("first_frame_ms", r.firstMs)
+      .set("tf_edit_ms", r.tfEditMs)
       .set("rss_before_mib", r.rssBeforeMiB)
       .set("peak_rss_mib", r.peakRssMiB)
       .set("rss_increase_mib", r.peakRssMiB - r.rssBeforeMiB)
@@ -93,40 +94,38 @@ void runSection(bench::Markdown& md, const Config& c, const RunInfo& info,
   const int acc = accuracySize(c);
   md.table(
       {"", ""},
-      {{"command", "`" + info.commandLine + "`"},
-       {"mode", info.mode},
-       {"machine", info.machine},
-       {"commit", info.commit},
-       {"build", info.build},
-       {"OpenGL renderer (GPU mapper)", glRenderers(results)},
-       {"date", info.date},
-       {"machine load", "load average " + info.loadStart + " at the start, " + info.loadEnd +
-                            " at the end; other processes (Xvfb included) used up to " +
-                            bench::fixed(maxOtherCpu(results), 2) + " cores during a job's frames"},
-       {"run time", bench::fixed(info.seconds, 1) + " s"},
-       {"window", std::to_string(c.size) + " x " + std::to_string(c.size) +
-                      ", a real render window on Xvfb (tests/plugins/with-xvfb.sh), no multisampling"},
-       {"views", c.allSegments
-                     ? std::to_string(4 * c.views) + ": tessera-bench's orbit, " + std::to_string(c.views) +
-                           " views about each of y, x, z and a skewed axis (the box fits the image), zoom " +
-                           bench::fixed(c.zoom, 2)
-                     : std::to_string(c.views) + " azimuths " + bench::fixed(360.0 / c.views, 1) +
-                           " degrees apart about the vertical axis, view i at elevation number i mod " +
-                           std::to_string(c.elevations.size()) + " of (" + joined(c.elevations) +
-                           ") degrees; testing::orbitView (the bounding sphere fits the image), zoom " +
-                           bench::fixed(c.zoom, 2)},
-       {"sampling", "sample distance " + bench::fixed(c.sampleDistance, 3) +
-                        " mm for every mapper and the reference (Tessera's step variants: that times their "
-                        "factor); opacity unit distance 1 mm; trilinear"},
-       {"ground truth", "reference::renderReference at " + bench::fixed(c.sampleDistance * c.truthStep, 3) +
-                            " mm; ml: on the exact Marschner-Lobb field sampled " +
-                            std::to_string(c.mlExactFactor) + " times finer over the same box"},
-       {"threads", std::to_string(c.threads) +
-                       " for Tessera, fixed point and the reference; the GPU "
-                       "mapper runs on llvmpipe's own threads (LP_NUM_THREADS, default one per core)"},
-       {"accuracy", acc > 0 ? "first view of each orbit at " + std::to_string(acc) + " x " +
-                                  std::to_string(acc) + ", window capture vs reference::renderReference"
-                            : "not measured (--accuracy-size 0)"}},
+      bench::runInfoRows(
+          info,
+          {{"OpenGL renderer (GPU mapper)", glRenderers(results)},
+           {"machine load", "load average " + info.loadStart + " at the start, " + info.loadEnd +
+                                " at the end; other processes (Xvfb included) used up to " +
+                                bench::fixed(maxOtherCpu(results), 2) + " cores during a job's frames"},
+           {"window", std::to_string(c.size) + " x " + std::to_string(c.size) +
+                          ", a real render window on Xvfb (tests/plugins/with-xvfb.sh), no multisampling"},
+           {"views",
+            c.allSegments
+                ? std::to_string(4 * c.views) + ": tessera-bench's orbit, " + std::to_string(c.views) +
+                      " views about each of y, x, z and a skewed axis (the box fits the image), zoom " +
+                      bench::fixed(c.zoom, 2)
+                : std::to_string(c.views) + " azimuths " + bench::fixed(360.0 / c.views, 1) +
+                      " degrees apart about the vertical axis, view i at elevation number i mod " +
+                      std::to_string(c.elevations.size()) + " of (" + joined(c.elevations) +
+                      ") degrees; testing::orbitView (the bounding sphere fits the image), zoom " +
+                      bench::fixed(c.zoom, 2)},
+           {"sampling",
+            "sample distance " + bench::fixed(c.sampleDistance, 3) +
+                " mm for every mapper and the reference (Tessera's step variants: that times their "
+                "factor); opacity unit distance 1 mm; trilinear"},
+           {"ground truth", "reference::renderReference at " +
+                                bench::fixed(c.sampleDistance * c.truthStep, 3) +
+                                " mm; ml: on the exact Marschner-Lobb field sampled " +
+                                std::to_string(c.mlExactFactor) + " times finer over the same box"},
+           {"threads", std::to_string(c.threads) +
+                           " for Tessera, fixed point and the reference; the GPU "
+                           "mapper runs on llvmpipe's own threads (LP_NUM_THREADS, default one per core)"},
+           {"accuracy", acc > 0 ? "first view of each orbit at " + std::to_string(acc) + " x " +
+                                      std::to_string(acc) + ", window capture vs reference::renderReference"
+                                : "not measured (--accuracy-size 0)"}}),
       2);
 }
 
@@ -145,14 +144,15 @@ std::vector<std::string> timesRow(const JobResult& r) {
   std::vector<std::string> row{r.job.scene, r.job.preset, r.job.projection, mapperLabel(r.job.mapper)};
   if (!r.ok) {
     row.push_back("failed");
-    row.resize(19, dash);
+    row.resize(20, dash);
     return row;
   }
   const bench::Stats s = r.ms(), ray = bench::summarize(r.raycastMs);
-  row.insert(row.end(), {std::to_string(s.count), bench::fixed(s.median, 1), bench::fixed(s.min, 1),
-                         bench::fixed(s.max, 1), bench::fixed(ray.median, 1), bench::fixed(r.firstMs, 1),
-                         bench::fixed(r.rssBeforeMiB, 0), bench::fixed(r.peakRssMiB, 0),
-                         bench::fixed(r.peakRssMiB - r.rssBeforeMiB, 0), bench::fixed(r.otherCpu, 2)});
+  row.insert(row.end(),
+             {std::to_string(s.count), bench::fixed(s.median, 1), bench::fixed(s.min, 1),
+              bench::fixed(s.max, 1), bench::fixed(ray.median, 1), bench::fixed(r.firstMs, 1),
+              bench::fixed(r.tfEditMs, 1), bench::fixed(r.rssBeforeMiB, 0), bench::fixed(r.peakRssMiB, 0),
+              bench::fixed(r.peakRssMiB - r.rssBeforeMiB, 0), bench::fixed(r.otherCpu, 2)});
   row.push_back(r.error ? (std::isfinite(r.error->psnr) ? bench::fixed(r.error->psnr, 1) : "identical")
                         : dash);
   row.push_back(r.error ? bench::fixed(r.error->maxAbs * 255.0, 0) : dash);
@@ -172,6 +172,8 @@ void timesSection(bench::Markdown& md, const std::vector<JobResult>& results) {
       "and the swap included). raycast: Tessera's own raycast time (GetLastRaycastMs) of the same frames. "
       "First frame: the first Render after SetInput (view 0; the window already existed): Tessera's "
       "bricking, fixed point's gradient and normal encoding, the GPU mapper's shaders and texture upload. "
+      "TF edit: the median Render after moving every opacity node by 1% of the scalar range (6 edits, "
+      "view 0): Tessera's reclassification, fixed point's table rebuild, the GPU mapper's texture upload. "
       "RSS: VmRSS before the first frame (the vtkImageData copy of the volume and the window), the peak "
       "(VmHWM, reset just before the first frame) and the increase; each job is a process of its own. "
       "PSNR and max abs (8-bit steps): RGB of the window against the reference renderer over black, "
@@ -179,9 +181,10 @@ void timesSection(bench::Markdown& md, const std::vector<JobResult>& results) {
       "the ground truth (the reference at a finer sample distance; for ml on the exact field sampled finer). "
       "other CPU: cores' worth of CPU time other processes (Xvfb "
       "included) used during the job's frames (/proc/stat): near 1 on 2 cores means the times are inflated.");
-  md.table({"scene", "preset", "projection", "mapper", "views", "median ms", "min ms", "max ms", "raycast ms",
-            "first frame ms", "RSS before MiB", "peak RSS MiB", "increase MiB", "other CPU", "PSNR dB",
-            "max abs", "SSIM", "truth PSNR dB", "truth SSIM"},
+  md.table({"scene",      "preset",         "projection",   "mapper",        "views",
+            "median ms",  "min ms",         "max ms",       "raycast ms",    "first frame ms",
+            "TF edit ms", "RSS before MiB", "peak RSS MiB", "increase MiB",  "other CPU",
+            "PSNR dB",    "max abs",        "SSIM",         "truth PSNR dB", "truth SSIM"},
            rows, 4);
 }
 

@@ -13,9 +13,8 @@
 
 namespace tessera::vtkbench {
 
-struct RunInfo {
-  std::string commandLine, mode, machine, commit, build, date, loadStart, loadEnd;
-  double seconds = 0.0;
+struct RunInfo : bench::RunIdentity {
+  std::string loadStart, loadEnd;
 };
 
 struct Tables {

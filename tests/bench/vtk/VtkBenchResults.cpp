@@ -40,6 +40,7 @@ void readJob(const fs::path& file, JobResult& r) {
   const auto& row = rows.rows.front();
   r.shaded = numberOf(row, "shaded") == 1.0;
   r.firstMs = numberOf(row, "first_frame_ms");
+  r.tfEditMs = numberOf(row, "tf_edit_ms");
   r.rssBeforeMiB = numberOf(row, "rss_before_mib");
   r.peakRssMiB = numberOf(row, "peak_rss_mib");
   r.peakReset = numberOf(row, "peak_reset") == 1.0;

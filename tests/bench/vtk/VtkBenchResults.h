@@ -22,7 +22,7 @@ struct JobResult {
   std::string problem;  // why not ok
   bool shaded = false;
   std::vector<double> viewMs, raycastMs;  // orbit frames by view index
-  double firstMs = 0.0, rssBeforeMiB = 0.0, peakRssMiB = 0.0, otherCpu = 0.0;
+  double firstMs = 0.0, tfEditMs = 0.0, rssBeforeMiB = 0.0, peakRssMiB = 0.0, otherCpu = 0.0;
   bool peakReset = false;
   int brickBuilds = -1;
   std::string glRenderer, image;

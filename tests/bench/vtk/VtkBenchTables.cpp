@@ -25,9 +25,9 @@ const std::vector<std::string>& frameNumericColumns() {
 
 const std::vector<std::string>& jobColumns() {
   static const std::vector<std::string> c{
-      "scene",          "preset",         "shaded",         "projection",     "mapper",
-      "first_frame_ms", "rss_before_mib", "peak_rss_mib",   "peak_reset",     "brick_builds",
-      "other_cpu",      "gl_renderer",    "accuracy_image", "sample_distance"};
+      "scene",          "preset",         "shaded",         "projection",      "mapper",
+      "first_frame_ms", "rss_before_mib", "peak_rss_mib",   "peak_reset",      "brick_builds",
+      "other_cpu",      "gl_renderer",    "accuracy_image", "sample_distance", "tf_edit_ms"};
   return c;
 }
 
@@ -43,6 +43,7 @@ const std::vector<std::string>& summaryColumns() {
                                           "min_ms",
                                           "max_ms",
                                           "first_frame_ms",
+                                          "tf_edit_ms",
                                           "rss_before_mib",
                                           "peak_rss_mib",
                                           "rss_increase_mib",
