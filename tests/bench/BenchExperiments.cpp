@@ -446,7 +446,12 @@ void Bench::roofline(const BenchVolume& head) {
   for (bool parallel : cfg_.projections) {
     const auto views =
         makeOrbit(block.volume->geometry(), cfg_.views, cfg_.allSegments, parallel, cfg_.size, cfg_.zoom);
-    render::Raycaster rc(mainOptions());
+    // One worker: the block is a single brick, and block-wise traversal gives a brick to one worker at a
+    // time, so a second thread would idle and halve samples / time / threads. One thread on data in L2 is
+    // the per-core ceiling the real runs (samples / time / their threads) are measured against.
+    render::EngineOptions o = mainOptions();
+    o.threads = 1;
+    render::Raycaster rc(o);
     rc.setVolume(block.volume);
     // Finer steps keep the rays in the block long (~250-450 samples), so that per-ray set-up does not
     // hide the per-sample cost the real runs are compared with.

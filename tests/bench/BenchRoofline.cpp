@@ -64,8 +64,8 @@ void rooflineSection(Markdown& md, const Results& results) {
   }
   md.heading(2, "In-cache roofline");
   md.paragraph(
-      "The same kernel (render::Raycaster, all accelerations on, the run's threads, image size and orbit) on "
-      "a "
+      "The same kernel (render::Raycaster, all accelerations on, the run's image size and orbit) on one "
+      "thread (the block is one brick: a second worker would idle) on a "
       "32^3 int16 block from inside the head: 64 KiB of voxels, in L2, at 1/8 of the run's sample distance "
       "(rays as long in samples as through the real volumes). Presets whose every sample counts (no empty "
       "space, no early termination). Msamples/s/core: all samples / time / threads.");

@@ -7,7 +7,8 @@
 // The volume is a 32^3 int16 block cut from the inside of the CT head (brain and soft tissue, no air: 64 KiB
 // of voxels, one 32^3 brick plus its padding layer), rendered with the presets whose every sample counts -
 // the X-ray ramp shaded and unshaded (no empty space to skip, no early termination at opacity 0.05) and the
-// maximum intensity projection - over the main orbit's views at the run's image size, at 1/8 of the run's
+// maximum intensity projection - on one thread (the block is one brick, which block-wise traversal gives to
+// one worker at a time) over the main orbit's views at the run's image size, at 1/8 of the run's
 // sample distance: a 32-voxel ray then takes about as many samples as a ray through the real volumes
 // (250-450), so per-ray set-up weighs on both alike and the comparison is of the per-sample cost.
 #include <string>

@@ -73,13 +73,14 @@ def vtk_summary(folder):
 
 
 def vtk_orbits(folder):
-    """{(scene, preset, projection, mapper): [(view, ms), ...]} of the orbit frames."""
+    """{(scene, preset, projection, mapper): [(view, ms, segment), ...]} of the orbit frames (segment: the
+    axis of the orbit segment the view belongs to, y, x, z or skew)."""
     out = {}
     for r in read_csv(os.path.join(folder, "frames.csv")):
         if r["frame"] != "orbit":
             continue
         key = (r["scene"], r["preset"], r["projection"], r["mapper"])
-        out.setdefault(key, []).append((int(float(r["view"])), num(r, "render_ms")))
+        out.setdefault(key, []).append((int(float(r["view"])), num(r, "render_ms"), r.get("segment", "")))
     for v in out.values():
         v.sort()
     return out

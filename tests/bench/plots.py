@@ -89,11 +89,18 @@ def orbit_plot(orbits, scene, presets, projection, path):
     nr, nc = grid(len(presets))
     fig, axes = plt.subplots(nr, nc, figsize=(6 * nc, 3.8 * nr), squeeze=False)
     for ax, preset in zip(axes.flat, presets):
+        starts = []
         for (s, p, proj, mapper), frames in orbits.items():
             if s != scene or p != preset or proj != projection:
                 continue
             style = {"linestyle": "--"} if mapper.startswith("tessera-") else {}
             ax.plot([f[0] for f in frames], [f[1] for f in frames], label=bd.label(mapper), **style)
+            starts = [(f[0], f[2]) for i, f in enumerate(frames) if i == 0 or f[2] != frames[i - 1][2]]
+        if len(starts) > 1:  # several orbit segments: mark where each starts
+            for view, segment in starts:
+                ax.axvline(view, color="0.6", linewidth=0.8, linestyle=":")
+                ax.annotate(f"about {segment}", (view, 0.0), xycoords=("data", "axes fraction"),
+                            xytext=(3, 3), textcoords="offset points", fontsize=7, color="0.4")
         ax.set_yscale("log")
         label_panel(ax, f"{scene}, {preset}, {projection}", "view of the orbit", "frame time (ms, log)", 7)
     save_grid(fig, axes, len(presets), f"Frame time over the orbit: {scene}", path)
