@@ -17,7 +17,8 @@
 #                  docs/benchmark-results.md (else build/bench-suite/<mode>/ and results.md inside it)
 #   --build DIR    the build folder (default build/, configured by scripts/setup.sh or here)
 #   --no-build     use the programs as built
-#   --report-only DIR   only plots and page over DIR (holding engine/ and vtk/)
+#   --report-only DIR   only plots and page over DIR (holding engine/ and vtk/); the page names the mode
+#                  given with it (--quick, --full; else default)
 # Run it on a quiet machine: every number is wall-clock time. The page records the load.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -32,7 +33,7 @@ while [ $# -gt 0 ]; do
     --build) build=$(realpath -m "$2"); shift ;;
     --no-build) do_build=0 ;;
     --report-only) report_only=$(realpath "$2"); shift ;;
-    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,22p' "$0"; exit 0 ;;
     *) echo "bench.sh: unknown argument $1" >&2; exit 2 ;;
   esac
   shift
