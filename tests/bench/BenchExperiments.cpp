@@ -447,8 +447,9 @@ void Bench::roofline(const BenchVolume& head) {
     const auto views =
         makeOrbit(block.volume->geometry(), cfg_.views, cfg_.allSegments, parallel, cfg_.size, cfg_.zoom);
     // One worker: the block is a single brick, and block-wise traversal gives a brick to one worker at a
-    // time, so a second thread idles much of the frame and lowers samples / time / threads (by 20-50% here). One thread on data in L2 is
-    // the per-core ceiling the real runs (samples / time / their threads) are measured against.
+    // time, so a second thread idles much of the frame and lowers samples / time / threads (by 20-50% here).
+    // One thread on data in L2 is the per-core ceiling the real runs (samples / time / their threads) are
+    // measured against.
     render::EngineOptions o = mainOptions();
     o.threads = 1;
     render::Raycaster rc(o);
