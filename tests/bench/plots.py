@@ -152,6 +152,24 @@ def roofline_plot(engine, path):
     return True
 
 
+def folder_plots(folder, out, zoom, orbit_name, paretos=True):
+    """The plots of one tessera-vtk-bench folder, per scene and projection: the Pareto plot (when paretos)
+    and, when orbit_name is given (orbit, orbit-long), the frame time over the orbit. Returns the files."""
+    rows, orbits = bd.vtk_summary(folder), bd.vtk_orbits(folder)
+    scenes, presets = scenes_presets(rows)
+    suffix = "" if zoom == "1" else f"-zoom{zoom}"
+    written = []
+    for scene in scenes:
+        for proj in sorted({r["projection"] for r in rows}):
+            if paretos:
+                written.append(os.path.join(out, f"pareto-{scene}-{proj}{suffix}.png"))
+                pareto(rows, scene, presets[scene], proj, written[-1], zoom)
+            if orbit_name:
+                written.append(os.path.join(out, f"{orbit_name}-{scene}-{proj}.png"))
+                orbit_plot(orbits, scene, presets[scene], proj, written[-1])
+    return written
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("results")
@@ -161,28 +179,10 @@ def main():
     os.makedirs(out, exist_ok=True)
     written = []
     for zoom, folder in bd.vtk_folders(a.results):
-        rows, orbits = bd.vtk_summary(folder), bd.vtk_orbits(folder)
-        scenes, presets = scenes_presets(rows)
-        projections = sorted({r["projection"] for r in rows})
-        suffix = "" if zoom == "1" else f"-zoom{zoom}"
-        for scene in scenes:
-            for proj in projections:
-                p = os.path.join(out, f"pareto-{scene}-{proj}{suffix}.png")
-                pareto(rows, scene, presets[scene], proj, p, zoom)
-                written.append(p)
-                if zoom == "1":
-                    p = os.path.join(out, f"orbit-{scene}-{proj}.png")
-                    orbit_plot(orbits, scene, presets[scene], proj, p)
-                    written.append(p)
+        written += folder_plots(folder, out, zoom, "orbit" if zoom == "1" else None)
     long_orbits = bd.long_orbit_folder(a.results)
     if long_orbits:
-        rows, orbits = bd.vtk_summary(long_orbits), bd.vtk_orbits(long_orbits)
-        scenes, presets = scenes_presets(rows)
-        for scene in scenes:
-            for proj in sorted({r["projection"] for r in rows}):
-                p = os.path.join(out, f"orbit-long-{scene}-{proj}.png")
-                orbit_plot(orbits, scene, presets[scene], proj, p)
-                written.append(p)
+        written += folder_plots(long_orbits, out, "1", "orbit-long", paretos=False)
     for zoom, folder in bd.engine_folders(a.results):
         if zoom != "1":
             continue

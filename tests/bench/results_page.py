@@ -178,6 +178,18 @@ def ablation_section(engine):
     return text
 
 
+def plot_images(rows, results, rel, alt, name):
+    """Markdown images of the plots that exist under RESULTS/plots, one per scene and projection of the
+    rows; name(scene, projection) gives the file name."""
+    out = []
+    for s in dict.fromkeys(r["scene"] for r in rows):
+        for p in dict.fromkeys(r["projection"] for r in rows):
+            f = name(s, p)
+            if os.path.exists(os.path.join(results, "plots", f)):
+                out.append(f"![{alt} {s} {p}]({rel}/plots/{f})\n")
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("results")
@@ -212,20 +224,13 @@ def main():
                   "[benchmarks-vtk.md](benchmarks-vtk.md#how-the-mappers-are-matched) says.\n")
         md.append(peers_section(rows))
         md.append("### Time against error\n")
-        for s in dict.fromkeys(r["scene"] for r in rows):
-            for p in dict.fromkeys(r["projection"] for r in rows):
-                name = f"pareto-{s}-{p}" + ("" if zoom == "1" else f"-zoom{zoom}") + ".png"
-                if os.path.exists(os.path.join(a.results, "plots", name)):
-                    md.append(f"![Pareto {s} {p}]({rel}/plots/{name})\n")
+        suffix = "" if zoom == "1" else f"-zoom{zoom}"
+        md += plot_images(rows, a.results, rel, "Pareto", lambda s, p: f"pareto-{s}-{p}{suffix}.png")
         md.append("<details><summary>Every renderer and setting</summary>\n\n" + pareto_section(rows) +
                   "\n</details>\n")
         if zoom == "1":
             md.append("### Frame time over the orbit\n")
-            for s in dict.fromkeys(r["scene"] for r in rows):
-                for p in dict.fromkeys(r["projection"] for r in rows):
-                    name = f"orbit-{s}-{p}.png"
-                    if os.path.exists(os.path.join(a.results, "plots", name)):
-                        md.append(f"![orbit {s} {p}]({rel}/plots/{name})\n")
+            md += plot_images(rows, a.results, rel, "orbit", lambda s, p: f"orbit-{s}-{p}.png")
     long_orbits = bd.long_orbit_folder(a.results)
     orbit_rows = bd.vtk_summary(long_orbits) if long_orbits else None
     if orbit_rows:
@@ -236,11 +241,7 @@ def main():
                   "image), every view timed, on the CT scenes up to the 1 GiB chest (chest-big), the opaque and the "
                   f"fully translucent preset. Columns as above; the error is of the first view at {acc} x {acc}.\n")
         md.append(peers_section(orbit_rows))
-        for s in dict.fromkeys(r["scene"] for r in orbit_rows):
-            for p in dict.fromkeys(r["projection"] for r in orbit_rows):
-                name = f"orbit-long-{s}-{p}.png"
-                if os.path.exists(os.path.join(a.results, "plots", name)):
-                    md.append(f"![long orbit {s} {p}]({rel}/plots/{name})\n")
+        md += plot_images(orbit_rows, a.results, rel, "long orbit", lambda s, p: f"orbit-long-{s}-{p}.png")
     md.append("## In-cache roofline (tessera-bench)\n")
     if os.path.exists(os.path.join(a.results, "plots", "roofline.png")):
         md.append(f"![roofline]({rel}/plots/roofline.png)\n")
