@@ -65,6 +65,8 @@ Rendering:
 Engine options (override the scene's "engine"; the reference renderer ignores them):
   --brick-size N          brick edge, a power of two in [2, 256]
   --subsample K           render every K-th pixel in x and y and upsample, K in [1, 16]
+  --isa NAME              kernel instruction set: auto (default: the best this CPU has, or $TESSERA_ISA),
+                          scalar, avx2 or avx512; every one gives the same image
   --no-entry-points  --no-cell-cache  --no-brick-skipping  --no-gradient-cache  --no-early-termination
 Other:
   -h, --help              this text
@@ -79,6 +81,7 @@ struct Arguments {
   bool alpha = false;
   std::optional<std::array<double, 3>> background;
   std::optional<int> threads, brickSize, subsample, width, height;
+  std::optional<render::Isa> isa;
   bool noEntryPoints = false, noCellCache = false, noBrickSkipping = false, noGradientCache = false,
        noEarlyTermination = false;
   int repeat = 1;
@@ -111,6 +114,7 @@ bool parseColour(std::string_view s, std::array<double, 3>& rgb) {
 
 void applyEngineOverrides(const Arguments& a, render::EngineOptions& e) {
   if (a.threads) e.threads = *a.threads;
+  if (a.isa) e.isa = *a.isa;
   if (a.brickSize) e.brickSize = *a.brickSize;
   if (a.subsample) e.subsample = *a.subsample;
   if (a.noEntryPoints) e.entryPoints = false;
@@ -216,6 +220,16 @@ bool parseArguments(int argc, char** argv, Arguments& args, std::string& error) 
       ok = integer(args.brickSize, 2, 256);
     } else if (arg == "--subsample") {
       ok = integer(args.subsample, 1, 16);
+    } else if (arg == "--isa") {
+      ok = value(v);
+      if (ok) {
+        try {
+          args.isa = render::parseIsa(v, "--isa");
+        } catch (const util::Error&) {
+          error = "--isa: expected auto, scalar, avx2 or avx512, got '" + v + "'";
+          ok = false;
+        }
+      }
     } else if (arg == "--repeat") {
       std::optional<int> n;
       ok = integer(n, 1, 100000);

@@ -438,7 +438,7 @@ void parseEngine(const Reader& r, const Json& v, render::EngineOptions& e) {
   const std::string path = "engine";
   r.checkKeys(v, path,
               {"brickSize", "entryPoints", "cellCache", "brickSkipping", "gradientCache", "earlyTermination",
-               "threads", "subsample"});
+               "threads", "subsample", "isa"});
   optional(v, path, "brickSize",
            [&](const Json& x, const std::string& p) { e.brickSize = r.intValue(x, p); });
   optional(v, path, "entryPoints",
@@ -453,6 +453,9 @@ void parseEngine(const Reader& r, const Json& v, render::EngineOptions& e) {
   optional(v, path, "threads", [&](const Json& x, const std::string& p) { e.threads = r.intValue(x, p); });
   optional(v, path, "subsample",
            [&](const Json& x, const std::string& p) { e.subsample = r.intValue(x, p); });
+  optional(v, path, "isa", [&](const Json& x, const std::string& p) {
+    e.isa = render::parseIsa(r.word(x, p, {"auto", "scalar", "avx2", "avx512"}), p);
+  });
 }
 
 // The structs' own validate() name their fields in C++ terms; these map them to the scene's JSON paths.
@@ -721,6 +724,7 @@ std::string writeScene(const Scene& s) {
   engine.set("earlyTermination", e.earlyTermination);
   engine.set("threads", e.threads);
   engine.set("subsample", e.subsample);
+  if (e.isa != render::Isa::Auto) engine.set("isa", std::string(render::isaName(e.isa)));
   root.set("engine", std::move(engine));
   return root.dump();
 }

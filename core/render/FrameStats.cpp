@@ -29,7 +29,7 @@ std::string FrameStats::toString() const {
   const auto& c = counters;
   s << "time ms: total " << t.totalMs << " (setup " << t.setupMs << ", entry points " << t.entryPointsMs
     << ", traversal " << t.traversalMs << ", finish " << t.finishMs << ")\n"
-    << "threads " << threads << ", subsample " << subsample << "\n"
+    << "threads " << threads << ", subsample " << subsample << ", kernel " << isa << "\n"
      << "rays " << c.rays << ", entry-point nodes projected " << c.entryNodesProjected << ", samples " << c.samples << " (shaded " << c.samplesShaded << ")\n"
     << "skipped samples: entry point " << c.skippedByEntryPoint << ", bricks " << c.skippedByBrick << ", octree nodes " << c.skippedByNode
     << ", cell cache " << c.skippedByCellCache << "\n"

@@ -39,6 +39,7 @@ struct FrameStats {
   FrameCounters counters;
   int threads = 1;
   int subsample = 1;
+  std::string isa = "scalar";  // the kernel path that ran (Isa.h)
   bool aborted = false;  // the frame was stopped by the abort check: the image is incomplete
   std::string toString() const;
 };

@@ -29,8 +29,10 @@
 #include "core/render/FrameStats.h"
 #include "core/render/GradientEstimator.h"
 #include "core/render/GradientCache.h"
+#include "core/render/GradientGrid.h"
 #include "core/render/RenderSettings.h"
 #include "core/transfer/TransferTable.h"
+#include "core/util/Check.h"
 #include "core/volume/BrickLayout.h"
 #include "core/volume/MinMaxOctree.h"
 #include "core/volume/ValueBins.h"
@@ -100,7 +102,8 @@ struct KernelParams {
 // Aligned so that two workers' counters and caches never share a cache line.
 struct alignas(64) WorkerState {
   FrameCounters counters;
-  GradientCache gradients;
+  GradientCache gradients;  // the scalar kernel's lazy cache
+  GradientGrid grid;        // the packet kernels' filled grid (PacketKernel.h)
 };
 
 namespace kernel {
@@ -319,11 +322,14 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
       const std::array<std::ptrdiff_t, 8>* off = nullptr;  // the loaded cell's corner offsets
       std::int64_t n = r.n;
       bool terminated = false;
-      glm::ivec3 base{0};
-      for (; n <= r.nLast; ++n) {
+      // The ray's run inside this brick, [n, end), found once with the kernel's own position
+      // arithmetic: no sample needs a brick test.
+      const std::int64_t end = exitBrick(P, r, n, b);
+      TESSERA_DCHECK(end > n);
+      for (; n < end; ++n) {
         const glm::vec3 p = samplePosition(P, r, n);
-        base = cellBase(P, p);
-        if ((base.x >> P.shift) != bc.x || (base.y >> P.shift) != bc.y || (base.z >> P.shift) != bc.z) break;
+        const glm::ivec3 base = cellBase(P, p);
+        TESSERA_DCHECK((base >> P.shift) == bc);
         const glm::ivec3 local = base & P.mask;
         const int cell = local.x + B * (local.y + B * local.z);
         bool newCell = false;
@@ -468,7 +474,7 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
         r.active = false;
         continue;
       }
-      route(P, W, id, brickOf(P, base), w);
+      route(P, W, id, brickOf(P, cellBase(P, samplePosition(P, r, n))), w);
     }
     queue.clear();
   }

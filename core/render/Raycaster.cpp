@@ -8,6 +8,7 @@
 
 #include "core/render/BlockOrder.h"
 #include "core/render/EntryPointBuffer.h"
+#include "core/render/PacketKernel.h"
 #include "core/render/PreparedVolume.h"
 #include "core/render/RayKernel.h"
 #include "core/render/RenderContract.h"
@@ -18,8 +19,6 @@
 #include "core/volume/BrickedVolume.h"
 
 namespace tessera::render {
-
-using MarchFn = void (*)(const KernelParams&, WorkerState&, std::size_t, int);
 
 namespace {
 
@@ -48,6 +47,7 @@ MarchFn selectKernel(volume::VoxelType type, bool linear, BlendMode mode, bool g
 
 struct Raycaster::Impl {
   EngineOptions options;
+  Isa isa = Isa::Scalar;  // options.isa resolved (TESSERA_ISA, CPU)
   std::unique_ptr<util::ThreadPool> pool;
   std::shared_ptr<const volume::Volume> volume;
   std::shared_ptr<const volume::BrickedVolume> bricked;  // shared with a PreparedVolume it came from
@@ -109,7 +109,7 @@ struct Raycaster::Impl {
   void classifyLeaves() {
     const volume::MinMaxOctree& oct = bricked->octree();
     const int leafLevel = oct.levels() - 1, side = 1 << leafLevel, leaves = side * side * side;
-    leafClass.resize(brickClass.size() * std::size_t(leaves));
+    leafClass.resize(brickClass.size() * std::size_t(leaves) + 4);  // + 4: read as 32-bit words
     for (std::size_t b = 0; b < brickClass.size(); ++b) {
       std::uint8_t* out = leafClass.data() + b * std::size_t(leaves);
       if (brickClass[b] != kBrickMixed) {
@@ -154,6 +154,7 @@ Raycaster::~Raycaster() = default;
 void Raycaster::setOptions(const EngineOptions& options) {
   options.validate();
   const bool rebrick = options.brickSize != impl_->options.brickSize;
+  impl_->isa = resolveIsa(options.isa);
   impl_->options = options;
   impl_->ensurePool();
   if (impl_->volume && (rebrick || impl_->queues.size() != impl_->bricked->layout().brickCount() * impl_->workers.size())) {
@@ -205,7 +206,7 @@ MemoryStats Raycaster::memory() const {
                     2 * I.bricked->brickMin().size() * sizeof(float);
   }
   m.cellCacheBytes = I.cells.byteSize();
-  for (const auto& w : I.workers) m.gradientCacheBytes += w.gradients.byteSize();
+  for (const auto& w : I.workers) m.gradientCacheBytes += w.gradients.byteSize() + w.grid.byteSize();
   m.frameBytes = I.rays.capacity() * sizeof(RayState) + I.entry.byteSize();
   for (const auto& q : I.queues) m.frameBytes += q.capacity() * sizeof(std::uint32_t);
   return m;
@@ -283,10 +284,17 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   P.workers = int(workers.size());
   P.brickCount = layout.brickCount();
   const bool gradient = composite && (P.shading || P.gradientOpacity);
-  const MarchFn march = selectKernel(bricked->type(), ap.interpolation == Interpolation::Linear, ap.blend, gradient);
+  const bool linear = ap.interpolation == Interpolation::Linear;
+  const MarchFn packet = isa == Isa::Scalar ? nullptr : packetKernel(isa, bricked->type(), linear, ap.blend, gradient, layout);
+  const MarchFn march = packet ? packet : selectKernel(bricked->type(), linear, ap.blend, gradient);
+  stats.isa = packet ? isaName(isa) : isaName(Isa::Scalar);
   for (auto& w : workers) {
     w.counters = FrameCounters();
-    if (gradient && P.gradientCache) w.gradients.resize(layout.brickSize());
+    if (gradient && packet) {
+      if (w.grid.side() != layout.brickSize() + 1) w.grid.resize(layout.brickSize());
+    } else if (gradient && P.gradientCache) {
+      w.gradients.resize(layout.brickSize());
+    }
   }
 
   const RayGenerator gen(view.camera, view.width, view.height);

@@ -56,6 +56,7 @@ void EngineOptions::validate() const {
           "must be a power of two in [2, 256], got " + std::to_string(brickSize));
   require(threads >= 0 && threads <= 256, "threads", "must lie in [0, 256] (0: all hardware threads)");
   require(subsample >= 1 && subsample <= 16, "subsample", "must lie in [1, 16]");
+  require(isaSupported(isa), "isa", std::string(isaName(isa)) + " is not supported by this CPU");
 }
 
 }  // namespace tessera::render

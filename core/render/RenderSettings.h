@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/render/Camera.h"
+#include "core/render/Isa.h"
 
 namespace tessera::render {
 
@@ -81,6 +82,9 @@ struct EngineOptions {
   // false: a subsampled frame returns its ceil(w/k) x ceil(h/k) rays as they are (pixel (i, j) is the
   // ray through ((i + 0.5) k, (j + 0.5) k)), for callers that scale the image on the GPU.
   bool upsample = true;
+  // Kernel instruction set (Isa.h): auto picks the best the CPU has (or TESSERA_ISA); every path gives
+  // the same image bit for bit.
+  Isa isa = Isa::Auto;
 
   void validate() const;
 };

@@ -43,6 +43,9 @@ class TransferTable {
   // True when every entry in [lo, hi] has non-zero opacity (then no sub-interval is transparent).
   bool allVisible(int lo, int hi) const { return lo <= hi && visible_[hi + 1] - visible_[lo] == std::uint32_t(hi - lo + 1); }
 
+  // visible_[i]: how many entries below i have non-zero opacity (size() + 1 values), for gathers.
+  const std::uint32_t* visibleCounts() const { return visible_.data(); }
+
   bool usesGradientOpacity() const { return !gradient_.empty(); }
   const float* gradientOpacity() const { return gradient_.data(); }
   int gradientOpacitySize() const { return int(gradient_.size()); }

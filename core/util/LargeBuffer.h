@@ -45,7 +45,11 @@ struct HugePageAllocator {
 class LargeBuffer {
  public:
   LargeBuffer() = default;
-  explicit LargeBuffer(std::size_t bytes) : size_(bytes) { data_.reset(static_cast<std::byte*>(allocateHuge(bytes))); }
+  // kSlack readable bytes follow the last one: the packet kernels read each voxel as a 32-bit word.
+  static constexpr std::size_t kSlack = 64;
+  explicit LargeBuffer(std::size_t bytes) : size_(bytes) {
+    data_.reset(static_cast<std::byte*>(allocateHuge(bytes + kSlack)));
+  }
   std::byte* data() { return data_.get(); }
   const std::byte* data() const { return data_.get(); }
   std::size_t size() const { return size_; }

@@ -1,0 +1,499 @@
+// SPDX-License-Identifier: MIT
+// The packet kernels (PacketKernel.h), one source compiled for AVX2 and AVX-512 by Highway's
+// foreach_target. Read beside marchBrick in RayKernel.h: each stage below is the scalar stage with the
+// same operations in the same order, on 8 or 16 rays at once.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "core/render/PacketKernel.cpp"
+#ifndef HWY_DISABLED_TARGETS
+// Only the two paths Tessera dispatches to (plus Highway's baseline, which it never calls).
+#define HWY_DISABLED_TARGETS (HWY_SSSE3 | HWY_SSE4 | HWY_AVX3_DL)
+#endif
+#include <hwy/foreach_target.h>  // re-includes this file once per target
+#include <hwy/highway.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <type_traits>
+
+#include "core/render/PacketKernel.h"
+#include "core/render/RayKernel.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace tessera::render {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+using DF = hn::ScalableTag<float>;
+using DI = hn::RebindToSigned<DF>;
+using DU = hn::RebindToUnsigned<DF>;
+using VF = hn::Vec<DF>;
+using VI = hn::Vec<DI>;
+using MF = hn::Mask<DF>;
+
+constexpr int kMaxLanes = 16;
+
+// Lane bits of a mask (lane i = bit i).
+inline std::uint32_t laneBits(DF df, MF m) {
+  std::uint8_t bytes[8] = {};
+  hn::StoreMaskBits(df, m, bytes);
+  std::uint32_t bits;
+  std::memcpy(&bits, bytes, sizeof bits);
+  return bits;
+}
+
+template <typename F>
+inline void forEachLane(std::uint32_t bits, F&& f) {
+  while (bits) {
+    const int l = __builtin_ctz(bits);
+    bits &= bits - 1;
+    f(l);
+  }
+}
+
+inline VF lerp(VF a, VF b, VF f) { return hn::Add(a, hn::Mul(f, hn::Sub(b, a))); }
+
+// One voxel per lane: a 32-bit gather at the voxel's byte address, masked / sign-extended to its type
+// (the allocations leave slack behind the last voxel for the wider read).
+template <typename T>
+inline VF gatherVoxels(const std::uint8_t* base, VI byteOffsets) {
+  const DF df;
+  const DI di;
+  const VI w = hn::GatherOffset(di, reinterpret_cast<const std::int32_t*>(base), byteOffsets);
+  if constexpr (std::is_same_v<T, std::uint8_t>) return hn::ConvertTo(df, hn::And(w, hn::Set(di, 0xFF)));
+  else if constexpr (std::is_same_v<T, std::int16_t>) return hn::ConvertTo(df, hn::ShiftRight<16>(hn::ShiftLeft<16>(w)));
+  else if constexpr (std::is_same_v<T, std::uint16_t>) return hn::ConvertTo(df, hn::And(w, hn::Set(di, 0xFFFF)));
+  else return hn::BitCast(df, w);
+}
+
+// Table read with linear interpolation between entries (kernel::tableLookup); `stride` floats per entry.
+inline VF tableLerp(const float* table, VI i, VI i1, VF f, int stride, int component) {
+  const DF df;
+  const DI di;
+  const VI s = hn::Set(di, stride), c = hn::Set(di, component);
+  const VF a = hn::GatherIndex(df, table, hn::Add(hn::Mul(i, s), c));
+  const VF b = hn::GatherIndex(df, table, hn::Add(hn::Mul(i1, s), c));
+  return lerp(a, b, f);
+}
+
+inline VF tableLookup(const float* table, int size, VF x) {
+  const DF df;
+  const DI di;
+  const VI i = hn::ConvertTo(di, x);
+  const VI i1 = hn::Min(hn::Add(i, hn::Set(di, 1)), hn::Set(di, size - 1));
+  return tableLerp(table, i, i1, hn::Sub(x, hn::ConvertTo(df, i)), 1, 0);
+}
+
+// The lanes' rays, structure of arrays. An empty lane (id < 0) is parked at the brick's first sample
+// with a zero step, so its gathers stay inside the brick; its results are never used.
+struct alignas(64) LaneState {
+  std::int32_t id[kMaxLanes], n[kMaxLanes], end[kMaxLanes], lastCell[kMaxLanes], invisible[kMaxLanes];
+  float ox[kMaxLanes], oy[kMaxLanes], oz[kMaxLanes], sx[kMaxLanes], sy[kMaxLanes], sz[kMaxLanes];
+  float lx[kMaxLanes], ly[kMaxLanes], lz[kMaxLanes];
+  float r[kMaxLanes], g[kMaxLanes], b[kMaxLanes], a[kMaxLanes], depth[kMaxLanes], extreme[kMaxLanes];
+  std::int32_t count[kMaxLanes];
+};
+
+template <typename T, bool Gradient, BlendMode Mode>
+void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
+  using namespace kernel;
+  const DF df;
+  const DI di;
+  const int L = int(hn::Lanes(df));
+  constexpr bool composite = Mode == BlendMode::Composite;
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  const volume::BrickLayout& layout = *P.layout;
+  const int B = P.brickSize, shift = P.shift;
+  const glm::ivec3 brickOrigin = layout.brickCoord(b) << shift;
+  const bool nodeSkipping = composite && P.brickSkipping && P.brickClass[b] == kBrickMixed;
+  const bool cellTests = composite && P.cellCache && P.brickClass[b] != kBrickVisible;
+  const bool cellOrNodeTests = nodeSkipping || cellTests;
+  const std::uint8_t* leafClass = P.leafClass + b * std::size_t(P.leafSide * P.leafSide * P.leafSide);
+  int leafSideShift = 0;
+  while ((1 << leafSideShift) < P.leafSide) ++leafSideShift;
+  const std::uint64_t* cellBits = cellTests ? P.cells->read(b) : nullptr;
+  std::uint64_t* cellBitsW = nullptr;
+  const std::uint8_t* brick =
+      static_cast<const std::uint8_t*>(P.data) + b * P.brickVoxels * sizeof(T);
+  // Byte steps to the +1 neighbour per axis, inside the brick and across its last layer (BrickLayout).
+  const std::int32_t sz = std::int32_t(sizeof(T));
+  const std::int64_t bx = std::int64_t(P.brickVoxels), by = bx * layout.bricks().x, bz = by * layout.bricks().y;
+  const VI stepIn[3] = {hn::Set(di, sz), hn::Set(di, sz * B), hn::Set(di, sz * B * B)};
+  const VI stepOut[3] = {hn::Set(di, std::int32_t((bx - P.mask) * sz)),
+                         hn::Set(di, std::int32_t((by - std::int64_t(P.mask) * B) * sz)),
+                         hn::Set(di, std::int32_t((bz - std::int64_t(P.mask) * B * B) * sz))};
+  const transfer::TransferTable& table = *P.table;
+  const float* entries = reinterpret_cast<const float*>(table.entries());
+  const float* rawAlpha = table.rawAlpha();
+  const std::uint32_t* visibleCounts = table.visibleCounts();
+  const GradientGrid& grid = W.grid;
+  bool gridFilled = false;
+  ++W.counters.brickVisits;
+
+  LaneState S;
+  std::size_t queueWorker = 0, queueIndex = 0;
+  auto park = [&](int l) {
+    S.id[l] = -1;
+    S.n[l] = 0;
+    S.end[l] = 1;
+    S.ox[l] = float(brickOrigin.x);
+    S.oy[l] = float(brickOrigin.y);
+    S.oz[l] = float(brickOrigin.z);
+    S.sx[l] = S.sy[l] = S.sz[l] = 0.0f;
+    S.lx[l] = S.ly[l] = S.lz[l] = 0.0f;
+    S.r[l] = S.g[l] = S.b[l] = S.a[l] = 0.0f;
+    S.depth[l] = kInf;
+    S.extreme[l] = 0.0f;
+    S.count[l] = 0;
+    S.lastCell[l] = -1;
+    S.invisible[l] = 0;
+  };
+  // Takes the next ray of the brick's queues into lane l (or parks it when they are empty).
+  auto fill = [&](int l) {
+    while (queueWorker < std::size_t(P.workers)) {
+      const std::vector<std::uint32_t>& q = P.queues[queueWorker * P.brickCount + b];
+      if (queueIndex < q.size()) {
+        const std::uint32_t id = q[queueIndex++];
+        const RayState& r = P.rays[id];
+        S.id[l] = std::int32_t(id);
+        S.n[l] = r.n;
+        S.end[l] = std::int32_t(exitBrick(P, r, r.n, b));
+        S.ox[l] = r.origin.x;
+        S.oy[l] = r.origin.y;
+        S.oz[l] = r.origin.z;
+        S.sx[l] = r.step.x;
+        S.sy[l] = r.step.y;
+        S.sz[l] = r.step.z;
+        S.lx[l] = r.light.x;
+        S.ly[l] = r.light.y;
+        S.lz[l] = r.light.z;
+        S.r[l] = r.rgba[0];
+        S.g[l] = r.rgba[1];
+        S.b[l] = r.rgba[2];
+        S.a[l] = r.rgba[3];
+        S.depth[l] = r.depth;
+        S.extreme[l] = r.extreme;
+        S.count[l] = r.count;
+        S.lastCell[l] = -1;
+        S.invisible[l] = 0;
+        return;
+      }
+      ++queueWorker;
+      queueIndex = 0;
+    }
+    park(l);
+  };
+  // Writes lane l's ray back; it ends (terminated or past its last sample) or moves to its next brick.
+  auto retire = [&](int l, bool terminated) {
+    RayState& r = P.rays[S.id[l]];
+    r.n = S.n[l];
+    r.rgba[0] = S.r[l];
+    r.rgba[1] = S.g[l];
+    r.rgba[2] = S.b[l];
+    r.rgba[3] = S.a[l];
+    r.depth = S.depth[l];
+    r.extreme = S.extreme[l];
+    r.count = S.count[l];
+    if (terminated || r.n > r.nLast) r.active = false;
+    else route(P, W, std::uint32_t(S.id[l]), brickOf(P, cellBase(P, samplePosition(P, r, r.n))), w);
+    fill(l);
+  };
+  for (int l = 0; l < L; ++l) fill(l);
+
+  const VF zero = hn::Zero(df), one = hn::Set(df, 1.0f);
+  const VF maxX = hn::Set(df, P.maxPosition.x), maxY = hn::Set(df, P.maxPosition.y), maxZ = hn::Set(df, P.maxPosition.z);
+  const VI cellMaxX = hn::Set(di, P.cellMax.x), cellMaxY = hn::Set(di, P.cellMax.y), cellMaxZ = hn::Set(di, P.cellMax.z);
+  const VI mask = hn::Set(di, P.mask), oneI = hn::Set(di, 1);
+  const VF binMin = hn::Set(df, float(P.bins.minValue)), binScale = hn::Set(df, float(P.bins.scale));
+  const VF binTop = hn::Set(df, float(P.bins.count - 1));
+  const VI binTopI = hn::Set(di, P.bins.count - 1);
+  const int gside = grid.side(), gplane = gside * gside;
+
+  for (;;) {
+    const MF active = hn::RebindMask(df, hn::Not(hn::Lt(hn::Load(di, S.id), hn::Zero(di))));
+    if (hn::AllFalse(df, active)) break;
+    std::uint32_t retireBits = 0, terminateBits = 0;
+    const VI n = hn::Load(di, S.n);
+    const VF k = hn::ConvertTo(df, n);
+    // Position on the lattice (kernel::samplePosition) and cell (kernel::cellBase).
+    const VF px = hn::Min(hn::Max(hn::Add(hn::Load(df, S.ox), hn::Mul(k, hn::Load(df, S.sx))), zero), maxX);
+    const VF py = hn::Min(hn::Max(hn::Add(hn::Load(df, S.oy), hn::Mul(k, hn::Load(df, S.sy))), zero), maxY);
+    const VF pz = hn::Min(hn::Max(hn::Add(hn::Load(df, S.oz), hn::Mul(k, hn::Load(df, S.sz))), zero), maxZ);
+    const VI baseX = hn::Min(hn::ConvertTo(di, px), cellMaxX);
+    const VI baseY = hn::Min(hn::ConvertTo(di, py), cellMaxY);
+    const VI baseZ = hn::Min(hn::ConvertTo(di, pz), cellMaxZ);
+    const VI lxi = hn::And(baseX, mask), lyi = hn::And(baseY, mask), lzi = hn::And(baseZ, mask);
+    const VI cell = hn::Or(lxi, hn::Or(hn::ShiftLeftSame(lyi, shift), hn::ShiftLeftSame(lzi, 2 * shift)));
+
+    // Lanes that take sample n (sampled or known invisible) step on; jumped lanes moved already.
+    MF stepping = active;
+    MF sampling = active;
+    MF testCell = hn::FirstN(df, 0);  // lanes entering a cell whose invisibility is not yet known
+    if constexpr (composite) {
+      if (cellOrNodeTests) {
+        const MF changed = hn::And(active, hn::RebindMask(df, hn::Ne(cell, hn::Load(di, S.lastCell))));
+        hn::BlendedStore(cell, hn::RebindMask(di, changed), di, S.lastCell);
+        hn::BlendedStore(hn::Zero(di), hn::RebindMask(di, changed), di, S.invisible);
+        if (!hn::AllFalse(df, changed)) {
+          const int ls = P.leafShift;
+          const VI leaf = hn::Or(hn::ShiftRightSame(lxi, ls),
+                                 hn::Or(hn::ShiftLeftSame(hn::ShiftRightSame(lyi, ls), leafSideShift),
+                                        hn::ShiftLeftSame(hn::ShiftRightSame(lzi, ls), 2 * leafSideShift)));
+          const VI cls = hn::And(hn::GatherOffset(di, reinterpret_cast<const std::int32_t*>(leafClass), leaf),
+                                 hn::Set(di, 0xFF));
+          if (nodeSkipping) {
+            const MF jump = hn::And(changed, hn::RebindMask(df, hn::Gt(cls, hn::Set(di, kLeafTransparent - 1))));
+            const std::uint32_t jumpBits = laneBits(df, jump);
+            if (jumpBits) {
+              alignas(64) std::int32_t clsLane[kMaxLanes], xl[kMaxLanes], yl[kMaxLanes], zl[kMaxLanes];
+              hn::Store(cls, di, clsLane);
+              hn::Store(lxi, di, xl);
+              hn::Store(lyi, di, yl);
+              hn::Store(lzi, di, zl);
+              forEachLane(jumpBits, [&](int l) {
+                glm::ivec3 lo, hi;
+                transparentNode(P, brickOrigin, glm::ivec3(xl[l], yl[l], zl[l]), std::uint8_t(clsLane[l]), lo, hi);
+                const RayState& r = P.rays[S.id[l]];
+                const std::int64_t m = exitRegion(P, r, S.n[l], lo, hi);
+                W.counters.skippedByNode += std::uint64_t(m - S.n[l]);
+                S.n[l] = std::int32_t(m);
+                S.lastCell[l] = -1;
+                if (m >= S.end[l]) retireBits |= 1u << l;
+              });
+              stepping = hn::AndNot(jump, stepping);
+              sampling = stepping;
+            }
+          }
+          if (cellTests) {
+            const MF unknown = hn::And(hn::And(changed, sampling),
+                                       hn::RebindMask(df, hn::Ne(cls, hn::Set(di, kLeafVisible))));
+            if (cellBits && !hn::AllFalse(df, unknown)) {
+              const VI word = hn::GatherIndex(di, reinterpret_cast<const std::int32_t*>(cellBits),
+                                              hn::ShiftRight<5>(cell));
+              const VI bit = hn::And(hn::BitCast(di, hn::BitCast(hn::RebindToUnsigned<DI>(), word) >>
+                                                         hn::BitCast(hn::RebindToUnsigned<DI>(), hn::And(cell, hn::Set(di, 31)))),
+                                     oneI);
+              const MF known = hn::And(unknown, hn::RebindMask(df, hn::Eq(bit, oneI)));
+              hn::BlendedStore(oneI, hn::RebindMask(di, known), di, S.invisible);
+              testCell = hn::AndNot(known, unknown);
+            } else {
+              testCell = unknown;
+            }
+          }
+        }
+        if (cellTests) {
+          const MF invisible = hn::And(sampling, hn::RebindMask(df, hn::Eq(hn::Load(di, S.invisible), oneI)));
+          W.counters.skippedByCellCache += hn::CountTrue(df, invisible);
+          sampling = hn::AndNot(invisible, sampling);
+        }
+      }
+    }
+
+    if (!hn::AllFalse(df, sampling)) {
+      // Reconstruction: the cell's 8 corners through the per-axis neighbour steps (BrickLayout's table).
+      const VI a0 = hn::Mul(cell, hn::Set(di, sz));
+      const VI dx = hn::IfThenElse(hn::Eq(lxi, mask), stepOut[0], stepIn[0]);
+      const VI dy = hn::IfThenElse(hn::Eq(lyi, mask), stepOut[1], stepIn[1]);
+      const VI dz = hn::IfThenElse(hn::Eq(lzi, mask), stepOut[2], stepIn[2]);
+      const VI a2 = hn::Add(a0, dy), a4 = hn::Add(a0, dz), a6 = hn::Add(a4, dy);
+      const VF v0 = gatherVoxels<T>(brick, a0), v1 = gatherVoxels<T>(brick, hn::Add(a0, dx));
+      const VF v2 = gatherVoxels<T>(brick, a2), v3 = gatherVoxels<T>(brick, hn::Add(a2, dx));
+      const VF v4 = gatherVoxels<T>(brick, a4), v5 = gatherVoxels<T>(brick, hn::Add(a4, dx));
+      const VF v6 = gatherVoxels<T>(brick, a6), v7 = gatherVoxels<T>(brick, hn::Add(a6, dx));
+      if constexpr (composite) {
+        // A cell entered for the first time: the exact test (opacity zero over its corners' range).
+        if (!hn::AllFalse(df, testCell)) {
+          const VF lo = hn::Min(hn::Min(hn::Min(v0, v1), hn::Min(v2, v3)), hn::Min(hn::Min(v4, v5), hn::Min(v6, v7)));
+          const VF hi = hn::Max(hn::Max(hn::Max(v0, v1), hn::Max(v2, v3)), hn::Max(hn::Max(v4, v5), hn::Max(v6, v7)));
+          // ValueBins::lowBin / highBin
+          const VF plo = hn::Min(hn::Max(hn::Mul(hn::Sub(lo, binMin), binScale), zero), binTop);
+          const VF phi = hn::Min(hn::Max(hn::Mul(hn::Sub(hi, binMin), binScale), zero), binTop);
+          const VI binLo = hn::Max(hn::Sub(hn::ConvertTo(di, plo), oneI), hn::Zero(di));
+          const VI binHi = hn::Min(hn::Add(hn::ConvertTo(di, phi), hn::Set(di, 2)), binTopI);
+          const std::int32_t* counts = reinterpret_cast<const std::int32_t*>(visibleCounts);
+          const VI cLo = hn::GatherIndex(di, counts, binLo), cHi = hn::GatherIndex(di, counts, hn::Add(binHi, oneI));
+          const MF transparent = hn::And(testCell, hn::RebindMask(df, hn::Eq(cLo, cHi)));
+          const std::uint32_t bits = laneBits(df, transparent);
+          if (bits) {
+            if (!cellBitsW) cellBits = cellBitsW = P.cells->write(b);
+            alignas(64) std::int32_t cellLane[kMaxLanes];
+            hn::Store(cell, di, cellLane);
+            forEachLane(bits, [&](int l) {
+              CellCache::set(cellBitsW, cellLane[l]);
+              S.invisible[l] = 1;
+            });
+            const std::size_t marked = std::size_t(__builtin_popcount(bits));
+            W.counters.cellsMarkedInvisible += marked;
+            W.counters.skippedByCellCache += marked;
+            sampling = hn::AndNot(transparent, sampling);
+          }
+        }
+      }
+      const VF fx = hn::Sub(px, hn::ConvertTo(df, baseX));
+      const VF fy = hn::Sub(py, hn::ConvertTo(df, baseY));
+      const VF fz = hn::Sub(pz, hn::ConvertTo(df, baseZ));
+      const VF c00 = lerp(v0, v1, fx), c10 = lerp(v2, v3, fx), c01 = lerp(v4, v5, fx), c11 = lerp(v6, v7, fx);
+      const VF s = lerp(lerp(c00, c10, fy), lerp(c01, c11, fy), fz);
+      W.counters.samples += hn::CountTrue(df, sampling);
+
+      if constexpr (Mode == BlendMode::Maximum || Mode == BlendMode::Minimum) {
+        const VF ext = hn::Load(df, S.extreme);
+        const MF first = hn::RebindMask(df, hn::Eq(hn::Load(di, S.count), hn::Zero(di)));
+        const MF better = Mode == BlendMode::Maximum ? hn::Gt(s, ext) : hn::Lt(s, ext);
+        const MF update = hn::And(sampling, hn::Or(first, better));
+        hn::Store(hn::IfThenElse(update, s, ext), df, S.extreme);
+        forEachLane(laneBits(df, update), [&](int l) {
+          S.depth[l] = float(double(P.rays[S.id[l]].nBase + S.n[l]) * P.sampleDistance);
+        });
+        hn::BlendedStore(oneI, hn::RebindMask(di, sampling), di, S.count);
+      } else {
+        // Classification (the table is premultiplied by nothing and step-corrected; kernel order).
+        const VF x = hn::Min(hn::Max(hn::Mul(hn::Sub(s, binMin), binScale), zero), binTop);
+        const VI ti = hn::ConvertTo(di, x);
+        const VI ti1 = hn::Min(hn::Add(ti, oneI), binTopI);
+        const VF tf = hn::Sub(x, hn::ConvertTo(df, ti));
+        VF a = Gradient && P.gradientOpacity ? tableLerp(rawAlpha, ti, ti1, tf, 1, 0)
+                                             : tableLerp(entries, ti, ti1, tf, 4, 3);
+        MF contributing = hn::And(sampling, hn::Gt(a, zero));
+        if (!hn::AllFalse(df, contributing)) {
+          VF cr = tableLerp(entries, ti, ti1, tf, 4, 0);
+          VF cg = tableLerp(entries, ti, ti1, tf, 4, 1);
+          VF cb = tableLerp(entries, ti, ti1, tf, 4, 2);
+          if constexpr (Gradient) {
+            W.counters.samplesShaded += hn::CountTrue(df, contributing);
+            if (!gridFilled) {
+              W.grid.fill(layout, static_cast<const T*>(P.data), layout.brickCoord(b));
+              W.counters.gradientsComputed += std::uint64_t(gside) * gplane;
+              gridFilled = true;
+            }
+            // The 8 corner gradients, blended with the trilinear weights (kernel::trilinearBlend).
+            const VI g0 = hn::Add(lxi, hn::Add(hn::Mul(lyi, hn::Set(di, gside)), hn::Mul(lzi, hn::Set(di, gplane))));
+            const std::int32_t corner[8] = {0, 1, gside, gside + 1, gplane, gplane + 1, gplane + gside, gplane + gside + 1};
+            const VF x0 = hn::Sub(one, fx), y0 = hn::Sub(one, fy), z0 = hn::Sub(one, fz);
+            const VF wgt[8] = {hn::Mul(hn::Mul(x0, y0), z0), hn::Mul(hn::Mul(fx, y0), z0),
+                               hn::Mul(hn::Mul(x0, fy), z0), hn::Mul(hn::Mul(fx, fy), z0),
+                               hn::Mul(hn::Mul(x0, y0), fz), hn::Mul(hn::Mul(fx, y0), fz),
+                               hn::Mul(hn::Mul(x0, fy), fz), hn::Mul(hn::Mul(fx, fy), fz)};
+            VF gi[3] = {zero, zero, zero};
+            for (int c = 0; c < 8; ++c) {
+              const VI idx = hn::Add(g0, hn::Set(di, corner[c]));
+              for (int axis = 0; axis < 3; ++axis)
+                gi[axis] = hn::Add(gi[axis], hn::Mul(wgt[c], hn::GatherIndex(df, grid.component(axis), idx)));
+            }
+            // To world space (kernel::toWorld).
+            const glm::mat3& M = P.gradientToWorld;
+            VF gw[3];
+            for (int r = 0; r < 3; ++r)
+              gw[r] = hn::Add(hn::Add(hn::Mul(hn::Set(df, M[0][r]), gi[0]), hn::Mul(hn::Set(df, M[1][r]), gi[1])),
+                              hn::Mul(hn::Set(df, M[2][r]), gi[2]));
+            const VF g2 = hn::Add(hn::Add(hn::Mul(gw[0], gw[0]), hn::Mul(gw[1], gw[1])), hn::Mul(gw[2], gw[2]));
+            if (P.gradientOpacity) {
+              const VF gm = hn::Sqrt(g2);
+              const VF gx = hn::Min(hn::Mul(gm, hn::Set(df, table.gradientOpacityScale())),
+                                    hn::Set(df, float(table.gradientOpacitySize() - 1)));
+              a = hn::Mul(a, tableLookup(table.gradientOpacity(), table.gradientOpacitySize(), gx));
+              // Step correction per lane with the scalar kernel's std::pow (a vector pow rounds differently).
+              alignas(64) float al[kMaxLanes];
+              hn::Store(a, df, al);
+              forEachLane(laneBits(df, contributing), [&](int l) {
+                al[l] = al[l] >= 1.0f ? 1.0f : 1.0f - std::pow(1.0f - al[l], P.stepOverUnit);
+              });
+              a = hn::Load(df, al);
+              contributing = hn::And(contributing, hn::Gt(a, zero));
+            }
+            if (P.shading) {
+              const MF lit = hn::And(contributing, hn::Ge(g2, hn::Set(df, P.unshadedGradient2)));
+              if (!hn::AllFalse(df, lit)) {
+                const VF dot = hn::Add(hn::Add(hn::Mul(gw[0], hn::Load(df, S.lx)), hn::Mul(gw[1], hn::Load(df, S.ly))),
+                                       hn::Mul(gw[2], hn::Load(df, S.lz)));
+                const VF ndl = hn::Min(hn::Div(hn::Abs(dot), hn::Sqrt(g2)), one);
+                const VF diffuse = hn::Add(hn::Set(df, P.ambient), hn::Mul(hn::Set(df, P.diffuse), ndl));
+                const VF spec = hn::Mul(hn::Set(df, P.specular),
+                                        tableLookup(P.specularPow, 1025, hn::Mul(ndl, hn::Set(df, 1024.0f))));
+                auto shade = [&](VF c) {
+                  return hn::IfThenElse(lit, hn::Min(hn::Max(hn::Add(hn::Mul(c, diffuse), spec), zero), one), c);
+                };
+                cr = shade(cr);
+                cg = shade(cg);
+                cb = shade(cb);
+              }
+            }
+          }
+          // Front-to-back compositing and early termination.
+          const VF A = hn::Load(df, S.a);
+          const VF wgt = hn::Mul(hn::Sub(one, A), a);
+          hn::BlendedStore(hn::Add(hn::Load(df, S.r), hn::Mul(wgt, cr)), contributing, df, S.r);
+          hn::BlendedStore(hn::Add(hn::Load(df, S.g), hn::Mul(wgt, cg)), contributing, df, S.g);
+          hn::BlendedStore(hn::Add(hn::Load(df, S.b), hn::Mul(wgt, cb)), contributing, df, S.b);
+          const VF A1 = hn::Add(A, wgt);
+          hn::BlendedStore(A1, contributing, df, S.a);
+          const MF firstHit = hn::And(contributing, hn::Eq(hn::Load(df, S.depth), hn::Set(df, kInf)));
+          forEachLane(laneBits(df, firstHit), [&](int l) {
+            S.depth[l] = float(double(P.rays[S.id[l]].nBase + S.n[l]) * P.sampleDistance);
+          });
+          terminateBits = laneBits(df, hn::And(contributing, hn::Ge(A1, hn::Set(df, P.terminationThreshold))));
+          W.counters.raysTerminatedEarly += std::uint64_t(__builtin_popcount(terminateBits));
+        }
+      }
+    }
+    // Step on; a lane past its run's end (or terminated) gives its ray back and takes the next one.
+    // A terminated ray keeps the index of its last sample, as in the scalar kernel.
+    const VI n1 = hn::Add(n, oneI);
+    hn::BlendedStore(n1, hn::RebindMask(di, stepping), di, S.n);
+    forEachLane(terminateBits, [&](int l) { S.n[l] -= 1; });
+    retireBits |= laneBits(df, hn::And(stepping, hn::RebindMask(df, hn::Not(hn::Lt(n1, hn::Load(di, S.end))))));
+    forEachLane(terminateBits, [&](int l) { retire(l, true); });
+    forEachLane(retireBits & ~terminateBits, [&](int l) { retire(l, false); });
+  }
+  for (int qw = 0; qw < P.workers; ++qw) P.queues[std::size_t(qw) * P.brickCount + b].clear();
+}
+
+template <typename T>
+MarchFn selectForType(BlendMode mode, bool gradient) {
+  switch (mode) {
+    case BlendMode::Composite:
+      return gradient ? &marchPacket<T, true, BlendMode::Composite> : &marchPacket<T, false, BlendMode::Composite>;
+    case BlendMode::Maximum: return &marchPacket<T, false, BlendMode::Maximum>;
+    case BlendMode::Minimum: return &marchPacket<T, false, BlendMode::Minimum>;
+    case BlendMode::Average: return nullptr;
+  }
+  return nullptr;
+}
+
+MarchFn selectPacket(volume::VoxelType type, BlendMode mode, bool gradient) {
+  switch (type) {
+    case volume::VoxelType::UInt8: return selectForType<std::uint8_t>(mode, gradient);
+    case volume::VoxelType::Int16: return selectForType<std::int16_t>(mode, gradient);
+    case volume::VoxelType::UInt16: return selectForType<std::uint16_t>(mode, gradient);
+    case volume::VoxelType::Float32: return selectForType<float>(mode, gradient);
+  }
+  return nullptr;
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace tessera::render
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace tessera::render {
+
+MarchFn packetKernel(Isa isa, volume::VoxelType type, bool linear, BlendMode mode, bool gradient,
+                     const volume::BrickLayout& layout) {
+  if (!linear || mode == BlendMode::Average) return nullptr;
+  // Corner addresses are 32-bit byte offsets from the brick: the step to the next brick plane must fit.
+  const std::int64_t plane = std::int64_t(layout.brickVoxels()) * layout.bricks().x * layout.bricks().y;
+  if (plane * std::int64_t(volume::voxelSize(type)) >= (std::int64_t(1) << 31) - 64) return nullptr;
+  switch (isa) {
+#if HWY_TARGETS & HWY_AVX3
+    case Isa::Avx512: return N_AVX3::selectPacket(type, mode, gradient);
+#endif
+#if HWY_TARGETS & HWY_AVX2
+    case Isa::Avx2: return N_AVX2::selectPacket(type, mode, gradient);
+#endif
+    default: return nullptr;
+  }
+}
+
+}  // namespace tessera::render
+#endif

@@ -1,0 +1,248 @@
+// SPDX-License-Identifier: MIT
+// The packet kernels (AVX2, AVX-512) against the scalar kernel: bit-identical images and depths for
+// every voxel type, blend mode, shading, gradient opacity, projection, thread count, brick size and
+// acceleration switch, on every path this CPU supports. Also: which path ran is reported, cells are
+// still marked invisible and the cache persists, and TESSERA_ISA / EngineOptions::isa select a path.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/render/Isa.h"
+#include "core/render/Raycaster.h"
+#include "core/util/Error.h"
+#include "tests/reference/ImageMetrics.h"
+#include "tests/support/TestScenes.h"
+
+namespace tessera::render {
+namespace {
+
+using testing::appearance;
+using testing::orbitView;
+
+std::vector<Isa> vectorIsas() {
+  std::vector<Isa> out;
+  for (Isa i : {Isa::Avx2, Isa::Avx512})
+    if (isaSupported(i)) out.push_back(i);
+  return out;
+}
+
+struct Case {
+  std::string name;
+  std::function<std::shared_ptr<const volume::Volume>()> volume;
+  std::function<transfer::TransferFunction()> tf;
+  bool shaded;
+  double dt;
+};
+
+transfer::TransferFunction withGradientOpacity(transfer::TransferFunction tf, double top) {
+  tf.gradientOpacity = {{0.0, 0.0}, {0.3 * top, 0.6}, {top, 1.0}};
+  return tf;
+}
+
+std::vector<Case> cases() {
+  return {
+      {"head_bone_shaded", testing::ctHead, testing::boneTF, true, 0.7},
+      {"head_soft_unshaded", testing::ctHead, testing::softTissueTF, false, 0.9},
+      {"head_xray_shaded", testing::ctHead, [] { return testing::xrayRampTF(-1000, 3000); }, true, 1.3},
+      {"head_soft_gradient_opacity", testing::ctHead, [] { return withGradientOpacity(testing::softTissueTF(), 200.0); },
+       true, 1.1},
+      {"ml_float_band_shaded",
+       [] { return testing::fixture("marschner-lobb", {41, 41, 41}, volume::VoxelType::Float32); },
+       [] { return testing::bandTF(0.45, 0.6); }, true, 0.37},
+      {"sphere_u8_unshaded", [] { return testing::fixture("sphere", {30, 33, 35}, volume::VoxelType::UInt8); },
+       [] { return testing::bandTF(60, 250); }, false, 0.5},
+      {"sphere_u16_shaded", [] { return testing::fixture("sphere", {37, 29, 40}, volume::VoxelType::UInt16); },
+       [] { return testing::bandTF(100, 2000); }, true, 0.6},
+  };
+}
+
+Image render(const Case& c, const View& view, EngineOptions o, BlendMode blend = BlendMode::Composite,
+             std::string* ran = nullptr) {
+  Raycaster rc(o);
+  rc.setVolume(c.volume());
+  rc.setTransferFunction(c.tf());
+  Appearance a = appearance(c.shaded, c.dt);
+  a.blend = blend;
+  Image img = rc.render(a, view);
+  if (ran) *ran = rc.lastStats().isa;
+  return img;
+}
+
+void expectIdentical(const Image& a, const Image& b, const std::string& what) {
+  ASSERT_EQ(a.width, b.width);
+  EXPECT_TRUE(reference::identical(a, b)) << what << ": " << reference::differingPixels(a, b)
+                                          << " pixels differ, max abs " << reference::maxAbs(a, b);
+  EXPECT_EQ(a.depth, b.depth) << what << ": depth differs";
+}
+
+class PacketKernel : public ::testing::TestWithParam<std::tuple<int, bool>> {};
+
+TEST_P(PacketKernel, EveryPathGivesTheScalarImage) {
+  const auto [index, parallel] = GetParam();
+  const Case c = cases()[index];
+  const View view = orbitView(c.volume()->geometry(), 35.0, 25.0, parallel, 88);
+  for (BlendMode m : {BlendMode::Composite, BlendMode::Maximum, BlendMode::Minimum}) {
+    EngineOptions scalar;
+    scalar.threads = 2;
+    scalar.isa = Isa::Scalar;
+    std::string ran;
+    const Image ref = render(c, view, scalar, m, &ran);
+    EXPECT_EQ(ran, "scalar");
+    for (Isa isa : vectorIsas()) {
+      EngineOptions o = scalar;
+      o.isa = isa;
+      const std::string what = c.name + " " + isaName(isa) + " blend " + std::to_string(int(m));
+      expectIdentical(ref, render(c, view, o, m, &ran), what);
+      EXPECT_EQ(ran, isaName(isa));
+      o.entryPoints = o.cellCache = o.brickSkipping = o.gradientCache = false;
+      expectIdentical(ref, render(c, view, o, m), what + " without accelerations");
+    }
+  }
+}
+
+TEST_P(PacketKernel, ThreadCountsAndBrickSizesOnEveryPath) {
+  const auto [index, parallel] = GetParam();
+  const Case c = cases()[index];
+  const View view = orbitView(c.volume()->geometry(), -120.0, -40.0, parallel, 72);
+  EngineOptions scalar;
+  scalar.threads = 1;
+  scalar.isa = Isa::Scalar;
+  const Image ref = render(c, view, scalar);
+  for (Isa isa : vectorIsas()) {
+    for (int threads : {1, 2, 7}) {
+      EngineOptions o = scalar;
+      o.isa = isa;
+      o.threads = threads;
+      expectIdentical(ref, render(c, view, o), c.name + " " + isaName(isa) + " threads " + std::to_string(threads));
+    }
+    for (int brick : {8, 16, 64}) {
+      EngineOptions o = scalar;
+      o.isa = isa;
+      o.threads = 2;
+      o.brickSize = brick;
+      expectIdentical(ref, render(c, view, o), c.name + " " + isaName(isa) + " brick " + std::to_string(brick));
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, PacketKernel, ::testing::Combine(::testing::Range(0, 7), ::testing::Bool()),
+                         [](const auto& info) {
+                           return cases()[std::get<0>(info.param)].name +
+                                  (std::get<1>(info.param) ? "_parallel" : "_perspective");
+                         });
+
+// Early termination and the camera inside the volume (rays starting mid-brick) on every path.
+TEST(PacketKernel, TerminationThresholdsAndCameraInside) {
+  const Case c = cases()[0];
+  const auto vol = c.volume();
+  View view = orbitView(vol->geometry(), 0.0, 0.0, false, 64);
+  view.camera.position = vol->geometry().centre() + glm::dvec3(0, -30, 10);
+  view.camera.viewAngle = 90.0;
+  for (double threshold : {0.5, 0.99, 1.0}) {
+    EngineOptions scalar;
+    scalar.threads = 2;
+    scalar.isa = Isa::Scalar;
+    Raycaster rs(scalar);
+    rs.setVolume(vol);
+    rs.setTransferFunction(c.tf());
+    Appearance a = appearance(true, 0.8);
+    a.terminationThreshold = threshold;
+    const Image ref = rs.render(a, view);
+    for (Isa isa : vectorIsas()) {
+      EngineOptions o = scalar;
+      o.isa = isa;
+      Raycaster rv(o);
+      rv.setVolume(vol);
+      rv.setTransferFunction(c.tf());
+      expectIdentical(ref, rv.render(a, view), std::string(isaName(isa)) + " threshold " + std::to_string(threshold));
+    }
+  }
+}
+
+// The packet path uses the cell invisibility cache as the scalar one does: cells are marked in the
+// first frame and the second frame of the same transfer function marks none.
+TEST(PacketKernel, CellCacheIsFilledAndPersists) {
+  for (Isa isa : vectorIsas()) {
+    const Case c = cases()[1];
+    EngineOptions o;
+    o.threads = 2;
+    o.isa = isa;
+    Raycaster rc(o);
+    rc.setVolume(c.volume());
+    rc.setTransferFunction(c.tf());
+    const View view = orbitView(c.volume()->geometry(), 10.0, 10.0, true, 64);
+    const Appearance a = appearance(false, 1.0);
+    rc.render(a, view);
+    EXPECT_GT(rc.lastStats().counters.cellsMarkedInvisible, 0u) << isaName(isa);
+    rc.render(a, view);
+    EXPECT_EQ(rc.lastStats().counters.cellsMarkedInvisible, 0u) << isaName(isa);
+    EXPECT_GT(rc.lastStats().counters.skippedByCellCache, 0u) << isaName(isa);
+  }
+}
+
+TEST(PacketKernel, IsaSelection) {
+  EXPECT_TRUE(isaSupported(Isa::Scalar));
+  EXPECT_EQ(parseIsa("avx2", "test"), Isa::Avx2);
+  EXPECT_THROW(parseIsa("neon", "test"), util::Error);
+  ::setenv("TESSERA_ISA", "scalar", 1);
+  EXPECT_EQ(resolveIsa(Isa::Auto), Isa::Scalar);
+  EXPECT_EQ(resolveIsa(Isa::Scalar), Isa::Scalar);  // explicit options win over the environment
+  ::setenv("TESSERA_ISA", "sse9", 1);
+  EXPECT_THROW(resolveIsa(Isa::Auto), util::Error);
+  ::unsetenv("TESSERA_ISA");
+  EXPECT_EQ(resolveIsa(Isa::Auto), bestIsa());
+  // A path the CPU lacks is refused where the options are committed, not silently replaced.
+  for (Isa i : {Isa::Avx2, Isa::Avx512})
+    if (!isaSupported(i)) {
+      EngineOptions o;
+      o.isa = i;
+      EXPECT_THROW(o.validate(), util::Error);
+    }
+  // Nearest interpolation and average blending run the scalar kernel, and say so.
+  const Case c = cases()[5];
+  EngineOptions o;
+  o.threads = 1;
+  Raycaster rc(o);
+  rc.setVolume(c.volume());
+  rc.setTransferFunction(c.tf());
+  Appearance a = appearance(false, 0.5);
+  a.interpolation = Interpolation::Nearest;
+  rc.render(a, orbitView(c.volume()->geometry(), 0, 0, true, 16));
+  EXPECT_EQ(rc.lastStats().isa, "scalar");
+}
+
+}  // namespace
+}  // namespace tessera::render
+
+namespace tessera::render {
+namespace {
+
+// One engine reused across sample distances (the table's step correction changes per frame), with
+// termination only at saturation: every path equals the scalar one frame by frame (a packet kernel
+// that left its brick's queues filled replayed stale rays in the next frame).
+TEST(PacketKernel, ReusedEngineAcrossSampleDistances) {
+  const auto vol = testing::fixture("marschner-lobb", {41, 41, 41}, volume::VoxelType::Float32);
+  const transfer::TransferFunction tf = testing::bandTF(0.3, 0.7);
+  const View view = orbitView(vol->geometry(), 20.0, 30.0, true, 64);
+  for (Isa isa : vectorIsas()) {
+    EngineOptions so, vo;
+    so.isa = Isa::Scalar;
+    vo.isa = isa;
+    Raycaster rs(so), rv(vo);
+    rs.setVolume(vol);
+    rv.setVolume(vol);
+    rs.setTransferFunction(tf);
+    rv.setTransferFunction(tf);
+    for (double dt : {2.0, 1.0, 0.5, 0.25}) {
+      Appearance a = appearance(false, dt);
+      a.terminationThreshold = 1.0;
+      expectIdentical(rs.render(a, view), rv.render(a, view), std::string(isaName(isa)) + " dt " + std::to_string(dt));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace tessera::render
