@@ -88,7 +88,7 @@ inline VF tableLookup(const float* table, int size, VF x) {
 // The lanes' rays, structure of arrays. An empty lane (id < 0) is parked at the brick's first sample
 // with a zero step, so its gathers stay inside the brick; its results are never used.
 struct alignas(64) LaneState {
-  std::int32_t id[kMaxLanes], n[kMaxLanes], end[kMaxLanes], lastCell[kMaxLanes], invisible[kMaxLanes];
+  std::int32_t id[kMaxLanes], n[kMaxLanes], end[kMaxLanes], lastCell[kMaxLanes];
   float ox[kMaxLanes], oy[kMaxLanes], oz[kMaxLanes], sx[kMaxLanes], sy[kMaxLanes], sz[kMaxLanes];
   float lx[kMaxLanes], ly[kMaxLanes], lz[kMaxLanes];
   float r[kMaxLanes], g[kMaxLanes], b[kMaxLanes], a[kMaxLanes], depth[kMaxLanes], extreme[kMaxLanes];
@@ -147,7 +147,6 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
     S.extreme[l] = 0.0f;
     S.count[l] = 0;
     S.lastCell[l] = -1;
-    S.invisible[l] = 0;
   };
   // Takes the next ray of the brick's queues into lane l (or parks it when they are empty).
   auto fill = [&](int l) {
@@ -176,7 +175,6 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
         S.extreme[l] = r.extreme;
         S.count[l] = r.count;
         S.lastCell[l] = -1;
-        S.invisible[l] = 0;
         return;
       }
       ++queueWorker;
@@ -199,6 +197,22 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
     else route(P, W, std::uint32_t(S.id[l]), brickOf(P, cellBase(P, samplePosition(P, r, r.n))), w);
     fill(l);
   };
+  // A lane in an invisible cell passes the following known-invisible cells in scalar code (one bit test
+  // per sample, the kernel's position arithmetic) instead of spending a packet step on each. Returns
+  // true when that takes it to the end of its run.
+  auto skipInvisible = [&](int l) {
+    const RayState& r = P.rays[S.id[l]];
+    std::int64_t m = S.n[l];
+    const std::int64_t end = S.end[l];
+    for (; m < end; ++m) {
+      const glm::ivec3 local = cellBase(P, samplePosition(P, r, m)) & P.mask;
+      if (!CellCache::test(cellBits, local.x | (local.y << shift) | (local.z << (2 * shift)))) break;
+    }
+    W.counters.skippedByCellCache += std::uint64_t(m - S.n[l]);
+    S.n[l] = std::int32_t(m);
+    S.lastCell[l] = -1;
+    return m >= end;
+  };
   for (int l = 0; l < L; ++l) fill(l);
 
   const VF zero = hn::Zero(df), one = hn::Set(df, 1.0f);
@@ -213,7 +227,7 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
   for (;;) {
     const MF active = hn::RebindMask(df, hn::Not(hn::Lt(hn::Load(di, S.id), hn::Zero(di))));
     if (hn::AllFalse(df, active)) break;
-    std::uint32_t retireBits = 0, terminateBits = 0;
+    std::uint32_t retireBits = 0, terminateBits = 0, skipBits = 0;
     const VI n = hn::Load(di, S.n);
     const VF k = hn::ConvertTo(df, n);
     // Position on the lattice (kernel::samplePosition) and cell (kernel::cellBase).
@@ -234,7 +248,6 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
       if (cellOrNodeTests) {
         const MF changed = hn::And(active, hn::RebindMask(df, hn::Ne(cell, hn::Load(di, S.lastCell))));
         hn::BlendedStore(cell, hn::RebindMask(di, changed), di, S.lastCell);
-        hn::BlendedStore(hn::Zero(di), hn::RebindMask(di, changed), di, S.invisible);
         if (!hn::AllFalse(df, changed)) {
           const int ls = P.leafShift;
           const VI leaf = hn::Or(hn::ShiftRightSame(lxi, ls),
@@ -275,17 +288,13 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
                                                          hn::BitCast(hn::RebindToUnsigned<DI>(), hn::And(cell, hn::Set(di, 31)))),
                                      oneI);
               const MF known = hn::And(unknown, hn::RebindMask(df, hn::Eq(bit, oneI)));
-              hn::BlendedStore(oneI, hn::RebindMask(di, known), di, S.invisible);
+              skipBits = laneBits(df, known);
+              sampling = hn::AndNot(known, sampling);
               testCell = hn::AndNot(known, unknown);
             } else {
               testCell = unknown;
             }
           }
-        }
-        if (cellTests) {
-          const MF invisible = hn::And(sampling, hn::RebindMask(df, hn::Eq(hn::Load(di, S.invisible), oneI)));
-          W.counters.skippedByCellCache += hn::CountTrue(df, invisible);
-          sampling = hn::AndNot(invisible, sampling);
         }
       }
     }
@@ -319,13 +328,9 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
             if (!cellBitsW) cellBits = cellBitsW = P.cells->write(b);
             alignas(64) std::int32_t cellLane[kMaxLanes];
             hn::Store(cell, di, cellLane);
-            forEachLane(bits, [&](int l) {
-              CellCache::set(cellBitsW, cellLane[l]);
-              S.invisible[l] = 1;
-            });
-            const std::size_t marked = std::size_t(__builtin_popcount(bits));
-            W.counters.cellsMarkedInvisible += marked;
-            W.counters.skippedByCellCache += marked;
+            forEachLane(bits, [&](int l) { CellCache::set(cellBitsW, cellLane[l]); });
+            W.counters.cellsMarkedInvisible += std::size_t(__builtin_popcount(bits));
+            skipBits |= bits;
             sampling = hn::AndNot(transparent, sampling);
           }
         }
@@ -443,6 +448,10 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
     hn::BlendedStore(n1, hn::RebindMask(di, stepping), di, S.n);
     forEachLane(terminateBits, [&](int l) { S.n[l] -= 1; });
     retireBits |= laneBits(df, hn::And(stepping, hn::RebindMask(df, hn::Not(hn::Lt(n1, hn::Load(di, S.end))))));
+    W.counters.skippedByCellCache += std::uint64_t(__builtin_popcount(skipBits));
+    forEachLane(skipBits & ~retireBits, [&](int l) {
+      if (skipInvisible(l)) retireBits |= 1u << l;
+    });
     forEachLane(terminateBits, [&](int l) { retire(l, true); });
     forEachLane(retireBits & ~terminateBits, [&](int l) { retire(l, false); });
   }
