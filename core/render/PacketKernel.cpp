@@ -25,6 +25,9 @@ namespace tessera::render {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
+// Tessera dispatches to AVX2 and AVX-512 only (Isa.h); Highway's baseline target compiles to nothing.
+#if HWY_TARGET == HWY_AVX2 || HWY_TARGET == HWY_AVX3
+
 using DF = hn::ScalableTag<float>;
 using DI = hn::RebindToSigned<DF>;
 using DU = hn::RebindToUnsigned<DF>;
@@ -54,17 +57,49 @@ inline void forEachLane(std::uint32_t bits, F&& f) {
 
 inline VF lerp(VF a, VF b, VF f) { return hn::Add(a, hn::Mul(f, hn::Sub(b, a))); }
 
-// One voxel per lane: a 32-bit gather at the voxel's byte address, masked / sign-extended to its type
-// (the allocations leave slack behind the last voxel for the wider read).
+// Two adjacent 32-bit words per lane from one 64-bit gather (gathers cost per element, so this halves
+// the cost of two 32-bit gathers): lo at byte offset `bytes` from base, hi at bytes + 4.
+inline void gatherPair(const void* base, VI bytes, VI& lo, VI& hi) {
+  const DI di;
+  const hn::Repartition<std::int64_t, DI> d64;
+  const hn::Half<DI> dh;
+  const std::int64_t* b64 = static_cast<const std::int64_t*>(base);
+  const VI w0 = hn::BitCast(di, hn::GatherOffset(d64, b64, hn::PromoteTo(d64, hn::LowerHalf(dh, bytes))));
+  const VI w1 = hn::BitCast(di, hn::GatherOffset(d64, b64, hn::PromoteTo(d64, hn::UpperHalf(dh, bytes))));
+  lo = hn::ConcatEven(di, w1, w0);
+  hi = hn::ConcatOdd(di, w1, w0);
+}
+
 template <typename T>
-inline VF gatherVoxels(const std::uint8_t* base, VI byteOffsets) {
+inline VF voxelsFromWord(VI w) {
   const DF df;
   const DI di;
-  const VI w = hn::GatherOffset(di, reinterpret_cast<const std::int32_t*>(base), byteOffsets);
   if constexpr (std::is_same_v<T, std::uint8_t>) return hn::ConvertTo(df, hn::And(w, hn::Set(di, 0xFF)));
   else if constexpr (std::is_same_v<T, std::int16_t>) return hn::ConvertTo(df, hn::ShiftRight<16>(hn::ShiftLeft<16>(w)));
   else if constexpr (std::is_same_v<T, std::uint16_t>) return hn::ConvertTo(df, hn::And(w, hn::Set(di, 0xFFFF)));
   else return hn::BitCast(df, w);
+}
+
+// A voxel and its x+1 neighbour per lane. Inside the brick they are adjacent in memory, so one word
+// (8- and 16-bit voxels: one 32-bit gather) or one 64-bit gather (float) holds both; lanes on the
+// brick's last x layer take the neighbour from the next brick with one more gather, only when a lane
+// needs it.
+template <typename T>
+inline void gatherRow(const std::uint8_t* brick, VI bytes, VI dx, hn::Mask<DI> lastX, bool anyLastX, VF& v0, VF& v1) {
+  const DI di;
+  if constexpr (sizeof(T) == 4) {
+    VI lo, hi;
+    gatherPair(brick, bytes, lo, hi);
+    if (anyLastX) hi = hn::IfThenElse(lastX, hn::GatherOffset(di, reinterpret_cast<const std::int32_t*>(brick), hn::Add(bytes, dx)), hi);
+    v0 = voxelsFromWord<T>(lo);
+    v1 = voxelsFromWord<T>(hi);
+  } else {
+    const VI w = hn::GatherOffset(di, reinterpret_cast<const std::int32_t*>(brick), bytes);
+    VI next = hn::ShiftRight<8 * sizeof(T)>(w);  // the next voxel in the low bits (masked below)
+    if (anyLastX) next = hn::IfThenElse(lastX, hn::GatherOffset(di, reinterpret_cast<const std::int32_t*>(brick), hn::Add(bytes, dx)), next);
+    v0 = voxelsFromWord<T>(w);
+    v1 = voxelsFromWord<T>(next);
+  }
 }
 
 // Table read with linear interpolation between entries (kernel::tableLookup); `stride` floats per entry.
@@ -302,14 +337,17 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
     if (!hn::AllFalse(df, sampling)) {
       // Reconstruction: the cell's 8 corners through the per-axis neighbour steps (BrickLayout's table).
       const VI a0 = hn::Mul(cell, hn::Set(di, sz));
-      const VI dx = hn::IfThenElse(hn::Eq(lxi, mask), stepOut[0], stepIn[0]);
+      const VI dx = stepOut[0];  // only for lanes on the last x layer (gatherRow)
       const VI dy = hn::IfThenElse(hn::Eq(lyi, mask), stepOut[1], stepIn[1]);
       const VI dz = hn::IfThenElse(hn::Eq(lzi, mask), stepOut[2], stepIn[2]);
       const VI a2 = hn::Add(a0, dy), a4 = hn::Add(a0, dz), a6 = hn::Add(a4, dy);
-      const VF v0 = gatherVoxels<T>(brick, a0), v1 = gatherVoxels<T>(brick, hn::Add(a0, dx));
-      const VF v2 = gatherVoxels<T>(brick, a2), v3 = gatherVoxels<T>(brick, hn::Add(a2, dx));
-      const VF v4 = gatherVoxels<T>(brick, a4), v5 = gatherVoxels<T>(brick, hn::Add(a4, dx));
-      const VF v6 = gatherVoxels<T>(brick, a6), v7 = gatherVoxels<T>(brick, hn::Add(a6, dx));
+      const hn::Mask<DI> lastX = hn::Eq(lxi, mask);
+      const bool anyLastX = !hn::AllFalse(di, lastX);
+      VF v0, v1, v2, v3, v4, v5, v6, v7;
+      gatherRow<T>(brick, a0, dx, lastX, anyLastX, v0, v1);
+      gatherRow<T>(brick, a2, dx, lastX, anyLastX, v2, v3);
+      gatherRow<T>(brick, a4, dx, lastX, anyLastX, v4, v5);
+      gatherRow<T>(brick, a6, dx, lastX, anyLastX, v6, v7);
       if constexpr (composite) {
         // A cell entered for the first time: the exact test (opacity zero over its corners' range).
         if (!hn::AllFalse(df, testCell)) {
@@ -358,13 +396,21 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
         const VI ti = hn::ConvertTo(di, x);
         const VI ti1 = hn::Min(hn::Add(ti, oneI), binTopI);
         const VF tf = hn::Sub(x, hn::ConvertTo(df, ti));
+        // Entries are {r, g, b, a}: one 64-bit gather per entry gives (b, a), one more (r, g).
+        const VI e0 = hn::ShiftLeft<4>(ti), e1 = hn::ShiftLeft<4>(ti1);  // byte offsets of the entries
+        VI b0, a0w, b1, a1w;
+        gatherPair(entries, hn::Add(e0, hn::Set(di, 8)), b0, a0w);
+        gatherPair(entries, hn::Add(e1, hn::Set(di, 8)), b1, a1w);
         VF a = Gradient && P.gradientOpacity ? tableLerp(rawAlpha, ti, ti1, tf, 1, 0)
-                                             : tableLerp(entries, ti, ti1, tf, 4, 3);
+                                             : lerp(hn::BitCast(df, a0w), hn::BitCast(df, a1w), tf);
         MF contributing = hn::And(sampling, hn::Gt(a, zero));
         if (!hn::AllFalse(df, contributing)) {
-          VF cr = tableLerp(entries, ti, ti1, tf, 4, 0);
-          VF cg = tableLerp(entries, ti, ti1, tf, 4, 1);
-          VF cb = tableLerp(entries, ti, ti1, tf, 4, 2);
+          VI r0, g0w, r1, g1w;
+          gatherPair(entries, e0, r0, g0w);
+          gatherPair(entries, e1, r1, g1w);
+          VF cr = lerp(hn::BitCast(df, r0), hn::BitCast(df, r1), tf);
+          VF cg = lerp(hn::BitCast(df, g0w), hn::BitCast(df, g1w), tf);
+          VF cb = lerp(hn::BitCast(df, b0), hn::BitCast(df, b1), tf);
           if constexpr (Gradient) {
             W.counters.samplesShaded += hn::CountTrue(df, contributing);
             if (!gridFilled) {
@@ -381,10 +427,16 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
                                hn::Mul(hn::Mul(x0, y0), fz), hn::Mul(hn::Mul(fx, y0), fz),
                                hn::Mul(hn::Mul(x0, fy), fz), hn::Mul(hn::Mul(fx, fy), fz)};
             VF gi[3] = {zero, zero, zero};
-            for (int c = 0; c < 8; ++c) {
-              const VI idx = hn::Add(g0, hn::Set(di, corner[c]));
+            // Corners c and c + 1 are x neighbours, adjacent in each component: one 64-bit gather each.
+            const VI g0b = hn::ShiftLeft<2>(g0);
+            for (int c = 0; c < 8; c += 2) {
+              const VI bytes = hn::Add(g0b, hn::Set(di, corner[c] * 4));
+              VI lo[3], hi[3];
+              for (int axis = 0; axis < 3; ++axis) gatherPair(grid.component(axis), bytes, lo[axis], hi[axis]);
               for (int axis = 0; axis < 3; ++axis)
-                gi[axis] = hn::Add(gi[axis], hn::Mul(wgt[c], hn::GatherIndex(df, grid.component(axis), idx)));
+                gi[axis] = hn::Add(gi[axis], hn::Mul(wgt[c], hn::BitCast(df, lo[axis])));
+              for (int axis = 0; axis < 3; ++axis)
+                gi[axis] = hn::Add(gi[axis], hn::Mul(wgt[c + 1], hn::BitCast(df, hi[axis])));
             }
             // To world space (kernel::toWorld).
             const glm::mat3& M = P.gradientToWorld;
@@ -479,6 +531,10 @@ MarchFn selectPacket(volume::VoxelType type, BlendMode mode, bool gradient) {
   }
   return nullptr;
 }
+
+#else
+MarchFn selectPacket(volume::VoxelType, BlendMode, bool) { return nullptr; }
+#endif
 
 }  // namespace HWY_NAMESPACE
 }  // namespace tessera::render
