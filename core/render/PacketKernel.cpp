@@ -140,7 +140,11 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
   constexpr float kInf = std::numeric_limits<float>::infinity();
   const volume::BrickLayout& layout = *P.layout;
   const int B = P.brickSize, shift = P.shift;
-  const glm::ivec3 brickOrigin = layout.brickCoord(b) << shift;
+  const glm::ivec3 brickCoord = layout.brickCoord(b), brickOrigin = brickCoord << shift;
+  // Whether sample m of ray r lies in this brick (the kernel's position arithmetic).
+  auto inBrick = [&](const RayState& r, std::int64_t m) {
+    return (cellBase(P, samplePosition(P, r, m)) >> shift) == brickCoord;
+  };
   const bool nodeSkipping = composite && P.brickSkipping && P.brickClass[b] == kBrickMixed;
   const bool cellTests = composite && P.cellCache && P.brickClass[b] != kBrickVisible;
   const bool cellOrNodeTests = nodeSkipping || cellTests;
@@ -192,7 +196,7 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
         const RayState& r = P.rays[id];
         S.id[l] = std::int32_t(id);
         S.n[l] = r.n;
-        S.end[l] = std::int32_t(exitBrick(P, r, r.n, b));
+        S.end[l] = r.nLast + 1;
         S.ox[l] = r.origin.x;
         S.oy[l] = r.origin.y;
         S.oz[l] = r.origin.z;
@@ -239,14 +243,18 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
     const RayState& r = P.rays[S.id[l]];
     std::int64_t m = S.n[l];
     const std::int64_t end = S.end[l];
+    bool left = false;
     for (; m < end; ++m) {
-      const glm::ivec3 local = cellBase(P, samplePosition(P, r, m)) & P.mask;
+      const glm::ivec3 base = cellBase(P, samplePosition(P, r, m));
+      left = (base >> shift) != brickCoord;
+      if (left) break;
+      const glm::ivec3 local = base & P.mask;
       if (!CellCache::test(cellBits, local.x | (local.y << shift) | (local.z << (2 * shift)))) break;
     }
     W.counters.skippedByCellCache += std::uint64_t(m - S.n[l]);
     S.n[l] = std::int32_t(m);
     S.lastCell[l] = -1;
-    return m >= end;
+    return left || m >= end;
   };
   for (int l = 0; l < L; ++l) fill(l);
 
@@ -254,6 +262,7 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
   const VF maxX = hn::Set(df, P.maxPosition.x), maxY = hn::Set(df, P.maxPosition.y), maxZ = hn::Set(df, P.maxPosition.z);
   const VI cellMaxX = hn::Set(di, P.cellMax.x), cellMaxY = hn::Set(di, P.cellMax.y), cellMaxZ = hn::Set(di, P.cellMax.z);
   const VI mask = hn::Set(di, P.mask), oneI = hn::Set(di, 1);
+  const VI brickX = hn::Set(di, brickCoord.x), brickY = hn::Set(di, brickCoord.y), brickZ = hn::Set(di, brickCoord.z);
   const VF binMin = hn::Set(df, float(P.bins.minValue)), binScale = hn::Set(df, float(P.bins.scale));
   const VF binTop = hn::Set(df, float(P.bins.count - 1));
   const VI binTopI = hn::Set(di, P.bins.count - 1);
@@ -307,7 +316,7 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
                 W.counters.skippedByNode += std::uint64_t(m - S.n[l]);
                 S.n[l] = std::int32_t(m);
                 S.lastCell[l] = -1;
-                if (m >= S.end[l]) retireBits |= 1u << l;
+                if (m >= S.end[l] || !inBrick(r, m)) retireBits |= 1u << l;
               });
               stepping = hn::AndNot(jump, stepping);
               sampling = stepping;
@@ -496,10 +505,23 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
     }
     // Step on; a lane past its run's end (or terminated) gives its ray back and takes the next one.
     // A terminated ray keeps the index of its last sample, as in the scalar kernel.
+    // A lane whose next sample lies past the ray's end or outside the brick retires now (a vector
+    // test of the next position: the same arithmetic as the next step's, so exactly the scalar
+    // kernel's brick exit).
     const VI n1 = hn::Add(n, oneI);
     hn::BlendedStore(n1, hn::RebindMask(di, stepping), di, S.n);
     forEachLane(terminateBits, [&](int l) { S.n[l] -= 1; });
-    retireBits |= laneBits(df, hn::And(stepping, hn::RebindMask(df, hn::Not(hn::Lt(n1, hn::Load(di, S.end))))));
+    {
+      const VF k1 = hn::ConvertTo(df, n1);
+      const VF qx = hn::Min(hn::Max(hn::Add(hn::Load(df, S.ox), hn::Mul(k1, hn::Load(df, S.sx))), zero), maxX);
+      const VF qy = hn::Min(hn::Max(hn::Add(hn::Load(df, S.oy), hn::Mul(k1, hn::Load(df, S.sy))), zero), maxY);
+      const VF qz = hn::Min(hn::Max(hn::Add(hn::Load(df, S.oz), hn::Mul(k1, hn::Load(df, S.sz))), zero), maxZ);
+      const auto sameX = hn::Eq(hn::ShiftRightSame(hn::Min(hn::ConvertTo(di, qx), cellMaxX), shift), brickX);
+      const auto sameY = hn::Eq(hn::ShiftRightSame(hn::Min(hn::ConvertTo(di, qy), cellMaxY), shift), brickY);
+      const auto sameZ = hn::Eq(hn::ShiftRightSame(hn::Min(hn::ConvertTo(di, qz), cellMaxZ), shift), brickZ);
+      const auto stays = hn::And(hn::And(sameX, sameY), hn::And(sameZ, hn::Lt(n1, hn::Load(di, S.end))));
+      retireBits |= laneBits(df, hn::AndNot(hn::RebindMask(df, stays), stepping));
+    }
     W.counters.skippedByCellCache += std::uint64_t(__builtin_popcount(skipBits));
     forEachLane(skipBits & ~retireBits, [&](int l) {
       if (skipInvisible(l)) retireBits |= 1u << l;

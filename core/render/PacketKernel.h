@@ -5,8 +5,9 @@
 //
 // A lane whose ray leaves the brick, ends or terminates is written back, routed to its next brick and
 // refilled from the brick's queue at once, so the lanes stay busy until the queue runs dry. Per lane and
-// step: the lattice position, the cell (no brick test: the lane's run [n, exit) inside the brick is
-// computed once, exactly, by exitBrick when the ray enters the lane), the octree leaf and the cell
+// step: the lattice position, the cell (whether the next sample is still in the brick is one vector
+// test of its cell, the same arithmetic as the next step's, so no per-ray exitBrick is needed: a ray
+// that crosses a brick in a few samples costs a few vector compares there), the octree leaf and the cell
 // invisibility bit (mixed bricks only; a transparent node is jumped over with exitRegion, as in the
 // scalar kernel), 8 corner gathers (one 32-bit gather per corner at the voxel's address, masked to the
 // voxel's width), trilinear reconstruction, classification through the step-corrected table, the
