@@ -11,6 +11,7 @@
 #include <hwy/foreach_target.h>  // re-includes this file once per target
 #include <hwy/highway.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -120,6 +121,48 @@ inline VF tableLookup(const float* table, int size, VF x) {
   return tableLerp(table, i, i1, hn::Sub(x, hn::ConvertTo(df, i)), 1, 0);
 }
 
+// Fills grid with the gradients of brick `brick` (brick coordinates): see GradientGrid.h. Compiled
+// per target, so the conversion and difference loops vectorise to the path's width.
+template <typename T>
+void fillGrid(GradientGrid& grid, const volume::BrickLayout& L, const T* data, const glm::ivec3& brick) {
+  const int B = L.brickSize(), e = B + 3, side = grid.side();
+  const glm::ivec3 dims = L.dims(), origin = brick * B;
+  // Bricked address of each scratch coordinate -1 .. B+1 per axis, clamped to the volume.
+  std::size_t axis[3][GradientGrid::kMaxEdge];
+  for (int a = 0; a < 3; ++a)
+    for (int i = 0; i < e; ++i) axis[a][i] = L.axisAddress(a, std::clamp(origin[a] + i - 1, 0, dims[a] - 1));
+  const bool rowInside = origin.x + B - 1 <= dims.x - 1;  // x = 0 .. B-1 contiguous in the brick
+  float* HWY_RESTRICT S = grid.scratch();
+  for (int z = 0; z < e; ++z)
+    for (int y = 0; y < e; ++y) {
+      float* row = S + (std::size_t(z) * e + y) * e;
+      const T* src = data + axis[1][y] + axis[2][z];
+      if (rowInside) {
+        row[0] = float(src[axis[0][0]]);
+        const T* inner = src + axis[0][1];
+        for (int x = 0; x < B; ++x) row[x + 1] = float(inner[x]);
+        row[B + 1] = float(src[axis[0][B + 1]]);
+        row[B + 2] = float(src[axis[0][B + 2]]);
+      } else {
+        for (int x = 0; x < e; ++x) row[x] = float(src[axis[0][x]]);
+      }
+    }
+  float* HWY_RESTRICT gx = grid.component(0);
+  float* HWY_RESTRICT gy = grid.component(1);
+  float* HWY_RESTRICT gz = grid.component(2);
+  const std::ptrdiff_t sy = e, sz = std::ptrdiff_t(e) * e;
+  for (int z = 0; z < side; ++z)
+    for (int y = 0; y < side; ++y) {
+      const float* c = S + (std::size_t(z + 1) * e + (y + 1)) * e + 1;
+      const std::size_t o = (std::size_t(z) * side + y) * side;
+      for (int x = 0; x < side; ++x) {
+        gx[o + x] = 0.5f * (c[x + 1] - c[x - 1]);
+        gy[o + x] = 0.5f * (c[x + sy] - c[x - sy]);
+        gz[o + x] = 0.5f * (c[x + sz] - c[x - sz]);
+      }
+    }
+}
+
 // The lanes' rays, structure of arrays. An empty lane (id < 0) is parked at the brick's first sample
 // with a zero step, so its gathers stay inside the brick; its results are never used.
 struct alignas(64) LaneState {
@@ -166,7 +209,7 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
   const float* entries = reinterpret_cast<const float*>(table.entries());
   const float* rawAlpha = table.rawAlpha();
   const std::uint32_t* visibleCounts = table.visibleCounts();
-  const GradientGrid& grid = W.grid;
+  GradientGrid& grid = W.grid;
   bool gridFilled = false;
   ++W.counters.brickVisits;
 
@@ -193,6 +236,9 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
       const std::vector<std::uint32_t>& q = P.queues[queueWorker * P.brickCount + b];
       if (queueIndex < q.size()) {
         const std::uint32_t id = q[queueIndex++];
+        // The state of a ray a few places on is fetched while this one marches (it was written back
+        // at another brick, often long ago).
+        if (queueIndex + 8 < q.size()) __builtin_prefetch(&P.rays[q[queueIndex + 8]]);
         const RayState& r = P.rays[id];
         S.id[l] = std::int32_t(id);
         S.n[l] = r.n;
@@ -423,7 +469,7 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
           if constexpr (Gradient) {
             W.counters.samplesShaded += hn::CountTrue(df, contributing);
             if (!gridFilled) {
-              W.grid.fill(layout, static_cast<const T*>(P.data), layout.brickCoord(b));
+              fillGrid(W.grid, layout, static_cast<const T*>(P.data), brickCoord);
               W.counters.gradientsComputed += std::uint64_t(gside) * gplane;
               gridFilled = true;
             }
