@@ -70,6 +70,11 @@ rm -rf "$out"
 mkdir -p "$out"
 load="at the start: $(uptime | sed 's/^ *//'); $(pgrep -c 'ninja|ctest' || true) ninja / ctest processes running"
 start=$(date +%s)
+# The machine's in-cache limit, written apart from the engine, in the same run (issue 15's yardstick).
+roofline="$root/../shared/tools/roofline/run.sh"
+if [ -x "$roofline" ] || [ -f "$roofline" ]; then
+  bash "$roofline" >"$out/machine-roofline.txt" 2>&1 || echo "roofline/run.sh failed" >>"$out/machine-roofline.txt"
+fi
 
 case "$mode" in
   quick)

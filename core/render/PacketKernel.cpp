@@ -336,8 +336,9 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
     MF testCell = hn::FirstN(df, 0);  // lanes entering a cell whose invisibility is not yet known
     if constexpr (composite) {
       if (cellOrNodeTests) {
-        const MF changed = hn::And(active, hn::RebindMask(df, hn::Ne(cell, hn::Load(di, S.lastCell))));
-        hn::BlendedStore(cell, hn::RebindMask(di, changed), di, S.lastCell);
+        const VI lastCell = hn::Load(di, S.lastCell);
+        const MF changed = hn::And(active, hn::RebindMask(df, hn::Ne(cell, lastCell)));
+        hn::Store(hn::IfThenElse(hn::RebindMask(di, changed), cell, lastCell), di, S.lastCell);
         if (!hn::AllFalse(df, changed)) {
           const int ls = P.leafShift;
           const VI leaf = hn::Or(hn::ShiftRightSame(lxi, ls),
@@ -444,7 +445,7 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
         forEachLane(laneBits(df, update), [&](int l) {
           S.depth[l] = float(double(P.rays[S.id[l]].nBase + S.n[l]) * P.sampleDistance);
         });
-        hn::BlendedStore(oneI, hn::RebindMask(di, sampling), di, S.count);
+        hn::Store(hn::IfThenElse(hn::RebindMask(di, sampling), oneI, hn::Load(di, S.count)), di, S.count);
       } else {
         // Classification (the table is premultiplied by nothing and step-corrected; kernel order).
         const VF x = hn::Min(hn::Max(hn::Mul(hn::Sub(s, binMin), binScale), zero), binTop);
@@ -535,11 +536,16 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
           // Front-to-back compositing and early termination.
           const VF A = hn::Load(df, S.a);
           const VF wgt = hn::Mul(hn::Sub(one, A), a);
-          hn::BlendedStore(hn::Add(hn::Load(df, S.r), hn::Mul(wgt, cr)), contributing, df, S.r);
-          hn::BlendedStore(hn::Add(hn::Load(df, S.g), hn::Mul(wgt, cg)), contributing, df, S.g);
-          hn::BlendedStore(hn::Add(hn::Load(df, S.b), hn::Mul(wgt, cb)), contributing, df, S.b);
+          // Whole-vector stores (not masked ones), so the next step's loads are forwarded from them.
+          auto accumulate = [&](float* channel, VF c) {
+            const VF old = hn::Load(df, channel);
+            hn::Store(hn::IfThenElse(contributing, hn::Add(old, hn::Mul(wgt, c)), old), df, channel);
+          };
+          accumulate(S.r, cr);
+          accumulate(S.g, cg);
+          accumulate(S.b, cb);
           const VF A1 = hn::Add(A, wgt);
-          hn::BlendedStore(A1, contributing, df, S.a);
+          hn::Store(hn::IfThenElse(contributing, A1, A), df, S.a);
           const MF firstHit = hn::And(contributing, hn::Eq(hn::Load(df, S.depth), hn::Set(df, kInf)));
           forEachLane(laneBits(df, firstHit), [&](int l) {
             S.depth[l] = float(double(P.rays[S.id[l]].nBase + S.n[l]) * P.sampleDistance);
@@ -555,7 +561,7 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
     // test of the next position: the same arithmetic as the next step's, so exactly the scalar
     // kernel's brick exit).
     const VI n1 = hn::Add(n, oneI);
-    hn::BlendedStore(n1, hn::RebindMask(di, stepping), di, S.n);
+    hn::Store(hn::IfThenElse(hn::RebindMask(di, stepping), n1, hn::Load(di, S.n)), di, S.n);  // jumped lanes moved
     forEachLane(terminateBits, [&](int l) { S.n[l] -= 1; });
     {
       const VF k1 = hn::ConvertTo(df, n1);

@@ -112,6 +112,22 @@ def engine_rates(folder, experiment):
     return out
 
 
+def machine_roofline(results):
+    """The machine's in-cache limit printed by ../shared/tools/roofline/run.sh in the same run
+    (machine-roofline.txt): {(shaded, variant): Msamples/s/core}, variant "scalar" or "avx512"."""
+    out = {}
+    path = os.path.join(results, "machine-roofline.txt")
+    if not os.path.exists(path):
+        return out
+    for line in open(path):
+        # e.g. "shade=1 avx512 x16: 72.8 Msamples/s/core (chk 201.743)"
+        parts = line.split()
+        if len(parts) >= 4 and parts[0].startswith("shade=") and parts[-3] == "Msamples/s/core":
+            variant = "avx512" if parts[1].startswith("avx512") else parts[1].rstrip(":")
+            out[(parts[0] == "shade=1", variant)] = float(parts[-4])
+    return out
+
+
 def roofline_of(preset, shaded):
     if preset == "mip":
         return "mip"

@@ -91,7 +91,7 @@ def pareto_section(rows):
                   "SSIM vs reference"], out, 4)
 
 
-def targets(vtk_rows, engine, orbit_rows=None):
+def targets(vtk_rows, engine, orbit_rows=None, machine=None):
     """The targets of issue 6. Per-view and spread targets use the long orbits when there are some; the
     others take the long orbits' scenes that the default run lacks (the 1 GiB chest) as well."""
     out = []
@@ -148,6 +148,17 @@ def targets(vtk_rows, engine, orbit_rows=None):
                 out.append([f"samples/s/core >= 1/2 of the in-cache roofline ({scene}, {preset}, {proj})",
                             f"{f(rate, 2)} of {f(top[0], 2)} Msamples/s/core = {f(100 * frac, 0)}%",
                             verdict(frac >= 0.5, "tessera-bench, same run")])
+        # The machine's limit (../shared/tools/roofline/run.sh, same run): real-data rows at >= 1/2 of
+        # its 16-wide AVX-512 rate for the same work (shaded or unshaded).
+        for (scene, preset, proj, _), (rate, shaded, _, _) in sorted(orbit.items()):
+            top = (machine or {}).get((shaded, "avx512"))
+            if scene not in ("head", "big", "chest") or not top:
+                continue
+            frac = rate / top
+            out.append([f"samples/s/core >= 1/2 of the machine's roofline ({scene}, {preset}, {proj})",
+                        f"{f(rate, 1)} of {f(top, 1)} Msamples/s/core ({'shaded' if shaded else 'unshaded'}, "
+                        f"AVX-512) = {f(100 * frac, 0)}%",
+                        verdict(frac >= 0.5, "roofline/run.sh, same run")])
         worst = {}
         for r in bd.read_csv(os.path.join(engine, "memory.csv")):
             if r["setting"] == "all-on" and r["brick_size"] == "32":
@@ -247,16 +258,22 @@ def main():
         md.append(f"![roofline]({rel}/plots/roofline.png)\n")
     md.append("The same kernel on a 32^3 int16 block of the head (in L2); the table is in "
               f"[engine/summary.md]({rel}/engine/summary.md#in-cache-roofline).\n")
+    machine = bd.machine_roofline(a.results)
+    if machine:
+        md.append("The machine's own limit, measured apart from the engine in the same run "
+                  "(../shared/tools/roofline/run.sh: one 32^3 int16 brick in L2, trilinear + table + compositing; "
+                  f"shaded from a filled gradient grid; [machine-roofline.txt]({rel}/machine-roofline.txt)):\n")
+        md.append(table(["variant", "unshaded Msamples/s/core", "shaded Msamples/s/core"],
+                        [[v, f(machine.get((False, v)), 1), f(machine.get((True, v)), 1)] for v in ("scalar", "avx512")]))
     md.append("## Ablation (tessera-bench)\n")
     if os.path.exists(os.path.join(a.results, "plots", "ablation.png")):
         md.append(f"![ablation]({rel}/plots/ablation.png)\n")
     md.append(ablation_section(engine))
     md.append("## Targets\n")
-    md.append(targets(bd.vtk_summary(vtk[0][1]) if vtk else [], engine, orbit_rows))
+    md.append(targets(bd.vtk_summary(vtk[0][1]) if vtk else [], engine, orbit_rows, bd.machine_roofline(a.results)))
     md.append("\n## Notes\n")
-    md.append("- Speed: the kernel is scalar (one ray at a time through a brick), so Tessera is about as fast as "
-              "fixed point; the 5x target needs packets of rays across SIMD lanes (shared/DESIGN.md, performance "
-              "notes). This suite measures it; it does not change it.\n"
+    md.append("- Speed: Tessera ran its packet kernels (core/render/PacketKernel.cpp: 16 rays per AVX-512 step, "
+              "docs/engine.md); they are gather-bound, and every path gives the same image as the scalar kernel.\n"
               "- Error: RMSE, PSNR and SSIM of the window's 8-bit RGB over black against the reference renderer's "
               "image; SSIM with OpenCV's primitives (tests/bench/BenchSsim.h). Ground truth: the reference at a "
               "quarter of the sample distance; for ml the exact Marschner-Lobb field sampled 3 times finer.\n"

@@ -136,6 +136,7 @@ void expectSameScene(const Scene& a, const Scene& b) {
   EXPECT_EQ(ea.earlyTermination, eb.earlyTermination);
   EXPECT_EQ(ea.threads, eb.threads);
   EXPECT_EQ(ea.subsample, eb.subsample);
+  EXPECT_EQ(ea.isa, eb.isa);
 }
 
 // Every key, none at its default.
@@ -157,7 +158,7 @@ const char* kFullScene = R"({
   "image": {"width": 320, "height": 200},
   "crop": {"min": [0, 0.5, 1], "max": [3, 2, 1.5]},
   "engine": {"brickSize": 16, "entryPoints": false, "cellCache": false, "brickSkipping": false,
-             "gradientCache": false, "earlyTermination": false, "threads": 3, "subsample": 2}
+             "gradientCache": false, "earlyTermination": false, "threads": 3, "subsample": 2, "isa": "scalar"}
 })";
 
 TEST_F(SceneFile, Defaults_fromTheStructs) {
@@ -197,6 +198,7 @@ TEST_F(SceneFile, Full_everyKeyIsRead) {
   EXPECT_TRUE(s.view.crop.enabled);
   EXPECT_EQ(s.view.crop.min, glm::dvec3(0, 0.5, 1));
   EXPECT_EQ(s.engine.threads, 3);
+  EXPECT_EQ(s.engine.isa, render::Isa::Scalar);
   EXPECT_FALSE(s.engine.earlyTermination);
 }
 
@@ -370,6 +372,7 @@ TEST_F(SceneFile, Errors_outOfRange) {
   expectError(withFixture(R"("engine": {"brickSize": 48})"),
               {"engine.brickSize: must be a power of two", "got 48"});
   expectError(withFixture(R"("engine": {"subsample": 0})"), {"engine.subsample: must lie in [1, 16]"});
+  expectError(withFixture(R"("engine": {"isa": "neon"})"), {"engine.isa: expected", "'neon'"});
   expectError(withFixture(R"("transfer": {"opacity": [[0, 0], [-5, 1]]})"),
               {"transfer.opacity[1]: points must be sorted"});
   expectError(withFixture(R"("transfer": {"color": [[0, 0, 2, 0]]})"),

@@ -137,10 +137,17 @@ bool checkSceneGuarded(std::uint64_t seed) {
 }
 
 bool checkScene(std::uint64_t seed) {
-  const RandomScene r = makeScene(seed);
+  RandomScene r = makeScene(seed);
+  // The fast engine runs on one of the CPU's kernel paths (by seed), the plain one on the scalar
+  // kernel without accelerations: every path must match it bit for bit.
+  std::vector<Isa> paths = {Isa::Scalar};
+  for (Isa i : {Isa::Avx2, Isa::Avx512})
+    if (isaSupported(i)) paths.push_back(i);
+  r.scene.engine.isa = paths[seed % paths.size()];
   const io::Scene& s = r.scene;
   EngineOptions off = s.engine;
   off.entryPoints = off.cellCache = off.brickSkipping = off.gradientCache = false;
+  off.isa = Isa::Scalar;
   Raycaster fast(s.engine), plain(off);
   for (Raycaster* rc : {&fast, &plain}) {
     rc->setVolume(r.volume);

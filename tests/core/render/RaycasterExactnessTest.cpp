@@ -54,15 +54,24 @@ void expectIdentical(const Image& a, const Image& b, const std::string& what) {
   EXPECT_EQ(a.depth, b.depth) << what << ": depth differs";
 }
 
-class Exactness : public ::testing::TestWithParam<std::tuple<int, bool>> {};
+// Every test below runs on every kernel path this CPU supports (scalar, AVX2, AVX-512).
+std::vector<Isa> paths() {
+  std::vector<Isa> out = {Isa::Scalar};
+  for (Isa i : {Isa::Avx2, Isa::Avx512})
+    if (isaSupported(i)) out.push_back(i);
+  return out;
+}
+
+class Exactness : public ::testing::TestWithParam<std::tuple<int, bool, Isa>> {};
 
 TEST_P(Exactness, EachAccelerationOffGivesTheSameImage) {
-  const auto [sceneIndex, parallel] = GetParam();
+  const auto [sceneIndex, parallel, isa] = GetParam();
   const Scene s = scenes()[sceneIndex];
   const View view = orbitView(s.volume()->geometry(), 30.0, 20.0, parallel, 96);
   EngineOptions on;
   on.threads = 2;
   on.brickSize = 16;
+  on.isa = isa;
   const Image ref = renderWith(s, view, on);
   double alpha = 0.0;
   for (std::size_t i = 3; i < ref.rgba.size(); i += 4) alpha += ref.rgba[i];
@@ -83,11 +92,12 @@ TEST_P(Exactness, EachAccelerationOffGivesTheSameImage) {
 }
 
 TEST_P(Exactness, EarlyTerminationAtThresholdOneIsExact) {
-  const auto [sceneIndex, parallel] = GetParam();
+  const auto [sceneIndex, parallel, isa] = GetParam();
   const Scene s = scenes()[sceneIndex];
   const View view = orbitView(s.volume()->geometry(), -50.0, 10.0, parallel, 64);
   EngineOptions on;
   on.threads = 2;
+  on.isa = isa;
   EngineOptions off = on;
   off.earlyTermination = false;
   expectIdentical(renderWith(s, view, on, BlendMode::Composite, 1.0), renderWith(s, view, off, BlendMode::Composite, 1.0),
@@ -95,12 +105,13 @@ TEST_P(Exactness, EarlyTerminationAtThresholdOneIsExact) {
 }
 
 TEST_P(Exactness, BrickSizesGiveTheSameImage) {
-  const auto [sceneIndex, parallel] = GetParam();
+  const auto [sceneIndex, parallel, isa] = GetParam();
   const Scene s = scenes()[sceneIndex];
   const View view = orbitView(s.volume()->geometry(), 100.0, -35.0, parallel, 64);
   EngineOptions o;
   o.threads = 2;
   o.brickSize = 32;
+  o.isa = isa;
   const Image ref = renderWith(s, view, o);
   for (int b : {8, 16, 64}) {
     o.brickSize = b;
@@ -109,11 +120,12 @@ TEST_P(Exactness, BrickSizesGiveTheSameImage) {
 }
 
 TEST_P(Exactness, ThreadCountsGiveBitIdenticalImages) {
-  const auto [sceneIndex, parallel] = GetParam();
+  const auto [sceneIndex, parallel, isa] = GetParam();
   const Scene s = scenes()[sceneIndex];
   const View view = orbitView(s.volume()->geometry(), 200.0, 60.0, parallel, 80);
   EngineOptions o;
   o.threads = 1;
+  o.isa = isa;
   const Image ref = renderWith(s, view, o);
   for (int t : {2, 7}) {
     o.threads = t;
@@ -121,21 +133,25 @@ TEST_P(Exactness, ThreadCountsGiveBitIdenticalImages) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, Exactness, ::testing::Combine(::testing::Range(0, 5), ::testing::Bool()),
+INSTANTIATE_TEST_SUITE_P(Scenes, Exactness,
+                         ::testing::Combine(::testing::Range(0, 5), ::testing::Bool(), ::testing::ValuesIn(paths())),
                          [](const auto& info) {
                            return scenes()[std::get<0>(info.param)].name +
-                                  (std::get<1>(info.param) ? "_parallel" : "_perspective");
+                                  (std::get<1>(info.param) ? "_parallel_" : "_perspective_") +
+                                  isaName(std::get<2>(info.param));
                          });
 
 // Skipping for the other blend modes: MIP / MinIP brick skipping on vs off.
 TEST(Exactness, ExtremeBlendModesSkipExactly) {
   const Scene s = scenes()[0];
+  for (Isa isa : paths())
   for (BlendMode m : {BlendMode::Maximum, BlendMode::Minimum, BlendMode::Average})
     for (bool parallel : {true, false}) {
       const View view = orbitView(s.volume()->geometry(), 15.0, 5.0, parallel, 64);
       EngineOptions on;
       on.threads = 2;
       on.brickSize = 16;
+      on.isa = isa;
       EngineOptions off = on;
       off.brickSkipping = off.entryPoints = off.cellCache = false;
       expectIdentical(renderWith(s, view, on, m), renderWith(s, view, off, m),
@@ -154,12 +170,16 @@ TEST(Exactness, CameraInsideAndCropped) {
     view.crop.enabled = crop;
     view.crop.min = {40, 30, 10};
     view.crop.max = {200, 220, 90};
-    EngineOptions on;
-    on.threads = 2;
-    on.brickSize = 16;
-    EngineOptions off = on;
-    off.brickSkipping = off.entryPoints = off.cellCache = off.gradientCache = false;
-    expectIdentical(renderWith(s, view, on), renderWith(s, view, off), crop ? "inside, cropped" : "inside");
+    for (Isa isa : paths()) {
+      EngineOptions on;
+      on.threads = 2;
+      on.brickSize = 16;
+      on.isa = isa;
+      EngineOptions off = on;
+      off.brickSkipping = off.entryPoints = off.cellCache = off.gradientCache = false;
+      expectIdentical(renderWith(s, view, on), renderWith(s, view, off),
+                      std::string(crop ? "inside, cropped " : "inside ") + isaName(isa));
+    }
   }
 }
 
