@@ -58,6 +58,7 @@ struct Raycaster::Impl {
   CellCache cells;
   std::vector<WorkerState> workers;
   std::vector<RayState, util::HugePageAllocator<RayState>> rays;
+  std::vector<std::uint8_t> traced;  // per ray: 1 when it has a state in `rays` this frame
   std::vector<std::vector<std::uint32_t>> queues;
   EntryPointBuffer entry;
   BlockOrder order;
@@ -207,7 +208,7 @@ MemoryStats Raycaster::memory() const {
   }
   m.cellCacheBytes = I.cells.byteSize();
   for (const auto& w : I.workers) m.gradientCacheBytes += w.gradients.byteSize() + w.grid.byteSize();
-  m.frameBytes = I.rays.capacity() * sizeof(RayState) + I.entry.byteSize();
+  m.frameBytes = I.rays.capacity() * sizeof(RayState) + I.traced.capacity() + I.entry.byteSize();
   for (const auto& q : I.queues) m.frameBytes += q.capacity() * sizeof(std::uint32_t);
   return m;
 }
@@ -309,6 +310,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   // Ray setup: clip to the sampling box, find the lattice range, apply the entry point, queue.
   // Every state is rewritten below (in parallel, so first-touch page faults are shared out too).
   rays.resize(pixels);
+  traced.resize(pixels);
   P.rays = rays.data();
   const glm::dvec3 O = geo.origin;
   const bool anyRays = anyBox && !allTransparent;
@@ -316,8 +318,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
     WorkerState& W = workers[w];
     for (int i = 0; i < rw; ++i) {
       const std::uint32_t id = std::uint32_t(j * rw + i);
-      RayState& r = rays[id];
-      r = RayState();
+      traced[id] = 0;
       if (!anyRays) continue;
       const Ray ray = gen.ray((i + 0.5) * k, (double(j) + 0.5) * k);
       const glm::dvec3 o = Minv * (ray.origin - O), d = Minv * ray.direction;
@@ -328,6 +329,10 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
       t1 = std::min(t1, depthLimitAt(view, (i + 0.5) * k, (double(j) + 0.5) * k));
       if (!sampleRange(t0, t1, dt, first, last)) continue;
       ++W.counters.rays;
+      // Only the rays that sample anything get a state: the image already holds what a miss shows.
+      traced[id] = 1;
+      RayState& r = rays[id];
+      r = RayState();
       r.nBase = first;
       r.n = 0;
       r.nLast = std::int32_t(last - first);
@@ -390,6 +395,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   // Finish: write pixels (classify MIP / MinIP / average once per ray), upsample if subsampled.
   pool->parallelFor(std::size_t(rh), [&](int, std::size_t j) {
     for (int i = 0; i < rw; ++i) {
+      if (!traced[j * rw + i]) continue;  // transparent, depth +infinity: as the image starts
       const RayState& r = rays[j * rw + i];
       float* px = low.pixel(i, int(j));
       if (composite) {
