@@ -506,11 +506,12 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
               const VF gx = hn::Min(hn::Mul(gm, hn::Set(df, table.gradientOpacityScale())),
                                     hn::Set(df, float(table.gradientOpacitySize() - 1)));
               a = hn::Mul(a, tableLookup(table.gradientOpacity(), table.gradientOpacitySize(), gx));
-              // Step correction per lane with the scalar kernel's std::pow (a vector pow rounds differently).
+              // Step correction per lane through the contract's correctOpacity (std::pow: a vector pow rounds
+              // differently).
               alignas(64) float al[kMaxLanes];
               hn::Store(a, df, al);
               forEachLane(laneBits(df, contributing), [&](int l) {
-                al[l] = al[l] >= 1.0f ? 1.0f : 1.0f - std::pow(1.0f - al[l], P.stepOverUnit);
+                al[l] = correctOpacity(al[l], P.stepOverUnit);
               });
               a = hn::Load(df, al);
               contributing = hn::And(contributing, hn::Gt(a, zero));

@@ -2,10 +2,14 @@
 #pragma once
 // tessera::render - the hot loop: marching the rays queued at one brick (seed 000's ProcessRay).
 //
-// Everything per sample lives in this file (OSPRay keeps its whole ray march in one place too):
-// position on the global lattice, brick-exit test, cell invisibility test, reconstruction through the
-// 8-neighbourhood lookup table, classification through the transfer table, gradient (through the
-// 26-neighbourhood table and the gradient cache), shading, compositing and early termination. It is a
+// Everything per sample of the scalar kernel lives in this file (OSPRay keeps its whole ray march in
+// one place too), in named stages: the ray's run inside the brick (exitBrick, once per ray and brick),
+// traversal skips (octree node, cell invisibility), reconstruction through the 8-neighbourhood lookup
+// table (reconstruct), classification through the transfer table (classify), gradient through the
+// 26-neighbourhood table and the gradient cache, gradient opacity and shading with the contract's
+// correctOpacity / shadeColor (gradientStage), and one integrator per blend mode (composite with early
+// termination, extreme, average). The packet kernels (PacketKernel.cpp) run the same stages on 8 or 16
+// rays in the same order. It is a
 // template over voxel type x interpolation x "needs a gradient" x blend mode, instantiated once per
 // combination and chosen by one switch per frame (Raycaster.cpp); there is no virtual call or
 // std::function per sample. Kernels read flat views (KernelParams) filled once per frame.
@@ -30,6 +34,7 @@
 #include "core/render/GradientEstimator.h"
 #include "core/render/GradientCache.h"
 #include "core/render/GradientGrid.h"
+#include "core/render/RenderContract.h"
 #include "core/render/RenderSettings.h"
 #include "core/transfer/TransferTable.h"
 #include "core/util/Check.h"
@@ -266,24 +271,103 @@ inline float tableLookup(const float* table, int size, float x) {
   return lerp(table[i], table[i1], x - float(i));
 }
 
-// Classifies the extreme / mean scalar of a MIP / MinIP / average ray (no opacity correction).
-inline void classifyOnce(const KernelParams& P, float s, float out[4]) {
+// ---- The stages of one sample, in kernel order (the packet kernels mirror each one) ----
+
+// Reconstruction: trilinear (or nearest) from the cell's 8 corner values at fractional position f.
+template <bool Linear>
+inline float reconstruct(const float v[8], const glm::vec3& f, int& nearest) {
+  if constexpr (Linear) {
+    const float c00 = lerp(v[0], v[1], f.x), c10 = lerp(v[2], v[3], f.x);
+    const float c01 = lerp(v[4], v[5], f.x), c11 = lerp(v[6], v[7], f.x);
+    return lerp(lerp(c00, c10, f.y), lerp(c01, c11, f.y), f.z);
+  } else {
+    nearest = int(f.x >= 0.5f) | (int(f.y >= 0.5f) << 1) | (int(f.z >= 0.5f) << 2);
+    return v[nearest];
+  }
+}
+
+// Classification through the transfer table at scalar s: colour and opacity (step-corrected, or raw
+// when gradient opacity still has to multiply it before the correction).
+struct Classified {
+  float rgb[3];
+  float a;
+};
+inline Classified classify(const KernelParams& P, float s, bool rawOpacity) {
+  const transfer::TransferTable& T = *P.table;
   const float x = P.bins.position(s);
   const int i = int(x), i1 = std::min(i + 1, P.bins.count - 1);
   const float f = x - float(i);
-  const transfer::TransferTable& T = *P.table;
   const transfer::TableEntry &e0 = T.entries()[i], &e1 = T.entries()[i1];
-  const float a = lerp(T.rawAlpha()[i], T.rawAlpha()[i1], f);
-  out[0] = lerp(e0.r, e1.r, f) * a;
-  out[1] = lerp(e0.g, e1.g, f) * a;
-  out[2] = lerp(e0.b, e1.b, f) * a;
-  out[3] = a;
+  Classified c;
+  c.a = rawOpacity ? lerp(T.rawAlpha()[i], T.rawAlpha()[i1], f) : lerp(e0.a, e1.a, f);
+  c.rgb[0] = lerp(e0.r, e1.r, f);
+  c.rgb[1] = lerp(e0.g, e1.g, f);
+  c.rgb[2] = lerp(e0.b, e1.b, f);
+  return c;
+}
+
+// Classifies the extreme / mean scalar of a MIP / MinIP / average ray (no opacity correction): the
+// premultiplied pixel.
+inline void classifyOnce(const KernelParams& P, float s, float out[4]) {
+  const Classified c = classify(P, s, true);
+  for (int i = 0; i < 3; ++i) out[i] = c.rgb[i] * c.a;
+  out[3] = c.a;
+}
+
+// Gradient opacity and shading of a classified sample from its world-space gradient gw (|gw|^2 = g2);
+// returns false when the sample ends up transparent. The contract's functions (RenderContract.h):
+// correctOpacity after the gradient-opacity factor, shadeColor with the specular table.
+inline bool gradientStage(const KernelParams& P, const RayState& r, const glm::vec3& gw, Classified& c) {
+  const float g2 = gw.x * gw.x + gw.y * gw.y + gw.z * gw.z;
+  if (P.gradientOpacity) {
+    const float gm = std::sqrt(g2);
+    const float gx = std::min(gm * P.table->gradientOpacityScale(), float(P.table->gradientOpacitySize() - 1));
+    c.a *= tableLookup(P.table->gradientOpacity(), P.table->gradientOpacitySize(), gx);
+    c.a = correctOpacity(c.a, P.stepOverUnit);
+    if (!(c.a > 0.0f)) return false;
+  }
+  if (P.shading && g2 >= P.unshadedGradient2) {
+    const float ndl = std::min(1.0f, std::abs(gw.x * r.light.x + gw.y * r.light.y + gw.z * r.light.z) / std::sqrt(g2));
+    shadeColor(c.rgb, ndl, P.ambient, P.diffuse, P.specular,
+               [&](float x) { return tableLookup(P.specularPow, 1025, x * 1024.0f); });
+  }
+  return true;
+}
+
+// The integrators, one per blend mode. Composite returns true when the ray terminates.
+inline float depthOf(const KernelParams& P, const RayState& r, std::int64_t n) {
+  return float(double(r.nBase + n) * P.sampleDistance);
+}
+inline bool composite(const KernelParams& P, RayState& r, std::int64_t n, const Classified& c) {
+  const float wgt = (1.0f - r.rgba[3]) * c.a;
+  r.rgba[0] += wgt * c.rgb[0];
+  r.rgba[1] += wgt * c.rgb[1];
+  r.rgba[2] += wgt * c.rgb[2];
+  r.rgba[3] += wgt;
+  if (r.depth == std::numeric_limits<float>::infinity()) r.depth = depthOf(P, r, n);
+  return r.rgba[3] >= P.terminationThreshold;
+}
+template <BlendMode Mode>
+inline void extreme(const KernelParams& P, RayState& r, std::int64_t n, float s) {
+  const bool better = Mode == BlendMode::Maximum ? s > r.extreme : s < r.extreme;
+  if (r.count == 0 || better) {
+    r.extreme = s;
+    r.depth = depthOf(P, r, n);
+  }
+  r.count = 1;
+}
+inline void average(const KernelParams& P, RayState& r, std::int64_t n, float s) {
+  if (r.count == 0) r.depth = depthOf(P, r, n);
+  r.sum += double(s);
+  ++r.count;
 }
 
 }  // namespace kernel
 
 // Marches every ray queued at brick b (all workers' queues) until it leaves the brick or ends; rays
-// leaving are routed to their next brick in this worker's queues.
+// leaving are routed to their next brick in this worker's queues. Per ray: its run [n, end) in the
+// brick (exitBrick, once); per sample: position and cell, traversal skips (octree node, invisible
+// cell), corner fetch (once per cell), then the stages above.
 template <typename T, bool Linear, bool Gradient, BlendMode Mode, typename Estimator = CentralDifferences>
 void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
   using namespace kernel;
@@ -291,16 +375,13 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
   const glm::ivec3 bc = P.layout->brickCoord(b);
   const glm::ivec3 brickOrigin = bc << P.shift;
   // Transparent bricks are only visited with skipping off; fully visible ones need no tests at all.
-  const bool composite = Mode == BlendMode::Composite;
-  const bool nodeSkipping = composite && P.brickSkipping && P.brickClass[b] == kBrickMixed;
-  const bool cellTests = composite && P.cellCache && P.brickClass[b] != kBrickVisible;
+  constexpr bool isComposite = Mode == BlendMode::Composite;
+  const bool nodeSkipping = isComposite && P.brickSkipping && P.brickClass[b] == kBrickMixed;
+  const bool cellTests = isComposite && P.cellCache && P.brickClass[b] != kBrickVisible;
   const bool cellOrNodeTests = nodeSkipping || cellTests;
   const std::uint8_t* leafClass = P.leafClass + b * std::size_t(P.leafSide * P.leafSide * P.leafSide);
   const std::size_t brickBase = b * P.brickVoxels;
   const int B = P.brickSize;
-  const transfer::TableEntry* table = P.table->entries();
-  const float* rawAlpha = P.table->rawAlpha();
-  const int tableSize = P.bins.count;
   const std::uint64_t* cellBits = nullptr;
   std::uint64_t* cellBitsW = nullptr;
   if (cellTests) cellBits = P.cells->read(b);
@@ -327,19 +408,20 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
       const std::int64_t end = exitBrick(P, r, n, b);
       TESSERA_DCHECK(end > n);
       for (; n < end; ++n) {
+        // Position and cell.
         const glm::vec3 p = samplePosition(P, r, n);
         const glm::ivec3 base = cellBase(P, p);
         TESSERA_DCHECK((base >> P.shift) == bc);
         const glm::ivec3 local = base & P.mask;
         const int cell = local.x + B * (local.y + B * local.z);
+        // Traversal skips (composite): the octree leaf holding the cell, classified once per leaf the
+        // ray enters - transparent leaves are jumped over with their largest transparent ancestor,
+        // fully visible ones need no cell test - then the cell invisibility bit.
         bool newCell = false;
-        if constexpr (Mode == BlendMode::Composite) {
+        if constexpr (isComposite) {
           if (cellOrNodeTests && cell != lastCell) {
             lastCell = cell;
             lastInvisible = false;
-            // The octree leaf holding the cell, classified once per leaf the ray enters: transparent
-            // leaves are jumped over (with their largest transparent ancestor), fully visible ones
-            // need no cell test.
             const glm::ivec3 lx = local >> P.leafShift;
             const int leaf = lx.x + P.leafSide * (lx.y + P.leafSide * lx.z);
             if (leaf != lastLeaf) {
@@ -368,6 +450,7 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
             continue;
           }
         }
+        // Corner fetch through the 8-neighbourhood table, once per cell.
         const std::size_t cellAddress = brickBase + std::size_t(cell);
         if (cell != loadedCell) {
           off = &P.layout->cellOffsets(volume::BrickLayout::cellCase(local.x, local.y, local.z, P.mask));
@@ -375,7 +458,9 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
           loadedCell = cell;
           gradientsLoaded = false;
         }
-        if constexpr (Mode == BlendMode::Composite) {
+        // A cell entered for the first time: the exact invisibility test (opacity zero over the
+        // interval of its 8 corners), remembered in the cell cache.
+        if constexpr (isComposite) {
           if (newCell) {
             float lo = v[0], hi = v[0];
             for (int c = 1; c < 8; ++c) {
@@ -393,40 +478,17 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
           }
         }
         const glm::vec3 f = p - glm::vec3(base);
-        float s;
         int nearest = 0;
-        if constexpr (Linear) {
-          const float c00 = lerp(v[0], v[1], f.x), c10 = lerp(v[2], v[3], f.x);
-          const float c01 = lerp(v[4], v[5], f.x), c11 = lerp(v[6], v[7], f.x);
-          s = lerp(lerp(c00, c10, f.y), lerp(c01, c11, f.y), f.z);
-        } else {
-          nearest = int(f.x >= 0.5f) | (int(f.y >= 0.5f) << 1) | (int(f.z >= 0.5f) << 2);
-          s = v[nearest];
-        }
+        const float s = reconstruct<Linear>(v, f, nearest);
         ++W.counters.samples;
 
         if constexpr (Mode == BlendMode::Maximum || Mode == BlendMode::Minimum) {
-          const bool better = Mode == BlendMode::Maximum ? s > r.extreme : s < r.extreme;
-          if (r.count == 0 || better) {
-            r.extreme = s;
-            r.depth = float(double(r.nBase + n) * P.sampleDistance);
-          }
-          r.count = 1;
-          continue;
+          extreme<Mode>(P, r, n, s);
         } else if constexpr (Mode == BlendMode::Average) {
-          if (r.count == 0) r.depth = float(double(r.nBase + n) * P.sampleDistance);
-          r.sum += double(s);
-          ++r.count;
-          continue;
+          average(P, r, n, s);
         } else {
-          const float x = P.bins.position(s);
-          const int ti = int(x), ti1 = std::min(ti + 1, tableSize - 1);
-          const float tf = x - float(ti);
-          float a = Gradient && P.gradientOpacity ? lerp(rawAlpha[ti], rawAlpha[ti1], tf)
-                                                  : lerp(table[ti].a, table[ti1].a, tf);
-          if (!(a > 0.0f)) continue;
-          float rgb[3] = {lerp(table[ti].r, table[ti1].r, tf), lerp(table[ti].g, table[ti1].g, tf),
-                          lerp(table[ti].b, table[ti1].b, tf)};
+          Classified c = classify(P, s, Gradient && P.gradientOpacity);
+          if (!(c.a > 0.0f)) continue;
           if constexpr (Gradient) {
             ++W.counters.samplesShaded;
             glm::vec3 gi;
@@ -439,30 +501,9 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
             } else {
               gi = cornerGradient<Estimator>(P, W, data, cellAddress, *off, base, local, nearest);
             }
-            const glm::vec3 gw = toWorld(P.gradientToWorld, gi);
-            const float g2 = gw.x * gw.x + gw.y * gw.y + gw.z * gw.z;
-            if (P.gradientOpacity) {
-              const float gm = std::sqrt(g2);
-              const float gx = std::min(gm * P.table->gradientOpacityScale(), float(P.table->gradientOpacitySize() - 1));
-              a *= tableLookup(P.table->gradientOpacity(), P.table->gradientOpacitySize(), gx);
-              a = a >= 1.0f ? 1.0f : 1.0f - std::pow(1.0f - a, P.stepOverUnit);
-              if (!(a > 0.0f)) continue;
-            }
-            if (P.shading && g2 >= P.unshadedGradient2) {
-              const float ndl = std::min(1.0f, std::abs(gw.x * r.light.x + gw.y * r.light.y + gw.z * r.light.z) / std::sqrt(g2));
-              const float diffuse = P.ambient + P.diffuse * ndl;
-              const float spec = P.specular * tableLookup(P.specularPow, 1025, ndl * 1024.0f);
-              for (float& c : rgb) c = std::clamp(c * diffuse + spec, 0.0f, 1.0f);
-            }
+            if (!gradientStage(P, r, toWorld(P.gradientToWorld, gi), c)) continue;
           }
-          const float wgt = (1.0f - r.rgba[3]) * a;
-          r.rgba[0] += wgt * rgb[0];
-          r.rgba[1] += wgt * rgb[1];
-          r.rgba[2] += wgt * rgb[2];
-          r.rgba[3] += wgt;
-          if (r.depth == std::numeric_limits<float>::infinity())
-            r.depth = float(double(r.nBase + n) * P.sampleDistance);
-          if (r.rgba[3] >= P.terminationThreshold) {
+          if (kernel::composite(P, r, n, c)) {
             terminated = true;
             ++W.counters.raysTerminatedEarly;
             break;
