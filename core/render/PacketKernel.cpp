@@ -174,7 +174,8 @@ struct alignas(64) LaneState {
 };
 
 template <typename T, bool Gradient, BlendMode Mode>
-void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
+void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit, int w) {
+  const std::size_t b = visit.brick;
   using namespace kernel;
   const DF df;
   const DI di;
@@ -214,7 +215,9 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
   ++W.counters.brickVisits;
 
   LaneState S;
-  std::size_t queueWorker = 0, queueIndex = 0;
+  // The visit's queue entries [visit.begin, visit.end) in worker order: the current worker's queue,
+  // the entry in it, and how many entries of the brick come before that queue.
+  std::size_t queueWorker = 0, queueIndex = 0, queueFirst = 0, taken = visit.begin;
   auto park = [&](int l) {
     S.id[l] = -1;
     S.n[l] = 0;
@@ -232,9 +235,11 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
   };
   // Takes the next ray of the brick's queues into lane l (or parks it when they are empty).
   auto fill = [&](int l) {
-    while (queueWorker < std::size_t(P.workers)) {
+    while (taken < visit.end && queueWorker < std::size_t(P.workers)) {
       const std::vector<std::uint32_t>& q = P.queues[queueWorker * P.brickCount + b];
+      queueIndex = std::max(queueIndex, taken - queueFirst);
       if (queueIndex < q.size()) {
+        ++taken;
         const std::uint32_t id = q[queueIndex++];
         // The state of a ray a few places on is fetched while this one marches (it was written back
         // at another brick, often long ago).
@@ -262,6 +267,7 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
         S.lastCell[l] = -1;
         return;
       }
+      queueFirst += q.size();
       ++queueWorker;
       queueIndex = 0;
     }
@@ -290,7 +296,7 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
     std::int64_t m = S.n[l];
     const std::int64_t end = S.end[l];
     bool left = false;
-    for (; m < end; ++m) {
+    for (; m < end && cellBits; ++m) {  // a shared visit may have no bits at all
       const glm::ivec3 base = cellBase(P, samplePosition(P, r, m));
       left = (base >> shift) != brickCoord;
       if (left) break;
@@ -418,12 +424,14 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
           const VI cLo = hn::GatherIndex(di, counts, binLo), cHi = hn::GatherIndex(di, counts, hn::Add(binHi, oneI));
           const MF transparent = hn::And(testCell, hn::RebindMask(df, hn::Eq(cLo, cHi)));
           const std::uint32_t bits = laneBits(df, transparent);
-          if (bits) {
+          if (bits && !visit.shared) {
             if (!cellBitsW) cellBits = cellBitsW = P.cells->write(b);
             alignas(64) std::int32_t cellLane[kMaxLanes];
             hn::Store(cell, di, cellLane);
             forEachLane(bits, [&](int l) { CellCache::set(cellBitsW, cellLane[l]); });
             W.counters.cellsMarkedInvisible += std::size_t(__builtin_popcount(bits));
+          }
+          if (bits) {
             skipBits |= bits;
             sampling = hn::AndNot(transparent, sampling);
           }
@@ -582,7 +590,6 @@ void marchPacket(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
     forEachLane(terminateBits, [&](int l) { retire(l, true); });
     forEachLane(retireBits & ~terminateBits, [&](int l) { retire(l, false); });
   }
-  for (int qw = 0; qw < P.workers; ++qw) P.queues[std::size_t(qw) * P.brickCount + b].clear();
 }
 
 template <typename T>

@@ -28,7 +28,8 @@ namespace tessera::render {
 
 struct KernelParams;
 struct WorkerState;
-using MarchFn = void (*)(const KernelParams&, WorkerState&, std::size_t brick, int worker);
+struct BrickVisit;
+using MarchFn = void (*)(const KernelParams&, WorkerState&, const BrickVisit&, int worker);
 
 // The packet kernel for this frame on `isa` (Avx2 or Avx512, supported by the CPU), or nullptr where
 // the packet kernels do not cover the case (the caller uses the scalar kernel).

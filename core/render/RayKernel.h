@@ -104,6 +104,16 @@ struct KernelParams {
   int workers = 1;
 };
 
+// One unit of traversal work: the rays of `brick` at positions [begin, end) of its queues taken in
+// worker order. A brick whose list has fewer bricks than there are workers is split into several
+// visits that run at once (`shared`): they only read the brick's cell invisibility bits (a transparent
+// cell is still skipped, just not remembered), so no two workers write the same memory.
+struct BrickVisit {
+  std::size_t brick = 0;
+  std::size_t begin = 0, end = 0;
+  bool shared = false;
+};
+
 // Aligned so that two workers' counters and caches never share a cache line.
 struct alignas(64) WorkerState {
   FrameCounters counters;
@@ -364,13 +374,14 @@ inline void average(const KernelParams& P, RayState& r, std::int64_t n, float s)
 
 }  // namespace kernel
 
-// Marches every ray queued at brick b (all workers' queues) until it leaves the brick or ends; rays
-// leaving are routed to their next brick in this worker's queues. Per ray: its run [n, end) in the
+// Marches the rays of one visit (BrickVisit) until each leaves the brick or ends; rays leaving are
+// routed to their next brick in this worker's queues. The caller clears the brick's queues. Per ray: its run [n, end) in the
 // brick (exitBrick, once); per sample: position and cell, traversal skips (octree node, invisible
 // cell), corner fetch (once per cell), then the stages above.
 template <typename T, bool Linear, bool Gradient, BlendMode Mode, typename Estimator = CentralDifferences>
-void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
+void marchBrick(const KernelParams& P, WorkerState& W, const BrickVisit& visit, int w) {
   using namespace kernel;
+  const std::size_t b = visit.brick;
   const T* data = static_cast<const T*>(P.data);
   const glm::ivec3 bc = P.layout->brickCoord(b);
   const glm::ivec3 brickOrigin = bc << P.shift;
@@ -388,9 +399,16 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
   if (Gradient && P.gradientCache) W.gradients.beginBrick();
   ++W.counters.brickVisits;
 
-  for (int qw = 0; qw < P.workers; ++qw) {
-    std::vector<std::uint32_t>& queue = P.queues[std::size_t(qw) * P.brickCount + b];
-    for (const std::uint32_t id : queue) {
+  std::size_t position = 0;  // of the queue entry in the brick's queues taken in worker order
+  for (int qw = 0; qw < P.workers && position < visit.end; ++qw) {
+    const std::vector<std::uint32_t>& queue = P.queues[std::size_t(qw) * P.brickCount + b];
+    const std::size_t first = position;
+    position += queue.size();
+    if (position <= visit.begin) continue;
+    const std::size_t from = visit.begin > first ? visit.begin - first : 0;
+    const std::size_t to = std::min(queue.size(), visit.end - first);
+    for (std::size_t qi = from; qi < to; ++qi) {
+      const std::uint32_t id = queue[qi];
       RayState& r = P.rays[id];
       int lastCell = -1;  // cell whose invisibility was last decided
       bool lastInvisible = false;
@@ -468,9 +486,11 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
               hi = std::max(hi, v[c]);
             }
             if (P.table->transparent(P.bins.lowBin(lo), P.bins.highBin(hi))) {
-              if (!cellBitsW) cellBits = cellBitsW = P.cells->write(b);
-              CellCache::set(cellBitsW, cell);
-              ++W.counters.cellsMarkedInvisible;
+              if (!visit.shared) {
+                if (!cellBitsW) cellBits = cellBitsW = P.cells->write(b);
+                CellCache::set(cellBitsW, cell);
+                ++W.counters.cellsMarkedInvisible;
+              }
               ++W.counters.skippedByCellCache;
               lastInvisible = true;
               continue;
@@ -517,7 +537,6 @@ void marchBrick(const KernelParams& P, WorkerState& W, std::size_t b, int w) {
       }
       route(P, W, id, brickOf(P, cellBase(P, samplePosition(P, r, n))), w);
     }
-    queue.clear();
   }
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <numeric>
 #include <limits>
 
 #include "core/render/BlockOrder.h"
@@ -21,6 +22,10 @@
 namespace tessera::render {
 
 namespace {
+
+// A split brick's visits hold at least this many rays (each visit has its own fixed costs: lanes
+// filled and drained, a gradient grid filled).
+constexpr std::size_t kMinRaysPerVisit = 256;
 
 template <typename T, bool Linear>
 MarchFn selectForBlend(BlendMode mode, bool gradient) {
@@ -314,12 +319,37 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   P.rays = rays.data();
   const glm::dvec3 O = geo.origin;
   const bool anyRays = anyBox && !allTransparent;
+  // Pixels outside the bounding rectangle of the sampling box's projected corners (one pixel of
+  // margin) provably miss it and need no set-up - when every corner is in front of a perspective eye
+  // (a parallel projection maps every point). Their rays would be clipped away: nothing changes.
+  double cullX0 = -1e300, cullX1 = 1e300, cullY0 = -1e300, cullY1 = 1e300;
+  if (anyRays) {
+    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+    bool valid = true;
+    for (int c = 0; c < 8; ++c) {
+      const glm::dvec3 index(c & 1 ? boxHi.x : boxLo.x, c & 2 ? boxHi.y : boxLo.y, c & 4 ? boxHi.z : boxLo.z);
+      const glm::dvec3 q = gen.project(O + M * index);
+      valid = valid && (gen.parallel() || q.z > 0.0) && std::isfinite(q.x) && std::isfinite(q.y);
+      for (int a = 0; a < 2; ++a) {
+        lo[a] = std::min(lo[a], q[a]);
+        hi[a] = std::max(hi[a], q[a]);
+      }
+    }
+    if (valid) {
+      cullX0 = lo[0] - 1.0;
+      cullX1 = hi[0] + 1.0;
+      cullY0 = lo[1] - 1.0;
+      cullY1 = hi[1] + 1.0;
+    }
+  }
   pool->parallelFor(std::size_t(rh), [&](int w, std::size_t j) {
     WorkerState& W = workers[w];
     for (int i = 0; i < rw; ++i) {
       const std::uint32_t id = std::uint32_t(j * rw + i);
       traced[id] = 0;
       if (!anyRays) continue;
+      const double px = (i + 0.5) * k, py = (double(j) + 0.5) * k;
+      if (px < cullX0 || px > cullX1 || py < cullY0 || py > cullY1) continue;
       const Ray ray = gen.ray((i + 0.5) * k, (double(j) + 0.5) * k);
       const glm::dvec3 o = Minv * (ray.origin - O), d = Minv * ray.direction;
       double t0, t1;
@@ -370,6 +400,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
     // Bricks with rays, busiest first: handed out dynamically, that balances the workers (longest
     // processing time first) without changing any ray's arithmetic.
     std::vector<std::pair<std::size_t, std::uint32_t>> active;
+    std::vector<BrickVisit> visits;
     const std::size_t W = workers.size();
     for (int l = 0; l < order.listCount(); ++l) {
       if (abort && abort()) {
@@ -386,7 +417,19 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
         if (n) active.emplace_back(n, b);
       }
       if (W > 1) std::sort(active.begin(), active.end(), std::greater<>());
-      pool->parallelFor(active.size(), [&](int w, std::size_t i) { march(P, workers[w], active[i].second, w); });
+      // A list of fewer bricks than workers (small volumes; the eye's own brick) would leave workers
+      // idle: its bricks are split into visits of about equal ray counts that run at once.
+      visits.clear();
+      const std::size_t listRays = std::accumulate(active.begin(), active.end(), std::size_t(0),
+                                                   [](std::size_t a, const auto& x) { return a + x.first; });
+      const bool split = W > 1 && active.size() < W && listRays >= kMinRaysPerVisit * 2;
+      for (const auto& [n, b] : active) {
+        const std::size_t parts = split ? std::clamp<std::size_t>(n / kMinRaysPerVisit, 1, 2 * W) : 1;
+        for (std::size_t p = 0; p < parts; ++p) visits.push_back({b, n * p / parts, n * (p + 1) / parts, parts > 1});
+      }
+      pool->parallelFor(visits.size(), [&](int w, std::size_t i) { march(P, workers[w], visits[i], w); });
+      for (const auto& a : active)
+        for (std::size_t w = 0; w < W; ++w) queues[w * layout.brickCount() + a.second].clear();
     }
   }
   stats.timings.traversalMs = stage.ms();

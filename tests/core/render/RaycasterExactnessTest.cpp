@@ -185,3 +185,38 @@ TEST(Exactness, CameraInsideAndCropped) {
 
 }  // namespace
 }  // namespace tessera::render
+
+namespace tessera::render {
+namespace {
+
+// A small volume has block lists of fewer bricks than workers: its bricks are split into visits that
+// run at once (reading, not writing, the cell cache). Same image as one thread, on every path.
+TEST(Exactness, SmallVolumeSplitsBricksAcrossWorkers) {
+  const auto vol = testing::fixture("sphere", {40, 40, 40}, volume::VoxelType::UInt8);
+  const View view = orbitView(vol->geometry(), 25.0, 15.0, false, 128);
+  for (Isa isa : paths())
+    for (bool shaded : {false, true}) {
+      Appearance a = appearance(shaded, 0.5);
+      EngineOptions o;
+      o.isa = isa;
+      o.threads = 1;
+      Raycaster one(o);
+      one.setVolume(vol);
+      one.setTransferFunction(testing::bandTF(60, 250));
+      const Image ref = one.render(a, view);
+      const std::uint64_t visitsAlone = one.lastStats().counters.brickVisits;
+      for (int threads : {2, 7}) {
+        o.threads = threads;
+        Raycaster many(o);
+        many.setVolume(vol);
+        many.setTransferFunction(testing::bandTF(60, 250));
+        for (int frame = 0; frame < 2; ++frame)  // the second frame reads the cells the first marked
+          expectIdentical(ref, many.render(a, view),
+                          std::string(isaName(isa)) + " threads " + std::to_string(threads) + " frame " + std::to_string(frame));
+        EXPECT_GT(many.lastStats().counters.brickVisits, visitsAlone) << "bricks were not split";
+      }
+    }
+}
+
+}  // namespace
+}  // namespace tessera::render
