@@ -12,6 +12,10 @@
 // -ffp-contract=off). For B = 32: 3 x 33^3 floats = 431 KB of gradients and 168 KB of scratch per
 // worker. Filled lazily, at the first sample of a brick visit that needs a gradient, by fillGrid in
 // PacketKernel.cpp (compiled per instruction set there, so the loops vectorise to the path's width).
+// Measured against taking the first K shaded samples of a visit from the lazy GradientCache lane by
+// lane (CT head, one thread, AVX-512, tessera-render --stats): filling at once was fastest for every K
+// tried - bone 512^2 at 1 mm 77 ms (K = 0), 80 (512), 89 (4096), 87 (never fill); soft tissue 768^2 at
+// 0.5 mm 329, 345, 339, 394 ms - so the packet kernels always fill.
 #include <cstddef>
 #include <vector>
 
