@@ -36,6 +36,13 @@ bool isaSupported(Isa isa) {
   return false;
 }
 
+std::vector<Isa> supportedIsas() {
+  std::vector<Isa> out = {Isa::Scalar};
+  for (Isa i : {Isa::Avx2, Isa::Avx512})
+    if (isaSupported(i)) out.push_back(i);
+  return out;
+}
+
 Isa bestIsa() {
   if (isaSupported(Isa::Avx512)) return Isa::Avx512;
   if (isaSupported(Isa::Avx2)) return Isa::Avx2;

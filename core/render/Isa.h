@@ -10,6 +10,7 @@
 // benchmarks, never for correctness. TESSERA_ISA=scalar|avx2|avx512 in the environment forces one
 // when the options say auto.
 #include <string>
+#include <vector>
 
 namespace tessera::render {
 
@@ -19,6 +20,7 @@ const char* isaName(Isa isa);  // "auto", "scalar", "avx2", "avx512"
 // Parses a name; throws util::Error (naming `where`) for anything else.
 Isa parseIsa(const std::string& name, const std::string& where);
 bool isaSupported(Isa isa);  // Auto and Scalar always
+std::vector<Isa> supportedIsas();  // the kernel paths this CPU runs: Scalar first, then the wider ones
 Isa bestIsa();               // the widest supported path
 // What a frame with `requested` runs on: Auto becomes TESSERA_ISA (if set) or bestIsa(). Throws
 // util::Error when the requested (or environment's) path is not supported by this CPU.

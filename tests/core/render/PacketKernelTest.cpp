@@ -23,9 +23,8 @@ using testing::appearance;
 using testing::orbitView;
 
 std::vector<Isa> vectorIsas() {
-  std::vector<Isa> out;
-  for (Isa i : {Isa::Avx2, Isa::Avx512})
-    if (isaSupported(i)) out.push_back(i);
+  std::vector<Isa> out = supportedIsas();
+  out.erase(out.begin());  // the scalar kernel is what they are compared with
   return out;
 }
 

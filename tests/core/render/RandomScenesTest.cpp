@@ -140,9 +140,7 @@ bool checkScene(std::uint64_t seed) {
   RandomScene r = makeScene(seed);
   // The fast engine runs on one of the CPU's kernel paths (by seed), the plain one on the scalar
   // kernel without accelerations: every path must match it bit for bit.
-  std::vector<Isa> paths = {Isa::Scalar};
-  for (Isa i : {Isa::Avx2, Isa::Avx512})
-    if (isaSupported(i)) paths.push_back(i);
+  const std::vector<Isa> paths = supportedIsas();
   r.scene.engine.isa = paths[seed % paths.size()];
   const io::Scene& s = r.scene;
   EngineOptions off = s.engine;

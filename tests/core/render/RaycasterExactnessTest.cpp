@@ -55,12 +55,7 @@ void expectIdentical(const Image& a, const Image& b, const std::string& what) {
 }
 
 // Every test below runs on every kernel path this CPU supports (scalar, AVX2, AVX-512).
-std::vector<Isa> paths() {
-  std::vector<Isa> out = {Isa::Scalar};
-  for (Isa i : {Isa::Avx2, Isa::Avx512})
-    if (isaSupported(i)) out.push_back(i);
-  return out;
-}
+std::vector<Isa> paths() { return supportedIsas(); }
 
 class Exactness : public ::testing::TestWithParam<std::tuple<int, bool, Isa>> {};
 
