@@ -304,7 +304,38 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   }
 
   const RayGenerator gen(view.camera, view.width, view.height);
-  const bool entryPoints = options.entryPoints && composite && anyBox && !allTransparent;
+  const glm::dvec3 O = geo.origin;
+  // Pixels outside the bounding rectangle of the sampling box's projected corners (one pixel of
+  // margin) provably miss it and need no set-up - when every corner is in front of a perspective eye
+  // (a parallel projection maps every point) - and so does every pixel when the whole box lies behind
+  // the eye plane. Their rays would be clipped away: nothing changes.
+  double cullX0 = -1e300, cullX1 = 1e300, cullY0 = -1e300, cullY1 = 1e300;
+  bool allCulled = false;
+  if (anyBox && !allTransparent) {
+    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+    bool valid = true, behind = true;
+    for (int c = 0; c < 8; ++c) {
+      const glm::dvec3 index(c & 1 ? boxHi.x : boxLo.x, c & 2 ? boxHi.y : boxLo.y, c & 4 ? boxHi.z : boxLo.z);
+      const glm::dvec3 q = gen.project(O + M * index);
+      valid = valid && (gen.parallel() || q.z > 0.0) && std::isfinite(q.x) && std::isfinite(q.y);
+      behind = behind && q.z < 0.0;
+      for (int a = 0; a < 2; ++a) {
+        lo[a] = std::min(lo[a], q[a]);
+        hi[a] = std::max(hi[a], q[a]);
+      }
+    }
+    if (behind) {  // wholly behind the eye plane: rays only go forward (t >= 0), every one misses
+      cullX0 = cullY0 = 1e300;
+      cullX1 = cullY1 = -1e300;
+      allCulled = true;
+    } else if (valid) {
+      cullX0 = lo[0] - 1.0;
+      cullX1 = hi[0] + 1.0;
+      cullY0 = lo[1] - 1.0;
+      cullY1 = hi[1] + 1.0;
+    }
+  }
+  const bool entryPoints = options.entryPoints && composite && anyBox && !allTransparent && !allCulled;
   if (entryPoints) {
     entry.compute(*bricked, geo, *table, brickClass, boxLo, boxHi, gen, k, rw, rh, *pool);
     stats.counters.entryNodesProjected = entry.nodesProjected();
@@ -317,31 +348,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   rays.resize(pixels);
   traced.resize(pixels);
   P.rays = rays.data();
-  const glm::dvec3 O = geo.origin;
   const bool anyRays = anyBox && !allTransparent;
-  // Pixels outside the bounding rectangle of the sampling box's projected corners (one pixel of
-  // margin) provably miss it and need no set-up - when every corner is in front of a perspective eye
-  // (a parallel projection maps every point). Their rays would be clipped away: nothing changes.
-  double cullX0 = -1e300, cullX1 = 1e300, cullY0 = -1e300, cullY1 = 1e300;
-  if (anyRays) {
-    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
-    bool valid = true;
-    for (int c = 0; c < 8; ++c) {
-      const glm::dvec3 index(c & 1 ? boxHi.x : boxLo.x, c & 2 ? boxHi.y : boxLo.y, c & 4 ? boxHi.z : boxLo.z);
-      const glm::dvec3 q = gen.project(O + M * index);
-      valid = valid && (gen.parallel() || q.z > 0.0) && std::isfinite(q.x) && std::isfinite(q.y);
-      for (int a = 0; a < 2; ++a) {
-        lo[a] = std::min(lo[a], q[a]);
-        hi[a] = std::max(hi[a], q[a]);
-      }
-    }
-    if (valid) {
-      cullX0 = lo[0] - 1.0;
-      cullX1 = hi[0] + 1.0;
-      cullY0 = lo[1] - 1.0;
-      cullY1 = hi[1] + 1.0;
-    }
-  }
   pool->parallelFor(std::size_t(rh), [&](int w, std::size_t j) {
     WorkerState& W = workers[w];
     for (int i = 0; i < rw; ++i) {

@@ -215,3 +215,31 @@ TEST(Exactness, SmallVolumeSplitsBricksAcrossWorkers) {
 
 }  // namespace
 }  // namespace tessera::render
+
+namespace tessera::render {
+namespace {
+
+// A volume wholly behind the eye: every ray misses, so the frame sets up no ray and projects no
+// entry-point node (and shows nothing).
+TEST(Exactness, VolumeBehindTheEyeNeedsNoRays) {
+  const Scene s = scenes()[0];
+  const auto vol = s.volume();
+  for (bool parallel : {false, true}) {
+    View view = orbitView(vol->geometry(), 0.0, 0.0, parallel, 64);
+    const glm::dvec3 away = glm::normalize(view.camera.focalPoint - view.camera.position);
+    view.camera.position = vol->geometry().centre() + 400.0 * away;  // past the volume, looking on
+    view.camera.focalPoint = view.camera.position + away;
+    EngineOptions o;
+    o.threads = 2;
+    Raycaster rc(o);
+    rc.setVolume(vol);
+    rc.setTransferFunction(s.tf());
+    const Image img = rc.render(appearance(true, 1.0), view);
+    EXPECT_EQ(rc.lastStats().counters.rays, 0u);
+    EXPECT_EQ(rc.lastStats().counters.entryNodesProjected, 0u);
+    for (float v : img.rgba) ASSERT_EQ(v, 0.0f);
+  }
+}
+
+}  // namespace
+}  // namespace tessera::render
