@@ -320,16 +320,19 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
   const VI binTopI = hn::Set(di, P.bins.count - 1);
   const int gside = grid.side(), gplane = gside * gside;
 
+  // One axis of the lanes' lattice positions at sample index k (kernel::samplePosition: origin + k step,
+  // clamped to the volume); the cell is its truncation clamped to the last cell (kernel::cellBase).
+  auto position = [&](VF k, const float* origin, const float* step, VF top) {
+    return hn::Min(hn::Max(hn::Add(hn::Load(df, origin), hn::Mul(k, hn::Load(df, step))), zero), top);
+  };
+
   for (;;) {
     const MF active = hn::RebindMask(df, hn::Not(hn::Lt(hn::Load(di, S.id), hn::Zero(di))));
     if (hn::AllFalse(df, active)) break;
     std::uint32_t retireBits = 0, terminateBits = 0, skipBits = 0;
     const VI n = hn::Load(di, S.n);
     const VF k = hn::ConvertTo(df, n);
-    // Position on the lattice (kernel::samplePosition) and cell (kernel::cellBase).
-    const VF px = hn::Min(hn::Max(hn::Add(hn::Load(df, S.ox), hn::Mul(k, hn::Load(df, S.sx))), zero), maxX);
-    const VF py = hn::Min(hn::Max(hn::Add(hn::Load(df, S.oy), hn::Mul(k, hn::Load(df, S.sy))), zero), maxY);
-    const VF pz = hn::Min(hn::Max(hn::Add(hn::Load(df, S.oz), hn::Mul(k, hn::Load(df, S.sz))), zero), maxZ);
+    const VF px = position(k, S.ox, S.sx, maxX), py = position(k, S.oy, S.sy, maxY), pz = position(k, S.oz, S.sz, maxZ);
     const VI baseX = hn::Min(hn::ConvertTo(di, px), cellMaxX);
     const VI baseY = hn::Min(hn::ConvertTo(di, py), cellMaxY);
     const VI baseZ = hn::Min(hn::ConvertTo(di, pz), cellMaxZ);
@@ -574,9 +577,7 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
     forEachLane(terminateBits, [&](int l) { S.n[l] -= 1; });
     {
       const VF k1 = hn::ConvertTo(df, n1);
-      const VF qx = hn::Min(hn::Max(hn::Add(hn::Load(df, S.ox), hn::Mul(k1, hn::Load(df, S.sx))), zero), maxX);
-      const VF qy = hn::Min(hn::Max(hn::Add(hn::Load(df, S.oy), hn::Mul(k1, hn::Load(df, S.sy))), zero), maxY);
-      const VF qz = hn::Min(hn::Max(hn::Add(hn::Load(df, S.oz), hn::Mul(k1, hn::Load(df, S.sz))), zero), maxZ);
+      const VF qx = position(k1, S.ox, S.sx, maxX), qy = position(k1, S.oy, S.sy, maxY), qz = position(k1, S.oz, S.sz, maxZ);
       const auto sameX = hn::Eq(hn::ShiftRightSame(hn::Min(hn::ConvertTo(di, qx), cellMaxX), shift), brickX);
       const auto sameY = hn::Eq(hn::ShiftRightSame(hn::Min(hn::ConvertTo(di, qy), cellMaxY), shift), brickY);
       const auto sameZ = hn::Eq(hn::ShiftRightSame(hn::Min(hn::ConvertTo(di, qz), cellMaxZ), shift), brickZ);

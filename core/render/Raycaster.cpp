@@ -344,7 +344,8 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   }
 
   // Ray setup: clip to the sampling box, find the lattice range, apply the entry point, queue.
-  // Every state is rewritten below (in parallel, so first-touch page faults are shared out too).
+  // Each traced ray's state is rewritten below (in parallel, so first-touch page faults are shared
+  // out too); the others are marked untraced and left as they are.
   rays.resize(pixels);
   traced.resize(pixels);
   P.rays = rays.data();
@@ -357,13 +358,13 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
       if (!anyRays) continue;
       const double px = (i + 0.5) * k, py = (double(j) + 0.5) * k;
       if (px < cullX0 || px > cullX1 || py < cullY0 || py > cullY1) continue;
-      const Ray ray = gen.ray((i + 0.5) * k, (double(j) + 0.5) * k);
+      const Ray ray = gen.ray(px, py);
       const glm::dvec3 o = Minv * (ray.origin - O), d = Minv * ray.direction;
       double t0, t1;
       std::int64_t first, last;
       if (!clipToBox(o, d, boxLo, boxHi, t0, t1) || !clipToPlanes(ray.origin, ray.direction, view.clipPlanes, t0, t1))
         continue;
-      t1 = std::min(t1, depthLimitAt(view, (i + 0.5) * k, (double(j) + 0.5) * k));
+      t1 = std::min(t1, depthLimitAt(view, px, py));
       if (!sampleRange(t0, t1, dt, first, last)) continue;
       ++W.counters.rays;
       // Only the rays that sample anything get a state: the image already holds what a miss shows.

@@ -94,4 +94,11 @@ render::View parallelAlongZ(const glm::dvec3& centre, double distance, int size,
   return view;
 }
 
+void expectIdentical(const render::Image& a, const render::Image& b, const std::string& what) {
+  ASSERT_EQ(a.width, b.width);
+  EXPECT_TRUE(reference::identical(a, b)) << what << ": " << reference::differingPixels(a, b)
+                                          << " pixels differ, max abs " << reference::maxAbs(a, b);
+  EXPECT_EQ(a.depth, b.depth) << what << ": depth differs";
+}
+
 }  // namespace tessera::testing

@@ -49,6 +49,9 @@ render::Image renderEngine(const EngineCase& c, const render::EngineOptions& opt
 // The sum of all pixels' alpha.
 double totalAlpha(const render::Image& image);
 
+// Asserts two frames are bit-identical, colour and depth (the exactness tests' one criterion).
+void expectIdentical(const render::Image& a, const render::Image& b, const std::string& what);
+
 // A size x size parallel camera `distance` in front of `centre`, looking along +z, halfHeight mm high.
 render::View parallelAlongZ(const glm::dvec3& centre, double distance, int size, double halfHeight);
 

@@ -14,6 +14,7 @@
 #include "core/render/Raycaster.h"
 #include "core/util/Error.h"
 #include "tests/reference/ImageMetrics.h"
+#include "tests/support/EngineChecks.h"
 #include "tests/support/TestScenes.h"
 
 namespace tessera::render {
@@ -70,12 +71,7 @@ Image render(const Case& c, const View& view, EngineOptions o, BlendMode blend =
   return img;
 }
 
-void expectIdentical(const Image& a, const Image& b, const std::string& what) {
-  ASSERT_EQ(a.width, b.width);
-  EXPECT_TRUE(reference::identical(a, b)) << what << ": " << reference::differingPixels(a, b)
-                                          << " pixels differ, max abs " << reference::maxAbs(a, b);
-  EXPECT_EQ(a.depth, b.depth) << what << ": depth differs";
-}
+using testing::expectIdentical;
 
 class PacketKernel : public ::testing::TestWithParam<std::tuple<int, bool>> {};
 

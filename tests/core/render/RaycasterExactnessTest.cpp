@@ -8,6 +8,7 @@
 
 #include "core/render/Raycaster.h"
 #include "tests/reference/ImageMetrics.h"
+#include "tests/support/EngineChecks.h"
 #include "tests/support/TestScenes.h"
 
 namespace tessera::render {
@@ -47,12 +48,7 @@ Image renderWith(const Scene& s, const View& view, EngineOptions o, BlendMode bl
   return rc.render(a, view);
 }
 
-void expectIdentical(const Image& a, const Image& b, const std::string& what) {
-  ASSERT_EQ(a.width, b.width);
-  EXPECT_TRUE(reference::identical(a, b)) << what << ": " << reference::differingPixels(a, b)
-                                          << " pixels differ, max abs " << reference::maxAbs(a, b);
-  EXPECT_EQ(a.depth, b.depth) << what << ": depth differs";
-}
+using testing::expectIdentical;
 
 // Every test below runs on every kernel path this CPU supports (scalar, AVX2, AVX-512).
 std::vector<Isa> paths() { return supportedIsas(); }
