@@ -35,12 +35,24 @@ if(TESSERA_BUILD_TESTS)
                      COMMENT "Reading the shared DICOM test data with pydicom (the tests' independent reference)")
   add_custom_target(tessera_dicom_reference ALL DEPENDS ${TESSERA_DICOM_REFERENCE})
   add_dependencies(tessera_app_tests tessera_dicom_reference)
+  # Damaged and unusual DICOM files (issue 16's classes), written with pydicom from the shared files.
+  set(TESSERA_DICOM_FIXTURES ${CMAKE_BINARY_DIR}/test-data/dicom-fixtures)
+  add_custom_command(OUTPUT ${TESSERA_DICOM_FIXTURES}/stamp
+                     COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/app/io/dicom-fixtures.py
+                             ${PROJECT_SOURCE_DIR}/../shared/data ${TESSERA_DICOM_FIXTURES}
+                     COMMAND ${CMAKE_COMMAND} -E touch ${TESSERA_DICOM_FIXTURES}/stamp
+                     DEPENDS ${PROJECT_SOURCE_DIR}/tests/app/io/dicom-fixtures.py
+                     COMMENT "Writing the damaged DICOM fixtures (pydicom)")
+  add_custom_target(tessera_dicom_fixtures ALL DEPENDS ${TESSERA_DICOM_FIXTURES}/stamp)
+  add_dependencies(tessera_app_tests tessera_dicom_fixtures)
   target_include_directories(tessera_app_tests PRIVATE ${PROJECT_SOURCE_DIR} ${GDCM_INCLUDE_DIRS})
-  target_link_libraries(tessera_app_tests PRIVATE tessera_image tessera_export tessera_loaders OpenImageIO::OpenImageIO ZLIB::ZLIB
+  target_link_libraries(tessera_app_tests PRIVATE tessera_image tessera_export tessera_loaders tessera_dicom_decoder OpenImageIO::OpenImageIO ZLIB::ZLIB
                         VTK::IOImage VTK::CommonDataModel gdcmMSFF
                         GTest::gtest_main)
   target_compile_definitions(tessera_app_tests PRIVATE TESSERA_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
                              TESSERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                             TESSERA_DICOM_REFERENCE="${TESSERA_DICOM_REFERENCE}")
+                             TESSERA_DICOM_REFERENCE="${TESSERA_DICOM_REFERENCE}"
+                             TESSERA_DICOM_FIXTURES="${TESSERA_DICOM_FIXTURES}"
+                             TESSERA_DICOM_WORKER="$<TARGET_FILE:tessera-dicom-worker>")
   gtest_discover_tests(tessera_app_tests DISCOVERY_TIMEOUT 120)
 endif()

@@ -24,6 +24,16 @@ if(TESSERA_BUILD_TESTS)
   add_test(NAME tessera_render.gzip_nrrd
            COMMAND ${_run} "-DARGS=${_scenes}/lung-gzip-nrrd.json|-o|${_out}/lung.png|--stats"
                    "-DFILES=${_out}/lung.png" -DEXIT=0 "-DSTDOUT=512x512x48 int16" ${_script})
+  # DICOM that ends GDCM (an assertion inside the library) ends the worker process, not tessera-render:
+  # exit 1 with the file and the signal; a load that corrects something prints the warning.
+  set(_fixtures ${CMAKE_BINARY_DIR}/test-data/dicom-fixtures)
+  add_test(NAME tessera_render.dicom_gdcm_abort
+           COMMAND ${_run} "-DARGS=${_fixtures}/abort-rtdose-no-number-of-frames.json|-o|${_out}/abort.png"
+                   "-DNO_FILES=${_out}/abort.png" -DEXIT=1
+                   "-DSTDERR=abort-rtdose-no-number-of-frames\\.dcm: the DICOM decoder process \\(GDCM\\) aborted \\(SIGABRT\\)" ${_script})
+  add_test(NAME tessera_render.dicom_warnings
+           COMMAND ${_run} "-DARGS=${_fixtures}/j2k-signed-codestream-unsigned-header.json|-o|${_out}/j2k-signed.png"
+                   "-DFILES=${_out}/j2k-signed.png" -DEXIT=0 "-DSTDERR=warning: .*codestream is signed 14-bit" ${_script})
   # Every loader's input through a scene file: a DICOM folder (JPEG 2000), NIfTI, MetaImage written by
   # a test, and a raw type only the application's reader takes.
   add_test(NAME tessera_render.dicom_folder

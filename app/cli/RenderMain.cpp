@@ -328,7 +328,10 @@ int run(const Arguments& args) {
   applyEngineOverrides(args, scene.engine);
   const std::shared_ptr<const volume::Volume> volume =
       std::make_shared<const volume::Volume>(io::loadSceneVolume(scene, [](const io::VolumeSource& s) {
-        return loaders::readVolumeSource(s);  // every format the loaders read
+        loaders::LoadedVolume l = loaders::readVolumeSource(s);  // every format the loaders read
+        for (const std::string& w : l.warnings)  // what the loader corrected or assumed
+          std::fprintf(stderr, "tessera-render: warning: %s: %s\n", s.path.string().c_str(), w.c_str());
+        return std::move(*l.volume);
       }));
   const double loadMs = msSince(loadStart);
   if (!args.saveVolume.empty()) {

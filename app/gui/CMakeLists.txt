@@ -31,7 +31,9 @@ if(TESSERA_BUILD_TESTS)
     add_executable(gui_${name} ${src})
     target_link_libraries(gui_${name} PRIVATE tessera_gui Qt5::Test)
     target_compile_definitions(gui_${name} PRIVATE TESSERA_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
-                               TESSERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+                               TESSERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                               TESSERA_DICOM_FIXTURES="${CMAKE_BINARY_DIR}/test-data/dicom-fixtures")
+    add_dependencies(gui_${name} tessera_dicom_fixtures)  # app/CMakeLists.txt
     add_test(NAME Gui.${name} COMMAND ${PROJECT_SOURCE_DIR}/tests/plugins/with-xvfb.sh $<TARGET_FILE:gui_${name}>)
     set_tests_properties(Gui.${name} PROPERTIES LABELS gui TIMEOUT 300
                          ENVIRONMENT "QT_QPA_PLATFORM=xcb;TESSERA_TEST_IMAGES=${CMAKE_BINARY_DIR}/gui-test-images")

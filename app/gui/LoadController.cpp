@@ -130,20 +130,7 @@ void LoadController::openSource(const io::VolumeSource& source) {
   if (busy_) return;
   loaders::LoadedVolume v;
   if (!run(tr("Loading %1").arg(QString::fromStdString(source.path.filename().string())),
-           [source](const loaders::Progress& pr) {
-             if (source.format == "dicom") {
-               // Keep the DICOM details (patient, windows) that readVolumeSource drops.
-               const loaders::DicomScan scan = loaders::scanDicom(source.path);
-               for (const loaders::DicomSeries& s : scan.series)
-                 if (!source.series.empty() && s.uid == source.series)
-                   return loaders::loadedFromDicom(loaders::readDicomSeries(s, pr));
-               return loaders::loadedFromDicom(loaders::readDicom(source.path, pr));
-             }
-             loaders::LoadedVolume l;
-             l.volume = std::make_shared<volume::Volume>(loaders::readVolumeSource(source, pr));
-             l.format = source.format;
-             return l;
-           }, v))
+           [source](const loaders::Progress& pr) { return loaders::readVolumeSource(source, pr); }, v))
     return;
   finish(std::move(v), source);
 }

@@ -28,8 +28,15 @@
 //    is integral and the stored range fits, float otherwise.
 // Every failure is a util::Error naming the file (or folder) and the reason; a cancelled load throws
 // "cancelled"; nothing is returned half-loaded.
+//
+// Isolation: scanDicom and readDicomSeries run GDCM in a worker process (tessera-dicom-worker,
+// DicomDecoder.h), because Debian's GDCM aborts the process on assertions for some malformed files.
+// When the worker dies on a file, the scan lists that file as skipped with the reason (the signal and
+// GDCM's assertion) and goes on; a read throws util::Error naming it. What the libraries print (codec
+// warnings) comes back as warnings instead of going to stderr.
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -79,10 +86,15 @@ struct DicomScan {
   std::filesystem::path root;
   std::vector<DicomSeries> series;
   std::vector<std::string> skipped;  // "file: reason" for each file that is not a loadable image
+  std::map<std::string, std::string> skippedSeries;  // Series Instance UID -> why its files were skipped
+  std::vector<std::string> warnings;  // what the decoder's libraries said (GDCM, codecs), once each
   std::size_t filesRead = 0;
 };
 
 DicomScan scanDicom(const std::filesystem::path& path, const Progress& progress = {});
+
+// The file or folder a series' messages name.
+std::string seriesSource(const DicomSeries& series);
 
 // Index of the series to open by default, or -1 when none loads.
 int defaultSeries(const DicomScan& scan);

@@ -1,16 +1,22 @@
 // SPDX-License-Identifier: MIT
-// readDicomSeries: decodes a scanned series' frames (GDCM, any transfer syntax), applies the rescale
-// and writes them into a volume in the slice order and spacing planStack decided, interpolating where
-// it resamples. readDicom: the default series of a path.
+// readSeriesHere (readDicomSeries's work, in the DICOM worker process: DicomDecoder.h): decodes a
+// scanned series' frames (GDCM, any transfer syntax), applies the rescale and writes them into a volume
+// in the slice order and spacing planStack decided, interpolating where it resamples.
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <limits>
 #include <type_traits>
 
 #include "app/io/Dicom.h"
+#include "app/io/DicomDecoder.h"
 #include "app/io/DicomStack.h"
 #include "app/io/DicomTags.h"
+#include "app/io/Jpeg2000Header.h"
 #include "core/util/Error.h"
 #include "gdcmImage.h"
 #include "gdcmImageReader.h"
@@ -65,10 +71,42 @@ void storedToFloat(const char* bytes, std::size_t n, int bitsStored, bool isSign
   }
 }
 
+std::string gibibytes(double bytes) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f GiB", bytes / double(1u << 30));
+  return b;
+}
+
+// Memory this process may still take: available RAM plus free swap, and no more than its address
+// space limit (ulimit -v).
+double availableBytes() {
+  double available = 0.0;
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key;
+  double kib = 0.0;
+  std::string unit;
+  while (meminfo >> key >> kib >> unit)
+    if (key == "MemAvailable:" || key == "SwapFree:") available += kib * 1024.0;
+  if (available <= 0.0) available = std::numeric_limits<double>::infinity();
+  rlimit limit{};
+  if (::getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) available = std::min(available, double(limit.rlim_cur));
+  return available;
+}
+
+// Refuses, before allocating, what the header asks for when this machine cannot give it.
+void checkAffordable(const std::string& source, std::uint64_t bytes, const std::string& what) {
+  const double available = availableBytes();
+  if (double(bytes) > available)
+    throw util::Error(source, "", what + " needs " + gibibytes(double(bytes)) + " of memory, and " +
+                                      gibibytes(available) + " are available (a damaged header, or a larger image than this machine holds)");
+}
+
 // The decoded pixels of the file last asked for (a multi-frame file is decoded once).
 class FrameDecoder {
  public:
-  explicit FrameDecoder(const DicomSeries& series) : series_(series) {}
+  FrameDecoder(const DicomSeries& series, const dicom::Watch& watch) : series_(series), watch_(watch) {}
+  // What decoding found and corrected (a codestream that disagrees with the header), once each.
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
   void frame(const DicomFrame& f, std::vector<float>& out) {
     if (f.file != file_) decode(f.file);
@@ -104,6 +142,13 @@ class FrameDecoder {
   void decode(const fs::path& file) {
     file_.clear();
     buffer_.clear();
+    if (watch_.opening) watch_.opening(file);
+    checkNativeLength(file);  // before GDCM reads it: GDCM allocates what the header says
+    std::uint64_t frames = 0;
+    for (const DicomFrame& f : series_.frames) frames += f.file == file ? 1 : 0;
+    const std::uint64_t decoded = std::uint64_t(series_.rows) * std::uint64_t(series_.columns) *
+                                  std::uint64_t(std::max(series_.bitsAllocated, 8) / 8) * std::max<std::uint64_t>(frames, 1);
+    checkAffordable(file.string(), 2 * decoded, "decoding its pixel data");  // GDCM's buffer and ours
     gdcm::ImageReader reader;
     reader.SetFileName(file.c_str());
     bool ok = false;
@@ -118,7 +163,6 @@ class FrameDecoder {
     const gdcm::Tag pixelTag(dicom::tag::PixelData.group, dicom::tag::PixelData.element);
     if (!ds.FindDataElement(pixelTag) || ds.GetDataElement(pixelTag).IsEmpty())
       throw util::Error(file.string(), "PixelData", "missing: the file holds no image");
-    checkNativeLength(file, reader.GetFile().GetHeader().GetDataSetTransferSyntax());
     const gdcm::Image& image = reader.GetImage();
     const gdcm::PixelFormat& pf = image.GetPixelFormat();
     if (pf.GetSamplesPerPixel() != 1) throw util::Error(file.string(), "PixelData", "is not greyscale");
@@ -130,22 +174,60 @@ class FrameDecoder {
     floating_ = pf.GetScalarType() == gdcm::PixelFormat::FLOAT32;
     if (!(bitsAllocated_ == 8 || bitsAllocated_ == 16 || bitsAllocated_ == 32))
       throw util::Error(file.string(), "PixelData", "decodes to " + std::to_string(bitsAllocated_) + "-bit pixels");
-    buffer_.resize(image.GetBufferLength());
-    bool decoded = false;
+    if (const gdcm::TransferSyntax ts = reader.GetFile().GetHeader().GetDataSetTransferSyntax();
+        ts == gdcm::TransferSyntax::JPEG2000Lossless || ts == gdcm::TransferSyntax::JPEG2000 ||
+        ts == gdcm::TransferSyntax::JPEG2000Part2Lossless || ts == gdcm::TransferSyntax::JPEG2000Part2)
+      followJpeg2000Sign(file, ds.GetDataElement(pixelTag));
     try {
-      decoded = !buffer_.empty() && image.GetBuffer(buffer_.data());
-    } catch (const std::exception&) {
-      decoded = false;
+      buffer_.resize(image.GetBufferLength());
+    } catch (const std::bad_alloc&) {
+      throw util::Error(file.string(), "PixelData", "out of memory: decoding needs " + std::to_string(image.GetBufferLength()) + " bytes");
     }
-    if (!decoded)
+    bool done = false;
+    try {
+      done = !buffer_.empty() && image.GetBuffer(buffer_.data());
+    } catch (const std::exception&) {
+      done = false;
+    }
+    if (!done)
       throw util::Error(file.string(), "PixelData", "cannot be decoded" + syntax + ": the data are truncated or damaged");
     file_ = file;
+    if (watch_.opening) watch_.opening({});
+  }
+
+  // A JPEG 2000 codestream that is signed holds signed samples, whatever Pixel Representation says (the
+  // decoder gives their two's complement): they are read as signed, at the full width GDCM wrote. A
+  // codestream that says unsigned under a signed header is the known encoder fault of writing signed
+  // values' bit patterns as unsigned: the header is followed (as pydicom does). Either way, a warning.
+  void followJpeg2000Sign(const fs::path& file, const gdcm::DataElement& pixels) {
+    const gdcm::SequenceOfFragments* fragments = pixels.GetSequenceOfFragments();
+    if (!fragments || fragments->GetNumberOfFragments() == 0) return;
+    const gdcm::ByteValue* first = fragments->GetFragment(0).GetByteValue();
+    if (!first) return;
+    const auto c = dicom::jpeg2000FirstComponent(reinterpret_cast<const std::uint8_t*>(first->GetPointer()),
+                                                 first->GetLength());
+    if (!c || c->isSigned == isSigned_) return;
+    const std::string header = isSigned_ ? "signed" : "unsigned";
+    const std::string stream = std::string(c->isSigned ? "signed" : "unsigned") + " " + std::to_string(c->precision) + "-bit";
+    if (c->isSigned) {
+      isSigned_ = true;
+      bitsStored_ = bitsAllocated_;
+      note(file.filename().string() + ": the JPEG 2000 codestream is " + stream + ", Pixel Representation says " + header +
+           ": the values are read as signed, as the codestream holds them");
+    } else {
+      note(file.filename().string() + ": the JPEG 2000 codestream is " + stream + ", Pixel Representation says " + header +
+           ": the values are read as signed, as the header says (a known encoder fault)");
+    }
+  }
+
+  void note(const std::string& warning) {
+    if (std::find(warnings_.begin(), warnings_.end(), warning) == warnings_.end()) warnings_.push_back(warning);
   }
 
   // Native (uncompressed) pixel data must hold every frame of the file: GDCM pads a truncated value
   // with zeros, so the bytes after the element's header (where the header read stopped) are counted.
-  void checkNativeLength(const fs::path& file, const gdcm::TransferSyntax& syntax) const {
-    if (syntax.IsEncapsulated()) return;
+  void checkNativeLength(const fs::path& file) const {
+    if (!dicom::nativePixelSyntax(series_.meta.transferSyntax)) return;
     std::uint64_t frames = 0, offset = 0;  // pixelDataOffset: where the value starts
     for (const DicomFrame& f : series_.frames)
       if (f.file == file) ++frames, offset = f.pixelDataOffset;
@@ -162,6 +244,8 @@ class FrameDecoder {
   }
 
   const DicomSeries& series_;
+  const dicom::Watch& watch_;
+  std::vector<std::string> warnings_;
   fs::path file_;
   std::vector<char> buffer_;
   int bitsAllocated_ = 16, bitsStored_ = 16;
@@ -190,19 +274,14 @@ std::string frameName(const DicomFrame& f) {
   return f.file.filename().string() + (f.frame > 0 ? " frame " + std::to_string(f.frame + 1) : "");
 }
 
-std::string seriesSource(const DicomSeries& s) {
-  if (s.frames.empty()) return "<dicom series>";
-  const fs::path first = s.frames.front().file;
-  return s.frames.size() == 1 || s.frames.back().file == first ? first.string() : first.parent_path().string();
-}
-
 }  // namespace
 
 StackInput stackInput(const DicomFrame& f) {
   return {f.position, f.row, f.column, f.pixelSpacing, f.sliceThickness, frameName(f)};
 }
 
-DicomVolume readDicomSeries(const DicomSeries& series, const Progress& progress) {
+DicomVolume dicom::readSeriesHere(const DicomSeries& series, const dicom::Watch& watch) {
+  const Progress& progress = watch.progress;
   const std::string source = seriesSource(series);
   if (!series.notLoadable.empty()) throw util::Error(source, "", series.label + " is " + series.notLoadable);
   if (series.frames.empty()) throw util::Error(source, "", "the series has no images");
@@ -230,9 +309,12 @@ DicomVolume readDicomSeries(const DicomSeries& series, const Progress& progress)
   if (series.secondaryCapture) result.warnings.push_back("a secondary capture: its geometry may not be the patient's");
 
   const volume::VoxelType type = outputType(series);
+  checkAffordable(source, std::uint64_t(plan.geometry.voxelCount()) * volume::voxelSize(type),
+                  "the volume (" + std::to_string(plan.geometry.dims.x) + "x" + std::to_string(plan.geometry.dims.y) + "x" +
+                      std::to_string(plan.geometry.dims.z) + ")");
   volume::Volume out(type, plan.geometry, volume::Volume::Uninitialized{});
   const std::size_t pixels = std::size_t(series.rows) * std::size_t(series.columns);
-  FrameDecoder decoder(series);
+  FrameDecoder decoder(series, watch);
   // The two most recent decoded input slices by sorted index; outputs move forward only, so each
   // input slice is decoded once and the older entry is the one to replace.
   struct Cached {
@@ -264,6 +346,7 @@ DicomVolume readDicomSeries(const DicomSeries& series, const Progress& progress)
       case volume::VoxelType::Float32: writeSlice(a, b, w, pixels, reinterpret_cast<float*>(dst)); break;
     }
   }
+  for (const std::string& w : decoder.warnings()) result.warnings.push_back(w);
   if (clamped)
     result.warnings.push_back(std::to_string(clamped) + " voxels outside the " +
                               std::string(volume::voxelTypeName(type)) + " range were clamped");
@@ -271,32 +354,6 @@ DicomVolume readDicomSeries(const DicomSeries& series, const Progress& progress)
   out.updateRange();
   result.volume = std::move(out);
   return result;
-}
-
-DicomVolume readDicom(const fs::path& path, const Progress& progress) {
-  const auto part = [&](double lo, double hi) -> Progress {
-    if (!progress) return {};
-    return [=](double f) { return progress(lo + (hi - lo) * f); };
-  };
-  const DicomScan scan = scanDicom(path, part(0.0, 0.1));
-  const int chosen = defaultSeries(scan);
-  if (chosen < 0) {
-    std::vector<std::string> reasons;
-    for (const DicomSeries& s : scan.series) reasons.push_back(s.label + " is " + s.notLoadable);
-    for (const std::string& s : scan.skipped) reasons.push_back(s);
-    if (fs::is_regular_file(path) && scan.series.empty() && scan.skipped.size() == 1) {
-      const std::string& only = scan.skipped.front();
-      throw util::Error(path.string(), "", only.substr(only.find(": ") + 2));
-    }
-    if (fs::is_regular_file(path) && scan.series.size() == 1 && scan.skipped.empty())
-      throw util::Error(path.string(), "", "not a scalar volume: " + scan.series.front().notLoadable);
-    std::string why = "no DICOM series that loads as a volume";
-    if (reasons.empty()) why += " (no files found)";
-    for (std::size_t i = 0; i < reasons.size() && i < 6; ++i) why += (i ? "; " : ": ") + reasons[i];
-    if (reasons.size() > 6) why += "; and " + std::to_string(reasons.size() - 6) + " more";
-    throw util::Error(path.string(), "", why);
-  }
-  return readDicomSeries(scan.series[std::size_t(chosen)], part(0.1, 1.0));
 }
 
 }  // namespace tessera::loaders

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// scanDicom: which files a path names (folder, DICOMDIR, file), what each holds (read up to the pixel
-// data), and the series they form. defaultSeries: the one a viewer opens first.
+// scanHere (scanDicom's work): which files a path names (folder, DICOMDIR, file), what each holds (read up to the pixel
+// data), and the series they form. Runs in the DICOM worker process (DicomDecoder.h).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "app/io/Dicom.h"
+#include "app/io/DicomDecoder.h"
 #include "app/io/DicomPrecheck.h"
 #include "app/io/DicomStack.h"
 #include "app/io/DicomTags.h"
@@ -180,8 +181,9 @@ std::string describeFile(const fs::path& file, gdcm::Reader& reader, FileImage& 
     if (meta.FindDataElement(gdcm::Tag(0x0002, 0x0002)))
       sop = TagReader(gf, meta, file.string()).text({0x0002, 0x0002, "MediaStorageSOPClassUID"});
   }
-  if (const std::string why = dicom::nonImageReason(sop); !why.empty()) return why;
   DicomSeries& s = out.series;
+  s.uid = r.text(tag::SeriesInstanceUid);
+  if (const std::string why = dicom::nonImageReason(sop); !why.empty()) return why;
   DicomMetadata& m = s.meta;
   m.sopClass = dicom::sopClassName(sop);
   m.transferSyntax = dicom::transferSyntaxName(gf.GetHeader().GetDataSetTransferSyntax().GetString());
@@ -194,7 +196,6 @@ std::string describeFile(const fs::path& file, gdcm::Reader& reader, FileImage& 
   m.seriesNumber = r.text(tag::SeriesNumber);
   m.bodyPart = r.text(tag::BodyPart);
   m.units = m.modality == "CT" ? "HU" : "";
-  s.uid = r.text(tag::SeriesInstanceUid);
   s.secondaryCapture = dicom::isSecondaryCapture(sop);
 
   // The header is read up to Pixel Data, exclusive: whether pixels follow shows when they are decoded.
@@ -228,6 +229,10 @@ std::string describeFile(const fs::path& file, gdcm::Reader& reader, FileImage& 
   DicomFrame base;
   base.file = file;
   base.pixelDataOffset = reader.GetStreamCurrentPosition();
+  std::error_code sizeError;
+  const std::uintmax_t fileSize = fs::file_size(file, sizeError);
+  if (!s.floatPixels && !sizeError && base.pixelDataOffset >= fileSize)
+    return m.sopClass + " without pixel data (the file has no Pixel Data element): nothing to show";
   base.sopInstanceUid = r.text(tag::SopInstanceUid);
   readPlaneGeometry(r, base, true);
   readPixelMeasures(r, base);
@@ -302,8 +307,12 @@ std::string describeSeries(const DicomSeries& s) {
 
 }  // namespace
 
-DicomScan scanDicom(const fs::path& path, const Progress& progress) {
+DicomScan dicom::scanHere(const fs::path& path, const std::set<fs::path>& exclude, const dicom::Watch& watch) {
   quietGdcm();
+  const Progress& progress = watch.progress;
+  const auto opening = [&](const fs::path& file) {
+    if (watch.opening) watch.opening(file);
+  };
   DicomScan scan;
   std::error_code ec;
   if (!fs::exists(path, ec)) throw util::Error(path.string(), "", "no such file or folder");
@@ -315,13 +324,15 @@ DicomScan scanDicom(const fs::path& path, const Progress& progress) {
     scan.root = path.parent_path();
     if (!fs::is_regular_file(path, ec)) throw util::Error(path.string(), "", "not a regular file");
     gdcm::Reader reader;
-    if (readHeader(reader, path).empty()) {
+    opening(path);
+    if (!exclude.count(path) && readHeader(reader, path).empty()) {
       const TagReader r(reader.GetFile(), reader.GetFile().GetHeader(), path.string());
       if (r.text({0x0002, 0x0002, "MediaStorageSOPClassUID"}) == kDicomDirClass) {
         files = dicomDirFiles(path, reader);
         if (files.empty()) throw util::Error(path.string(), "", "the DICOMDIR lists no files");
       }
     }
+    opening({});
     if (files.empty()) files.push_back(path);
   }
 
@@ -332,10 +343,12 @@ DicomScan scanDicom(const fs::path& path, const Progress& progress) {
       throw util::Error(path.string(), "", "cancelled");
     const fs::path& file = files[i];
     const std::string name = fileName(file, scan.root);
-    if (file.filename() == "DICOMDIR") continue;
+    if (file.filename() == "DICOMDIR" || exclude.count(file)) continue;
     ++scan.filesRead;
     gdcm::Reader reader;
+    opening(file);
     if (const std::string why = readHeader(reader, file); !why.empty()) {
+      opening({});
       scan.skipped.push_back(name + ": " + why);
       continue;
     }
@@ -346,8 +359,10 @@ DicomScan scanDicom(const fs::path& path, const Progress& progress) {
     } catch (const util::Error& e) {
       why = e.where() + ": " + e.reason();
     }
+    opening({});
     if (!why.empty()) {
       scan.skipped.push_back(name + ": " + why);
+      if (!image.series.uid.empty()) scan.skippedSeries.emplace(image.series.uid, why);
       continue;
     }
     std::vector<DicomFrame> frames = std::move(image.series.frames);
@@ -395,19 +410,6 @@ DicomScan scanDicom(const fs::path& path, const Progress& progress) {
     }
   }
   return scan;
-}
-
-int defaultSeries(const DicomScan& scan) {
-  int best = -1;
-  auto rank = [](const DicomSeries& s) {
-    const bool ctmr = s.meta.modality == "CT" || s.meta.modality == "MR";
-    return std::make_pair(int(ctmr) * 2 + int(!s.secondaryCapture), s.voxels());
-  };
-  for (std::size_t i = 0; i < scan.series.size(); ++i) {
-    if (!scan.series[i].notLoadable.empty()) continue;
-    if (best < 0 || rank(scan.series[i]) > rank(scan.series[std::size_t(best)])) best = int(i);
-  }
-  return best;
 }
 
 }  // namespace tessera::loaders

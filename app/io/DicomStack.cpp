@@ -18,6 +18,12 @@ std::string mm(double v) {
   return b;
 }
 
+std::string number(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
 double maxAbs(const glm::dvec3& v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
 
 }  // namespace
@@ -39,7 +45,8 @@ StackPlan planStack(const std::vector<StackInput>& frames, int columns, int rows
   }
   if (!(first.pixelSpacing.x > 0.0) || !(first.pixelSpacing.y > 0.0) || !std::isfinite(first.pixelSpacing.x) ||
       !std::isfinite(first.pixelSpacing.y))
-    throw refuse("Pixel Spacing must be positive");
+    throw refuse("Pixel Spacing is " + number(first.pixelSpacing.y) + "\\" + number(first.pixelSpacing.x) + " in " +
+                 first.name + ": it must be two positive numbers (millimetres between rows, between columns)");
 
   StackPlan plan;
   const int n = int(frames.size());

@@ -187,4 +187,8 @@ std::string transferSyntaxName(const std::string& uid) {
   return uid;
 }
 
+bool nativePixelSyntax(const std::string& name) {
+  return name == "implicit VR little endian" || name == "explicit VR little endian" || name == "explicit VR big endian";
+}
+
 }  // namespace tessera::loaders::dicom

@@ -104,5 +104,8 @@ std::string sopClassName(const std::string& uid);
 std::string nonImageReason(const std::string& uid);
 bool isSecondaryCapture(const std::string& uid);
 std::string transferSyntaxName(const std::string& uid);
+// Whether a syntax (by transferSyntaxName's name) keeps the pixel data native: their length is known
+// from the header (implicit or explicit VR little endian, explicit big endian; not deflated).
+bool nativePixelSyntax(const std::string& name);
 
 }  // namespace tessera::loaders::dicom

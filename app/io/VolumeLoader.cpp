@@ -66,11 +66,21 @@ LoadedVolume loadVolumeFile(const fs::path& path, const Progress& progress) {
                         "raw files and image stacks need their dimensions or spacing)");
 }
 
-volume::Volume readVolumeSource(const io::VolumeSource& s, const Progress& progress) {
-  if (s.format == "nrrd") return readNrrdAnyEncoding(s.path, progress);
-  if (s.format == "nifti") return readNifti(s.path, progress);
-  if (s.format == "metaimage") return readMetaImage(s.path, progress);
-  if (s.format == "stack") return readImageStack(s.path, s.spacing, progress);
+LoadedVolume readVolumeSource(const io::VolumeSource& s, const Progress& progress) {
+  const auto plain = [](volume::Volume v, std::string format) {
+    LoadedVolume l;
+    l.volume = std::make_shared<volume::Volume>(std::move(v));
+    l.format = std::move(format);
+    return l;
+  };
+  if (s.format == "nrrd") {
+    std::string encoding;
+    volume::Volume v = readNrrdAnyEncoding(s.path, progress, &encoding);
+    return plain(std::move(v), "nrrd (" + encoding + ")");
+  }
+  if (s.format == "nifti") return plain(readNifti(s.path, progress), "nifti");
+  if (s.format == "metaimage") return plain(readMetaImage(s.path, progress), "metaimage");
+  if (s.format == "stack") return plain(readImageStack(s.path, s.spacing, progress), "stack");
   if (s.format == "raw") {
     RawSpec spec;
     spec.dims = s.dims;
@@ -79,14 +89,27 @@ volume::Volume readVolumeSource(const io::VolumeSource& s, const Progress& progr
     spec.headerOffset = s.headerOffset;
     spec.spacing = s.spacing;
     spec.origin = s.origin;
-    return readRawFile(s.path, spec, progress);
+    return plain(readRawFile(s.path, spec, progress), "raw");
   }
   if (s.format == "dicom") {
-    if (s.series.empty()) return readDicom(s.path, progress).volume;
-    const DicomScan scan = scanDicom(s.path);
-    for (const DicomSeries& series : scan.series)
-      if (series.uid == s.series) return readDicomSeries(series, progress).volume;
-    throw util::Error(s.path.string(), "series", "no series with Series Instance UID " + s.series);
+    if (s.series.empty()) return loadedFromDicom(readDicom(s.path, progress));
+    const auto part = [&](double lo, double hi) -> Progress {
+      if (!progress) return {};
+      return [=](double f) { return progress(lo + (hi - lo) * f); };
+    };
+    const DicomScan scan = scanDicom(s.path, part(0.0, 0.1));
+    for (const DicomSeries& series : scan.series) {
+      if (series.uid != s.series) continue;
+      LoadedVolume l = loadedFromDicom(readDicomSeries(series, part(0.1, 1.0)));
+      l.warnings.insert(l.warnings.begin(), scan.warnings.begin(), scan.warnings.end());
+      return l;
+    }
+    if (const auto skipped = scan.skippedSeries.find(s.series); skipped != scan.skippedSeries.end())
+      throw util::Error(s.path.string(), "series",
+                        "the series with Series Instance UID " + s.series + " is not a volume: " + skipped->second);
+    throw util::Error(s.path.string(), "series",
+                      "no series with Series Instance UID " + s.series + " (" + std::to_string(scan.series.size()) +
+                          " series found there)");
   }
   throw util::Error(s.path.string(), "format", "Tessera has no reader for format '" + s.format + "'");
 }

@@ -44,8 +44,9 @@ struct LoadedVolume {
 
 LoadedVolume loadVolumeFile(const std::filesystem::path& path, const Progress& progress = {});
 
-// The volume a scene names (io::VolumeSource: any format; the DICOM series by UID when given).
-volume::Volume readVolumeSource(const io::VolumeSource& source, const Progress& progress = {});
+// The volume a scene names (io::VolumeSource: any format; the DICOM series by UID when given), with
+// what loadVolumeFile reports (details, windows, units, warnings).
+LoadedVolume readVolumeSource(const io::VolumeSource& source, const Progress& progress = {});
 
 // NRRD in any encoding Tessera reads (raw, gzip); `encoding`, when given, receives the header's.
 volume::Volume readNrrdAnyEncoding(const std::filesystem::path& path, const Progress& progress = {},

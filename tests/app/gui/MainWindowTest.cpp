@@ -114,6 +114,18 @@ class MainWindowTest : public QObject {
     QCOMPARE(window_->document()->volume(), before);
   }
 
+  // A file on which GDCM aborts (an assertion inside the library) ends the DICOM worker process, not
+  // the application: the user gets a message naming the file, and the volume stays.
+  void anAbortInsideTheDicomToolkitKeepsTheApplication() {
+    const auto before = window_->document()->volume();
+    const QString file = QString(TESSERA_DICOM_FIXTURES) + "/abort-rtdose-no-number-of-frames.dcm";
+    QVERIFY2(QFileInfo::exists(file), "the build writes the DICOM fixtures (tests/app/io/dicom-fixtures.py)");
+    window_->openPath(file);
+    QVERIFY2(window_->lastError().contains("abort-rtdose-no-number-of-frames.dcm"), qPrintable(window_->lastError()));
+    QVERIFY2(window_->lastError().contains("SIGABRT"), qPrintable(window_->lastError()));
+    QCOMPARE(window_->document()->volume(), before);
+  }
+
   void cancellingALongLoadKeepsTheVolume() {
     const auto before = window_->document()->volume();
     // Press Cancel on every progress dialog as soon as it shows (the scan's, then the read's).
