@@ -6,6 +6,7 @@
 #   - no RPATH / RUNPATH names the build or source tree, and ldd finds our libraries inside the unpacked
 #     tree (through $ORIGIN), nothing missing;
 #   - tessera-render --help / --version, tessera --help / --version (no display), tessera-bench --version;
+#   - DICOM is read through the installed worker process (usr/libexec/tessera/tessera-dicom-worker);
 #   - the installed tessera-render renders the sample CT head (resources/scenes/ct-head-bone.json, data
 #     from scripts/fetch-sample-data.sh, copied beside the scene) to a PNG that must not be blank, and
 #     the installed tessera opens it on Xvfb with its installed bone preset: the 3D view must show it.
@@ -71,7 +72,7 @@ ok "Depends: $depends"
 
 step "3/7 Contents (dpkg-deb -c)"
 contents=$(dpkg-deb -c "$deb" | awk '{ print $6 }')
-for path in usr/bin/tessera usr/bin/tessera-render usr/bin/tessera-bench \
+for path in usr/bin/tessera usr/bin/tessera-render usr/bin/tessera-bench usr/libexec/tessera/tessera-dicom-worker \
   usr/share/tessera/presets/ct-bone.json \
   usr/share/applications/tessera.desktop \
   usr/share/icons/hicolor/scalable/apps/tessera.svg \
@@ -173,6 +174,22 @@ if installed "$prefix/bin/tessera-render" "$tmp/scene/ct-head-bone.json" -o "$pn
   ok "tessera-render rendered the sample CT head in $((SECONDS - start)) s"
 else
   fail "the installed tessera-render failed on the sample scene"
+fi
+# DICOM is decoded by the installed worker process (usr/libexec/tessera, found beside ../bin): a copy of
+# a shared CT slice loads and converts to NRRD with the build tree hidden.
+dicom_src=${TESSERA_SHARED_DATA_DIR:-$root/../shared/data}/dicom-edge/CT_small.dcm
+if [[ -f $dicom_src ]]; then
+  mkdir -p "$tmp/dicom"
+  cp "$dicom_src" "$tmp/dicom/CT_small.dcm"
+  printf '{"volume": {"path": "CT_small.dcm"}}\n' > "$tmp/dicom/scene.json"
+  if installed "$prefix/bin/tessera-render" "$tmp/dicom/scene.json" --save-volume "$tmp/dicom/ct.nrrd" >/dev/null &&
+    [[ -s $tmp/dicom/ct.nrrd ]]; then
+    ok "tessera-render read DICOM through the installed tessera-dicom-worker"
+  else
+    fail "the installed tessera-render could not read DICOM (is usr/libexec/tessera/tessera-dicom-worker there?)"
+  fi
+else
+  fail "$dicom_src is missing (the shared test data)"
 fi
 # lit_share PNG [bone]: fails unless more than 5% of the pixels are away from the black background (a PNG
 # reader in a few lines, filters undone; 8-bit RGB or RGBA). With "bone": unless more than 5% of the left

@@ -8,10 +8,38 @@
 #include <cerrno>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
 #include "core/util/Error.h"
+
+// glm vectors as arrays; the DICOM structs field by field (nlohmann's macros, in their namespace).
+namespace nlohmann {
+template <int N, typename T, glm::qualifier Q>
+struct adl_serializer<glm::vec<N, T, Q>> {
+  static void to_json(json& j, const glm::vec<N, T, Q>& v) {
+    j = json::array();
+    for (int i = 0; i < N; ++i) j.push_back(v[i]);
+  }
+  static void from_json(const json& j, glm::vec<N, T, Q>& v) {
+    if (!j.is_array() || j.size() != std::size_t(N)) throw std::invalid_argument("a vector of the wrong length");
+    for (int i = 0; i < N; ++i) v[i] = j.at(std::size_t(i)).get<T>();
+  }
+};
+}  // namespace nlohmann
+
+namespace tessera::loaders {
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(WindowPreset, centre, width, name)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(DicomMetadata, patientName, patientId, studyDescription, studyDate, seriesDescription,
+                                   modality, seriesNumber, sopClass, transferSyntax, bodyPart, windows, units)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(DicomFrame, file, frame, sopInstanceUid, hasPosition, position, row, column,
+                                   pixelSpacing, sliceThickness, slope, intercept, pixelDataOffset)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(DicomSeries, uid, label, meta, rows, columns, bitsAllocated, bitsStored,
+                                   pixelRepresentation, samplesPerPixel, floatPixels, frames, notLoadable,
+                                   secondaryCapture, duplicateCopies)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(DicomScan, root, series, skipped, skippedSeries, warnings, filesRead)
+}  // namespace tessera::loaders
 
 namespace tessera::loaders::dicom::wire {
 namespace fs = std::filesystem;
@@ -22,111 +50,6 @@ namespace {
 const std::string kSource = "<dicom worker>";
 
 [[noreturn]] void bad(const std::string& why) { throw util::Error(kSource, "reply", why); }
-
-json vec(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
-json vec(const glm::dvec2& v) { return json::array({v.x, v.y}); }
-json vec(const glm::ivec3& v) { return json::array({v.x, v.y, v.z}); }
-
-template <typename V>
-V vecFrom(const json& j) {
-  V v{};
-  if (!j.is_array() || j.size() != std::size_t(V::length())) bad("a vector of the wrong length");
-  for (int i = 0; i < V::length(); ++i) v[i] = j.at(std::size_t(i)).get<typename V::value_type>();
-  return v;
-}
-
-json toJson(const DicomMetadata& m) {
-  json windows = json::array();
-  for (const WindowPreset& w : m.windows) windows.push_back({{"centre", w.centre}, {"width", w.width}, {"name", w.name}});
-  return {{"patientName", m.patientName}, {"patientId", m.patientId}, {"studyDescription", m.studyDescription},
-          {"studyDate", m.studyDate},     {"seriesDescription", m.seriesDescription},
-          {"modality", m.modality},       {"seriesNumber", m.seriesNumber},
-          {"sopClass", m.sopClass},       {"transferSyntax", m.transferSyntax},
-          {"bodyPart", m.bodyPart},       {"windows", windows},
-          {"units", m.units}};
-}
-
-DicomMetadata metadataFrom(const json& j) {
-  DicomMetadata m;
-  j.at("patientName").get_to(m.patientName);
-  j.at("patientId").get_to(m.patientId);
-  j.at("studyDescription").get_to(m.studyDescription);
-  j.at("studyDate").get_to(m.studyDate);
-  j.at("seriesDescription").get_to(m.seriesDescription);
-  j.at("modality").get_to(m.modality);
-  j.at("seriesNumber").get_to(m.seriesNumber);
-  j.at("sopClass").get_to(m.sopClass);
-  j.at("transferSyntax").get_to(m.transferSyntax);
-  j.at("bodyPart").get_to(m.bodyPart);
-  j.at("units").get_to(m.units);
-  for (const json& w : j.at("windows"))
-    m.windows.push_back({w.at("centre").get<double>(), w.at("width").get<double>(), w.at("name").get<std::string>()});
-  return m;
-}
-
-json toJson(const DicomFrame& f) {
-  return {{"file", f.file.string()},    {"frame", f.frame},
-          {"sop", f.sopInstanceUid},    {"hasPosition", f.hasPosition},
-          {"position", vec(f.position)}, {"row", vec(f.row)},
-          {"column", vec(f.column)},    {"pixelSpacing", vec(f.pixelSpacing)},
-          {"sliceThickness", f.sliceThickness}, {"slope", f.slope},
-          {"intercept", f.intercept},   {"pixelDataOffset", f.pixelDataOffset}};
-}
-
-DicomFrame frameFrom(const json& j) {
-  DicomFrame f;
-  f.file = j.at("file").get<std::string>();
-  j.at("frame").get_to(f.frame);
-  j.at("sop").get_to(f.sopInstanceUid);
-  j.at("hasPosition").get_to(f.hasPosition);
-  f.position = vecFrom<glm::dvec3>(j.at("position"));
-  f.row = vecFrom<glm::dvec3>(j.at("row"));
-  f.column = vecFrom<glm::dvec3>(j.at("column"));
-  f.pixelSpacing = vecFrom<glm::dvec2>(j.at("pixelSpacing"));
-  j.at("sliceThickness").get_to(f.sliceThickness);
-  j.at("slope").get_to(f.slope);
-  j.at("intercept").get_to(f.intercept);
-  j.at("pixelDataOffset").get_to(f.pixelDataOffset);
-  return f;
-}
-
-json toJson(const DicomSeries& s) {
-  json frames = json::array();
-  for (const DicomFrame& f : s.frames) frames.push_back(toJson(f));
-  return {{"uid", s.uid},
-          {"label", s.label},
-          {"meta", toJson(s.meta)},
-          {"rows", s.rows},
-          {"columns", s.columns},
-          {"bitsAllocated", s.bitsAllocated},
-          {"bitsStored", s.bitsStored},
-          {"pixelRepresentation", s.pixelRepresentation},
-          {"samplesPerPixel", s.samplesPerPixel},
-          {"floatPixels", s.floatPixels},
-          {"frames", frames},
-          {"notLoadable", s.notLoadable},
-          {"secondaryCapture", s.secondaryCapture},
-          {"duplicateCopies", s.duplicateCopies}};
-}
-
-DicomSeries seriesFrom(const json& j) {
-  DicomSeries s;
-  j.at("uid").get_to(s.uid);
-  j.at("label").get_to(s.label);
-  s.meta = metadataFrom(j.at("meta"));
-  j.at("rows").get_to(s.rows);
-  j.at("columns").get_to(s.columns);
-  j.at("bitsAllocated").get_to(s.bitsAllocated);
-  j.at("bitsStored").get_to(s.bitsStored);
-  j.at("pixelRepresentation").get_to(s.pixelRepresentation);
-  j.at("samplesPerPixel").get_to(s.samplesPerPixel);
-  j.at("floatPixels").get_to(s.floatPixels);
-  for (const json& f : j.at("frames")) s.frames.push_back(frameFrom(f));
-  j.at("notLoadable").get_to(s.notLoadable);
-  j.at("secondaryCapture").get_to(s.secondaryCapture);
-  j.at("duplicateCopies").get_to(s.duplicateCopies);
-  return s;
-}
 
 std::vector<std::uint8_t> cbor(const json& j) { return json::to_cbor(j); }
 
@@ -151,11 +74,8 @@ bool knownKind(std::uint8_t k) {
 }
 
 std::vector<std::uint8_t> encode(const Request& r) {
-  json j = {{"op", r.op}, {"path", r.path.string()}};
-  json exclude = json::array();
-  for (const fs::path& p : r.exclude) exclude.push_back(p.string());
-  j["exclude"] = exclude;
-  if (r.op == "read") j["series"] = toJson(r.series);
+  json j = {{"op", r.op}, {"path", r.path}, {"exclude", r.exclude}};
+  if (r.op == "read") j["series"] = r.series;
   return cbor(j);
 }
 
@@ -163,48 +83,28 @@ Request decodeRequest(const std::vector<std::uint8_t>& bytes) {
   return decoded(bytes, "request", [](const json& j) {
     Request r;
     j.at("op").get_to(r.op);
-    r.path = j.at("path").get<std::string>();
-    for (const json& p : j.at("exclude")) r.exclude.insert(fs::path(p.get<std::string>()));
-    if (r.op == "read") r.series = seriesFrom(j.at("series"));
+    j.at("path").get_to(r.path);
+    j.at("exclude").get_to(r.exclude);
+    if (r.op == "read") j.at("series").get_to(r.series);
     else if (r.op != "scan") bad("unknown request '" + r.op + "'");
     return r;
   });
 }
 
-std::vector<std::uint8_t> encode(const DicomScan& s) {
-  json series = json::array();
-  for (const DicomSeries& one : s.series) series.push_back(toJson(one));
-  return cbor({{"root", s.root.string()},
-               {"series", series},
-               {"skipped", s.skipped},
-               {"skippedSeries", s.skippedSeries},
-               {"warnings", s.warnings},
-               {"filesRead", s.filesRead}});
-}
+std::vector<std::uint8_t> encode(const DicomScan& s) { return cbor(s); }
 
 DicomScan decodeScan(const std::vector<std::uint8_t>& bytes) {
-  return decoded(bytes, "scan", [](const json& j) {
-    DicomScan s;
-    s.root = j.at("root").get<std::string>();
-    for (const json& one : j.at("series")) s.series.push_back(seriesFrom(one));
-    j.at("skipped").get_to(s.skipped);
-    j.at("skippedSeries").get_to(s.skippedSeries);
-    j.at("warnings").get_to(s.warnings);
-    j.at("filesRead").get_to(s.filesRead);
-    return s;
-  });
+  return decoded(bytes, "scan", [](const json& j) { return j.get<DicomScan>(); });
 }
 
 std::vector<std::uint8_t> encodeVolumeHeader(const DicomVolume& v) {
   const volume::Geometry& g = v.volume.geometry();
-  json direction = json::array();
-  for (int c = 0; c < 3; ++c) direction.push_back(vec(g.direction[c]));
   return cbor({{"type", std::string(volume::voxelTypeName(v.volume.type()))},
-               {"dims", vec(g.dims)},
-               {"spacing", vec(g.spacing)},
-               {"origin", vec(g.origin)},
-               {"direction", direction},
-               {"meta", toJson(v.meta)},
+               {"dims", g.dims},
+               {"spacing", g.spacing},
+               {"origin", g.origin},
+               {"direction", {g.direction[0], g.direction[1], g.direction[2]}},
+               {"meta", v.meta},
                {"warnings", v.warnings}});
 }
 
@@ -214,15 +114,15 @@ DicomVolume decodeVolumeHeader(const std::vector<std::uint8_t>& bytes) {
     const auto type = volume::voxelTypeFromName(j.at("type").get<std::string>());
     if (!type) bad("an unknown voxel type");
     volume::Geometry g;
-    g.dims = vecFrom<glm::ivec3>(j.at("dims"));
+    j.at("dims").get_to(g.dims);
     if (g.dims.x < 1 || g.dims.y < 1 || g.dims.z < 1) bad("non-positive dimensions");
     if (double(g.voxelCount()) * double(volume::voxelSize(*type)) > double(kMaxFrame)) bad("a volume larger than 64 GiB");
-    g.spacing = vecFrom<glm::dvec3>(j.at("spacing"));
-    g.origin = vecFrom<glm::dvec3>(j.at("origin"));
+    j.at("spacing").get_to(g.spacing);
+    j.at("origin").get_to(g.origin);
     const json& d = j.at("direction");
     if (!d.is_array() || d.size() != 3) bad("a direction matrix that is not 3x3");
-    for (int c = 0; c < 3; ++c) g.direction[c] = vecFrom<glm::dvec3>(d.at(std::size_t(c)));
-    v.meta = metadataFrom(j.at("meta"));
+    for (int c = 0; c < 3; ++c) d.at(std::size_t(c)).get_to(g.direction[c]);
+    j.at("meta").get_to(v.meta);
     j.at("warnings").get_to(v.warnings);
     v.volume = volume::Volume(*type, g, volume::Volume::Uninitialized{});
     return v;
