@@ -34,6 +34,11 @@ if(TESSERA_BUILD_TESTS)
   add_test(NAME tessera_render.dicom_warnings
            COMMAND ${_run} "-DARGS=${_fixtures}/j2k-signed-codestream-unsigned-header.json|-o|${_out}/j2k-signed.png"
                    "-DFILES=${_out}/j2k-signed.png" -DEXIT=0 "-DSTDERR=warning: .*codestream is signed 14-bit" ${_script})
+  # One CT slice renders as a slab of its slice thickness, with a warning (never a silent black image).
+  add_test(NAME tessera_render.dicom_single_slice
+           COMMAND ${_run} "-DARGS=${_scenes}/ct-single-slice.json|-o|${_out}/single-slice.png|--stats"
+                   "-DFILES=${_out}/single-slice.png" -DEXIT=0 "-DSTDOUT=128x128x2 int16"
+                   "-DSTDERR=a single slice: shown as a slab of 5 mm" ${_script})
   # Every loader's input through a scene file: a DICOM folder (JPEG 2000), NIfTI, MetaImage written by
   # a test, and a raw type only the application's reader takes.
   add_test(NAME tessera_render.dicom_folder

@@ -327,8 +327,9 @@ int run(const Arguments& args) {
   if (args.height) scene.view.height = *args.height;
   applyEngineOverrides(args, scene.engine);
   const std::shared_ptr<const volume::Volume> volume =
-      std::make_shared<const volume::Volume>(io::loadSceneVolume(scene, [](const io::VolumeSource& s) {
+      std::make_shared<const volume::Volume>(io::loadSceneVolume(scene, [&](const io::VolumeSource& s) {
         loaders::LoadedVolume l = loaders::readVolumeSource(s);  // every format the loaders read
+        if (args.saveVolume.empty()) loaders::showSingleSliceAsSlab(l);  // --save-volume writes what was read
         for (const std::string& w : l.warnings)  // what the loader corrected or assumed
           std::fprintf(stderr, "tessera-render: warning: %s: %s\n", s.path.string().c_str(), w.c_str());
         return std::move(*l.volume);

@@ -55,7 +55,13 @@ TaskResult runWithProgress(QWidget* parent, const QString& label, const std::fun
   }));
   loop.exec();
   poll.stop();
-  return watcher.result();
+  // A Cancel pressed before the result arrived wins, even when the work finished before it saw it.
+  TaskResult r = watcher.result();
+  if (r.ok && dialog.wasCanceled()) {
+    r.ok = false;
+    r.cancelled = true;
+  }
+  return r;
 }
 
 }  // namespace tessera::gui

@@ -54,6 +54,7 @@ bool LoadController::run(const QString& label, const Job& job, loaders::LoadedVo
 
 void LoadController::finish(loaders::LoadedVolume v, const io::VolumeSource& source) {
   const QString title = titleFor(v, source.path);
+  loaders::showSingleSliceAsSlab(v);  // one slice: a slab of its thickness, never a black 3D view
   std::shared_ptr<const render::PreparedVolume> prepared;
   if (!runTask(tr("Preparing %1 for 3D").arg(title), [&](const TaskProgress& progress) {
         prepared = render::prepareVolume(imageVolume(v.volume), brickSize_, 0, progress);

@@ -360,10 +360,14 @@ void MainWindow::onLoaded(const loaders::LoadedVolume& v, const io::VolumeSource
   QString message = tr("Loaded %1 (%2)").arg(title, QString::fromStdString(v.format));
   for (const std::string& w : v.warnings) message += "  -  " + QString::fromStdString(w);
   statusBar()->showMessage(message, 15000);
-  if (!v.warnings.empty()) {
+  if (!v.warnings.empty() && !qEnvironmentVariableIsSet("TESSERA_NO_DIALOGS")) {
+    // A notice that does not block: the volume is already on screen behind it.
     QStringList lines;
     for (const std::string& w : v.warnings) lines << QString::fromStdString(w);
-    QMessageBox::warning(this, tr("Loaded with corrections"), lines.join("\n"));
+    auto* box = new QMessageBox(QMessageBox::Warning, tr("Loaded with corrections"), lines.join("\n"), QMessageBox::Ok, this);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->setModal(false);
+    box->show();
   }
   if (restorePending_) {
     restorePending_ = false;

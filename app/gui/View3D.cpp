@@ -93,6 +93,22 @@ View3D::View3D(VolumeDocument* doc, QWidget* parent) : QVTKOpenGLNativeWidget(pa
 
 View3D::~View3D() = default;
 
+// The view a volume opens with: from the front, unless the box is a thin slab (a single slice shown
+// with its thickness, a thin stack), which is seen face on - from the feet for an axial slab, as the
+// axial slice view shows it.
+std::string View3D::firstView(const volume::Geometry& g) {
+  glm::dvec3 extent;
+  for (int a = 0; a < 3; ++a) extent[a] = double(g.dims[a]) * g.spacing[a];
+  int thin = 0;
+  for (int a = 1; a < 3; ++a)
+    if (extent[a] < extent[thin]) thin = a;
+  const double others = std::min(extent[(thin + 1) % 3], extent[(thin + 2) % 3]);
+  if (!(extent[thin] < 0.1 * others)) return "anterior";
+  const glm::dvec3 normal = glm::abs(g.direction[thin]);  // the thin axis in patient coordinates (LPS)
+  if (normal.z >= normal.x && normal.z >= normal.y) return "inferior";
+  return normal.y >= normal.x ? "anterior" : "left";
+}
+
 void View3D::onVolumeChanged() {
   mapper_->SetInputData(doc_->image());
   volume_->SetUserMatrix(doc_->patientMatrix());
@@ -104,7 +120,7 @@ void View3D::onVolumeChanged() {
   double b[6];
   doc_->worldBounds(b);
   box_->GetRepresentation()->PlaceWidget(b);
-  standardView("anterior");
+  standardView(firstView(doc_->volume()->geometry()));
 }
 
 void View3D::onTransferChanged() {
@@ -144,6 +160,10 @@ void View3D::cropFromWidget() {
   auto* rep = vtkBoxRepresentation::SafeDownCast(box_->GetRepresentation());
   const double* b = rep->GetBounds();
   doc_->setCropBounds({b[0], b[1], b[2], b[3], b[4], b[5]}, true);
+}
+
+void View3D::resetView() {
+  if (doc_->hasVolume()) standardView(firstView(doc_->volume()->geometry()));
 }
 
 void View3D::standardView(const std::string& name) {

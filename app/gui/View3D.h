@@ -10,6 +10,7 @@
 #include <array>
 #include <string>
 
+#include "core/volume/Geometry.h"
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
 
@@ -37,8 +38,10 @@ class View3D : public QVTKOpenGLNativeWidget {
   ~View3D() override;
 
   // "anterior", "posterior", "left", "right", "superior", "inferior" (core/render/CameraFit.h).
+  // "anterior", or face on for a thin slab (a single slice): the standard view a volume opens with.
+  static std::string firstView(const volume::Geometry& geometry);
   void standardView(const std::string& name);
-  void resetView() { standardView("anterior"); }
+  void resetView();
   void setParallel(bool parallel);
   bool parallel() const;
   void setCropBoxVisible(bool visible);

@@ -83,14 +83,15 @@ fs::path resolveFileId(const fs::path& base, const std::vector<std::string>& com
   return p;
 }
 
-std::vector<fs::path> dicomDirFiles(const fs::path& path, gdcm::Reader& reader) {
+// The files a directory file lists, resolved against the file-set root.
+std::vector<fs::path> dicomDirFiles(const fs::path& root, const fs::path& path, gdcm::Reader& reader) {
   const TagReader top(reader.GetFile(), reader.GetFile().GetDataSet(), path.string());
   std::vector<fs::path> files;
   const std::size_t n = top.items(tag::DirectoryRecordSequence);
   for (std::size_t i = 0; i < n; ++i) {
     const auto record = top.item(tag::DirectoryRecordSequence, i);
     const std::vector<std::string> id = record ? record->parts(tag::ReferencedFileId) : std::vector<std::string>{};
-    if (!id.empty()) files.push_back(resolveFileId(path.parent_path(), id));
+    if (!id.empty()) files.push_back(resolveFileId(root, id));
   }
   return files;
 }
@@ -328,7 +329,7 @@ DicomScan dicom::scanHere(const fs::path& path, const std::set<fs::path>& exclud
     if (!exclude.count(path) && readHeader(reader, path).empty()) {
       const TagReader r(reader.GetFile(), reader.GetFile().GetHeader(), path.string());
       if (r.text({0x0002, 0x0002, "MediaStorageSOPClassUID"}) == kDicomDirClass) {
-        files = dicomDirFiles(path, reader);
+        files = dicomDirFiles(scan.root, path, reader);
         if (files.empty()) throw util::Error(path.string(), "", "the DICOMDIR lists no files");
       }
     }
@@ -336,22 +337,43 @@ DicomScan dicom::scanHere(const fs::path& path, const std::set<fs::path>& exclud
     if (files.empty()) files.push_back(path);
   }
 
+  // From a DICOMDIR, the files it lists; a listed file that is itself a directory file (Philips CDs:
+  // DICOMDIR -> S*/DIRFILE -> S*/S*/DIRFILE -> images) adds its own records, whose File IDs are relative
+  // to the file-set root too. In a folder scan, directory files are passed over (their images are
+  // listed by the folder walk).
+  const bool fromDicomDir = !fs::is_directory(path, ec) && !(files.size() == 1 && files.front() == path);
+  std::set<fs::path> listed(files.begin(), files.end());
   std::map<std::string, std::size_t> byKey;
   std::vector<std::set<std::pair<std::string, int>>> seen;
+  double reported = 0.0;
   for (std::size_t i = 0; i < files.size(); ++i) {
-    if (progress && !progress(double(i) / double(files.size())))
-      throw util::Error(path.string(), "", "cancelled");
-    const fs::path& file = files[i];
+    reported = std::max(reported, double(i) / double(files.size()));  // rises as nested lists add files
+    if (progress && !progress(reported)) throw util::Error(path.string(), "", "cancelled");
+    const fs::path file = files[i];  // a copy: the list may grow below
     const std::string name = fileName(file, scan.root);
     if (file.filename() == "DICOMDIR" || exclude.count(file)) continue;
-    ++scan.filesRead;
+    if (fromDicomDir && !fs::exists(file, ec)) {
+      ++scan.filesRead;
+      scan.skipped.push_back(name + ": listed in the DICOMDIR but missing (was the file set copied in part?)");
+      continue;
+    }
     gdcm::Reader reader;
     opening(file);
     if (const std::string why = readHeader(reader, file); !why.empty()) {
       opening({});
+      ++scan.filesRead;
       scan.skipped.push_back(name + ": " + why);
       continue;
     }
+    if (TagReader(reader.GetFile(), reader.GetFile().GetHeader(), file.string())
+            .text({0x0002, 0x0002, "MediaStorageSOPClassUID"}) == kDicomDirClass) {
+      if (fromDicomDir)
+        for (const fs::path& more : dicomDirFiles(scan.root, file, reader))
+          if (listed.insert(more).second) files.push_back(more);
+      opening({});
+      continue;
+    }
+    ++scan.filesRead;
     FileImage image;
     std::string why;
     try {

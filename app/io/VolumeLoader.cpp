@@ -5,10 +5,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <fstream>
 
 #include "app/io/Dicom.h"
 #include "core/io/RawVolumeIO.h"
+#include "core/volume/Slab.h"
 #include "core/util/Error.h"
 
 namespace tessera::loaders {
@@ -43,6 +45,17 @@ LoadedVolume loadedFromDicom(DicomVolume d) {
   l.units = m.units;
   l.warnings = std::move(d.warnings);
   return l;
+}
+
+void showSingleSliceAsSlab(LoadedVolume& l) {
+  if (!l.volume || !volume::hasSingleVoxelAxis(l.volume->geometry())) return;
+  const volume::Geometry& g = l.volume->geometry();
+  const int axis = g.dims.z == 1 ? 2 : g.dims.y == 1 ? 1 : 0;
+  char thickness[32];
+  std::snprintf(thickness, sizeof thickness, "%.3g mm", g.spacing[axis]);
+  l.volume = std::make_shared<volume::Volume>(volume::asSlab(*l.volume));
+  l.warnings.push_back(std::string("a single slice: shown as a slab of ") + thickness +
+                       " (its slice thickness), the slice repeated at both faces");
 }
 
 LoadedVolume loadVolumeFile(const fs::path& path, const Progress& progress) {

@@ -44,6 +44,12 @@ struct LoadedVolume {
 
 LoadedVolume loadVolumeFile(const std::filesystem::path& path, const Progress& progress = {});
 
+// A volume with a single voxel along some axis (one CT slice, a scout) renders as nothing: the
+// sampling box of voxel centres has no thickness. The viewers call this after a load: such a volume
+// becomes a slab of its slice thickness (core/volume/Slab.h: the slice twice, centred on it, values
+// unchanged), with a warning that says so. Other volumes are left as they are.
+void showSingleSliceAsSlab(LoadedVolume& loaded);
+
 // The volume a scene names (io::VolumeSource: any format; the DICOM series by UID when given), with
 // what loadVolumeFile reports (details, windows, units, warnings).
 LoadedVolume readVolumeSource(const io::VolumeSource& source, const Progress& progress = {});

@@ -114,6 +114,18 @@ class MainWindowTest : public QObject {
     QCOMPARE(window_->document()->volume(), before);
   }
 
+  // One CT slice: the 3D view shows it (a slab of its thickness), and the warning says so.
+  void aSingleSliceIsShownInThe3DView() {
+    window_->openPath(kData + "/dicom-edge/CT_small.dcm");
+    QVERIFY(window_->document()->hasVolume());
+    QCOMPARE(window_->document()->volume()->dims().z, 2);
+    const auto& warnings = window_->document()->loaded().warnings;
+    QVERIFY(std::any_of(warnings.begin(), warnings.end(), [](const std::string& w) { return w.find("a single slice") == 0; }));
+    const auto p = pixels(window_->view3D());
+    QVERIFY2(nonBlackFraction(p) > 0.01, "the 3D view shows the slice");
+    saveScreenshot(window_.get(), "main-window-single-slice");
+  }
+
   // A file on which GDCM aborts (an assertion inside the library) ends the DICOM worker process, not
   // the application: the user gets a message naming the file, and the volume stays.
   void anAbortInsideTheDicomToolkitKeepsTheApplication() {

@@ -183,5 +183,22 @@ TEST_F(DicomWorkerTest, ALocalizerChosenByItsUidSaysItIsALocalizer) {
   expectRefused(dir_, "is not a volume: a localizer", [&](const fs::path&) { return readVolumeSource(source); });
 }
 
+TEST_F(DicomWorkerTest, NestedDirectoryFilesAreFollowedFromTheFileSetRoot) {
+  // DICOMDIR -> S1/DIRFILE -> S1/S2/DIRFILE -> S1/S2/I1..I3 (and I4, listed but absent).
+  const fs::path dicomdir = fixture("philips-fileset/DICOMDIR");
+  const DicomScan scan = scanDicom(dicomdir);
+  ASSERT_EQ(scan.series.size(), 1u);
+  EXPECT_EQ(scan.series[0].frames.size(), 3u);
+  ASSERT_EQ(scan.skipped.size(), 1u) << "the directory files themselves are not listed as skipped";
+  EXPECT_EQ(scan.skipped[0], "S1/S2/I4: listed in the DICOMDIR but missing (was the file set copied in part?)");
+  const DicomVolume d = readDicom(dicomdir);
+  EXPECT_EQ(d.volume.dims().z, 3);
+  EXPECT_DOUBLE_EQ(d.volume.geometry().spacing.z, 2.5);
+  // The folder itself: the same series, and no noise about the directory files.
+  const DicomScan folder = scanDicom(dicomdir.parent_path());
+  EXPECT_EQ(folder.series.size(), 1u);
+  EXPECT_TRUE(folder.skipped.empty()) << folder.skipped.front();
+}
+
 }  // namespace
 }  // namespace tessera::loaders

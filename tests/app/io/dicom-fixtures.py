@@ -8,7 +8,9 @@ import os
 import sys
 
 import pydicom
-from pydicom.uid import ExplicitVRLittleEndian
+from pydicom.dataset import Dataset, FileMetaDataset
+from pydicom.sequence import Sequence
+from pydicom.uid import ExplicitVRLittleEndian, generate_uid
 
 shared, out = sys.argv[1], sys.argv[2]
 edge = os.path.join(shared, "dicom-edge")
@@ -50,10 +52,57 @@ d = read("693_J2KR.dcm")
 d.PixelRepresentation = 0
 save(d, "j2k-signed-codestream-unsigned-header.dcm")
 
-print("wrote", len(os.listdir(out)), "fixtures to", out)
+
+
+# A Philips-style file set: DICOMDIR -> S1/DIRFILE -> S1/S2/DIRFILE -> three CT slices, every File ID
+# relative to the file-set root; the innermost directory file also lists a fourth slice that is absent.
+def directory_file(path, file_ids):
+    ds = Dataset()
+    ds.FileSetID = "TESSERA"
+    ds.OffsetOfTheFirstDirectoryRecordOfTheRootDirectoryEntity = 0
+    ds.OffsetOfTheLastDirectoryRecordOfTheRootDirectoryEntity = 0
+    ds.FileSetConsistencyFlag = 0
+    records = []
+    for record_type, file_id in file_ids:
+        r = Dataset()
+        r.OffsetOfTheNextDirectoryRecord = 0
+        r.RecordInUseFlag = 0xFFFF
+        r.OffsetOfReferencedLowerLevelDirectoryEntity = 0
+        r.DirectoryRecordType = record_type
+        r.ReferencedFileID = file_id
+        records.append(r)
+    ds.DirectoryRecordSequence = Sequence(records)
+    meta = FileMetaDataset()
+    meta.MediaStorageSOPClassUID = "1.2.840.10008.1.3.10"
+    meta.MediaStorageSOPInstanceUID = generate_uid()
+    meta.TransferSyntaxUID = ExplicitVRLittleEndian
+    ds.file_meta = meta
+    ds.is_little_endian = True
+    ds.is_implicit_VR = False
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    ds.save_as(path, write_like_original=False)
+
+
+fileset = os.path.join(out, "philips-fileset")
+series_uid = generate_uid()
+for k in range(3):
+    d = read("CT_small.dcm")
+    d.SeriesInstanceUID = series_uid
+    d.SOPInstanceUID = generate_uid()
+    d.file_meta.MediaStorageSOPInstanceUID = d.SOPInstanceUID
+    x, y, z = (float(v) for v in d.ImagePositionPatient)
+    d.ImagePositionPatient = [x, y, z + 2.5 * k]
+    d.InstanceNumber = k + 1
+    os.makedirs(os.path.join(fileset, "S1", "S2"), exist_ok=True)
+    save(d, os.path.join("philips-fileset", "S1", "S2", "I%d" % (k + 1)))
+directory_file(os.path.join(fileset, "DICOMDIR"), [("PRIVATE", ["S1", "DIRFILE"])])
+directory_file(os.path.join(fileset, "S1", "DIRFILE"), [("PRIVATE", ["S1", "S2", "DIRFILE"])])
+directory_file(os.path.join(fileset, "S1", "S2", "DIRFILE"),
+               [("IMAGE", ["S1", "S2", "I%d" % (k + 1)]) for k in range(4)])
 
 # Scene files that name the fixtures, for tessera-render's end-to-end tests (app/cli/CMakeLists.txt).
 for name in ("abort-rtdose-no-number-of-frames", "j2k-signed-codestream-unsigned-header"):
     with open(os.path.join(out, name + ".json"), "w") as scene:
         scene.write('{"volume": {"path": "%s.dcm"}, "transfer": {"opacity": [[-1000, 0.0], [300, 0.0], [400, 0.6]]},'
                     ' "image": {"width": 64, "height": 64}}\n' % name)
+print("wrote the DICOM fixtures to", out)
