@@ -33,7 +33,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
   // For the worker processes: a report exits with kSanitizerExit (not SIGABRT, which is GDCM's), and
   // an allocation the header asks for that cannot be had is std::bad_alloc, as in a release build.
   const std::string exit = "abort_on_error=0:exitcode=" + std::to_string(kSanitizerExit);
-  appendOption("ASAN_OPTIONS", exit + ":allocator_may_return_null=1");
+  appendOption("ASAN_OPTIONS", exit + ":allocator_may_return_null=1:detect_leaks=0");  // a worker lives for one input
   appendOption("UBSAN_OPTIONS", exit + ":halt_on_error=1");
   return 0;
 }
