@@ -234,13 +234,20 @@ void MainWindow::createMenus() {
 QList<QAction*> MainWindow::shortcutActions() const { return actions_; }
 
 void MainWindow::rebuildWindowMenu() {
-  windowMenu_->clear();
-  for (const WindowPresetDef& w : kCtWindows) {
-    QAction* a = windowMenu_->addAction(tr("%1 (W %2, L %3)").arg(w.name).arg(w.width).arg(w.centre));
-    if (*w.shortcut) a->setShortcut(QKeySequence(w.shortcut));
-    connect(a, &QAction::triggered, this, [this, w] { doc_->setWindowLevel(w.width, w.centre); });
-    addAction(a);
+  // The CT presets are made once: they carry F5-F8 and live on the window too (so the keys work with the
+  // menu closed); made again per load, Qt would see each key twice and call it ambiguous. The file's
+  // presets belong to the menu alone, and clear() deletes them.
+  if (ctWindowActions_.isEmpty()) {
+    for (const WindowPresetDef& w : kCtWindows) {
+      auto* a = new QAction(tr("%1 (W %2, L %3)").arg(w.name).arg(w.width).arg(w.centre), this);
+      if (*w.shortcut) a->setShortcut(QKeySequence(w.shortcut));
+      connect(a, &QAction::triggered, this, [this, w] { doc_->setWindowLevel(w.width, w.centre); });
+      addAction(a);
+      ctWindowActions_ << a;
+    }
   }
+  windowMenu_->clear();
+  windowMenu_->addActions(ctWindowActions_);
   if (doc_->hasVolume() && !doc_->loaded().windows.empty()) {
     windowMenu_->addSection(tr("From the file"));
     for (const loaders::WindowPreset& w : doc_->loaded().windows) {

@@ -102,6 +102,7 @@ class MainWindow : public QMainWindow {
   TransferPanel* panel_;
   QLabel *frameLabel_, *qualityLabel_, *memoryLabel_, *valueLabel_;
   QMenu *recentMenu_ = nullptr, *windowMenu_ = nullptr;
+  QList<QAction*> ctWindowActions_;  // the CT window presets (F5-F8), made once
   QList<QAction*> actions_;
   QAction *cropAction_ = nullptr, *rulerAction_ = nullptr, *slabAction_ = nullptr, *parallelAction_ = nullptr;
   QString lastError_, autosavePath_;

@@ -2,6 +2,7 @@
 // The application window under Xvfb: loading a real series, a failed load keeping the volume, a
 // cancelled load, window / level by mouse, the linked crosshair, orientation letters, layouts,
 // presets and undo, and a session saved and restored to the same image.
+#include <QAction>
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QProgressDialog>
@@ -210,6 +211,26 @@ class MainWindowTest : public QObject {
             << view->mapper()->GetLastFrameMs() << "ms";
     QCOMPARE(view->mapper()->GetLastImageSubsampling(), 1);
     QVERIFY2(median < 1000.0 / 8.0, "interactive frames stay well above 8 fps even on a loaded machine");
+  }
+
+  // After several loads every shortcut is bound once, and F5-F8 set their windows (they did nothing once a
+  // volume was loaded: each load added the presets again and Qt called the keys ambiguous).
+  void windowShortcutsWorkAfterSeveralLoads() {
+    loadJ2k();
+    loadJ2k();
+    QHash<QString, int> bound;
+    for (QAction* a : window_->findChildren<QAction*>())
+      if (!a->shortcut().isEmpty() && a->isEnabled()) ++bound[a->shortcut().toString()];
+    for (auto it = bound.cbegin(); it != bound.cend(); ++it) QVERIFY2(it.value() == 1, qPrintable(it.key() + " is bound twice"));
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+    QWidget* focus = QApplication::focusWidget() ? QApplication::focusWidget() : window_.get();
+    QTest::keyClick(focus, Qt::Key_F6);  // soft tissue: W 400, L 40
+    QCOMPARE(window_->document()->window(), 400.0);
+    QCOMPARE(window_->document()->level(), 40.0);
+    QTest::keyClick(focus, Qt::Key_F7);  // lung: W 1500, L -600
+    QCOMPARE(window_->document()->window(), 1500.0);
+    QCOMPARE(window_->document()->level(), -600.0);
   }
 
   void windowLevelFollowsTheMouse() {
