@@ -2,6 +2,8 @@
 #include "vtkTesseraVolumeMapper.h"
 
 #include <algorithm>
+#include <optional>
+#include <set>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -89,6 +91,31 @@ struct vtkTesseraVolumeMapper::Internals {
   std::vector<float> zbuffer;
   std::vector<unsigned char> pixels;
   std::string lastError;
+
+  // What the last complete frame was made from: a Render with the same key draws it again.
+  struct FrameKey {
+    const vtkRenderer* renderer = nullptr;
+    vtkMTimeType mapperTime = 0, volumeTime = 0;  // the mapper's (clipping planes included), the vtkVolume's
+    int builds = 0, classifications = 0;          // (property and matrix included), the data's and the TF's
+    int w = 0, h = 0, x0 = 0, y0 = 0, subsampling = 0;
+    glm::dmat4 worldToNdc{0.0};
+    std::vector<float> depth;  // the opaque geometry's depth limits, when intermixed
+    bool operator==(const FrameKey&) const = default;
+  };
+  std::optional<FrameKey> lastFrame;
+  int drawnWidth = 0, drawnHeight = 0, drawnSubsampling = 1;
+  float drawnDepth = 1.0f;
+
+  // Each message once per cause: shown again only after a Render without it.
+  std::set<std::string> shown, seen;
+  bool firstTime(const std::string& message) {
+    seen.insert(message);
+    return shown.insert(message).second;
+  }
+  void endFrame() {
+    shown.swap(seen);
+    seen.clear();
+  }
 
   Internals() : engine(options) {}
 
@@ -179,9 +206,16 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
   Internals& I = *Impl;
   I.lastError.clear();
   this->LastFrameAborted = false;
+  struct EndFrame {
+    Internals& I;
+    ~EndFrame() { I.endFrame(); }
+  } endFrame{I};
   auto failed = [&](const std::string& why) {
     I.lastError = why;
-    vtkErrorMacro(<< why);
+    if (I.firstTime(why)) vtkErrorMacro(<< why);
+  };
+  auto warn = [&](const std::string& why) {
+    if (I.firstTime(why)) vtkWarningMacro(<< why);
   };
   if (!ren || !vol) return failed("Render needs a renderer and a volume");
 
@@ -237,7 +271,7 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
       // A cancelled or failed build keeps the previous volume (if any) on screen.
       if (!I.volume) return failed(e.what());
       I.lastError = e.what();
-      vtkWarningMacro(<< "keeping the previous volume: " << e.what());
+      warn(std::string("keeping the previous volume: ") + e.what());
     }
   }
   I.prepared.reset();  // used above or not, a prepared volume lives until the next Render only
@@ -275,7 +309,7 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
     view.volumeToWorld = plugin::toGlm(vol->GetMatrix());
     if (this->Cropping) {
       if (this->CroppingRegionFlags != VTK_CROP_SUBVOLUME)
-        vtkWarningMacro(<< "only the sub-volume cropping mode is supported; using the sub-volume");
+        warn("only the sub-volume cropping mode is supported; using the sub-volume");
       int ext[6];
       input->GetExtent(ext);
       const double* sp = input->GetSpacing();
@@ -317,6 +351,18 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
     I.options.upsample = false;  // the display helper scales the small image on the GPU
     I.engine.setOptions(I.options);
   }
+  // Nothing changed since the last complete frame (an expose, another view redrawn): draw it again.
+  Internals::FrameKey key{ren, this->GetMTime(), vol->GetMTime(), this->BrickBuildCount + this->AdoptedVolumeCount,
+                          this->ClassificationCount, w, h, x0, y0, k, worldToNdc, view.depthLimit};
+  if (I.lastFrame && *I.lastFrame == key) {
+    I.display.draw(ren, w, h, I.pixels.data(), I.drawnWidth, I.drawnHeight, I.drawnSubsampling, I.drawnDepth);
+    ++this->ReusedFrameCount;
+    this->LastImageSubsampling = k;
+    this->LastRaycastMs = 0.0;
+    this->LastFrameMs = nowMs() - start;
+    return;
+  }
+  I.lastFrame.reset();
   render::Image image;
   this->InvokeEvent(vtkCommand::VolumeMapperRenderStartEvent, nullptr);
   try {
@@ -340,7 +386,13 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
     unsigned char* dst = I.pixels.data() + std::size_t(j) * rw * 4;
     for (int i = 0; i < rw * 4; ++i) dst[i] = static_cast<unsigned char>(std::clamp(src[i], 0.0f, 1.0f) * 255.0f + 0.5f);
   }
-  I.display.draw(ren, w, h, I.pixels.data(), rw, rh, k, nearestDepth(vol->GetBounds(), worldToNdc));
+  const float depth = nearestDepth(vol->GetBounds(), worldToNdc);
+  I.display.draw(ren, w, h, I.pixels.data(), rw, rh, k, depth);
+  I.drawnWidth = rw;
+  I.drawnHeight = rh;
+  I.drawnSubsampling = k;
+  I.drawnDepth = depth;
+  I.lastFrame = std::move(key);
 
   this->LastImageSubsampling = k;
   this->LastRaycastMs = raycastMs;
@@ -360,5 +412,6 @@ void vtkTesseraVolumeMapper::PrintSelf(ostream& os, vtkIndent indent) {
      << indent << "NumberOfThreads: " << Impl->options.threads << "\n"
      << indent << "BrickBuildCount: " << this->BrickBuildCount << "\n"
      << indent << "AdoptedVolumeCount: " << this->AdoptedVolumeCount << "\n"
-     << indent << "ClassificationCount: " << this->ClassificationCount << "\n";
+     << indent << "ClassificationCount: " << this->ClassificationCount << "\n"
+     << indent << "ReusedFrameCount: " << this->ReusedFrameCount << "\n";
 }

@@ -139,6 +139,11 @@ public:
   /** Input changes shown from a prepared volume (SetPreparedVolume), without bricking. */
   vtkGetMacro(AdoptedVolumeCount, int);
   vtkGetMacro(ClassificationCount, int);
+  /**
+   * Renders that drew the last image again instead of raycasting: nothing it depends on had changed
+   * (camera, viewport, volume and its matrix and property, mapper settings, data, geometry depth).
+   */
+  vtkGetMacro(ReusedFrameCount, int);
   vtkGetMacro(LastFrameMs, double);
   vtkGetMacro(LastRaycastMs, double);
   /** The last data change: ms to convert the input to the engine's volume, and to brick it. */
@@ -168,6 +173,7 @@ protected:
   int BrickBuildCount = 0;
   int AdoptedVolumeCount = 0;
   int ClassificationCount = 0;
+  int ReusedFrameCount = 0;
   double LastFrameMs = 0.0;
   double LastRaycastMs = 0.0;
   double LastConversionMs = 0.0;

@@ -13,6 +13,7 @@
 #include "vtkCamera.h"
 #include "vtkCommand.h"
 #include "vtkImageData.h"
+#include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -24,6 +25,55 @@ namespace {
 
 vtkTesseraVolumeMapper* mapperOf(VtkScene& vs) {
   return vtkTesseraVolumeMapper::SafeDownCast(vs.mapper);
+}
+
+// A Render with nothing changed (an expose, another view redrawn) draws the last image again instead of
+// raycasting; any change that matters (camera, property, mapper setting, data) raycasts again.
+TEST(vtkTesseraVolumeMapperState, ARenderWithNothingChangedDrawsTheLastImageAgain) {
+  Scene s = headScene(true, false, 96);
+  VtkScene vs(exactMapper(), s.volume, s.tf, s.ap, s.view);
+  const render::Image first = vs.renderAndCapture();
+  EXPECT_EQ(mapperOf(vs)->GetReusedFrameCount(), 0);
+  const render::Image again = vs.renderAndCapture();
+  EXPECT_EQ(mapperOf(vs)->GetReusedFrameCount(), 1);
+  EXPECT_EQ(compareColor(first, again).maxAbs, 0.0) << "the same pixels";
+  vs.renderer->GetActiveCamera()->Azimuth(15.0);
+  const render::Image turned = vs.renderAndCapture();
+  EXPECT_EQ(mapperOf(vs)->GetReusedFrameCount(), 1);
+  EXPECT_LT(compareColor(first, turned).psnr, 40.0);
+  vs.volume->GetProperty()->GetScalarOpacity()->AddPoint(250.0, 0.7);  // the live function edited
+  vs.renderAndCapture();
+  EXPECT_EQ(mapperOf(vs)->GetReusedFrameCount(), 1);
+  mapperOf(vs)->SetSampleDistance(0.7);
+  vs.renderAndCapture();
+  EXPECT_EQ(mapperOf(vs)->GetReusedFrameCount(), 1);
+  vs.renderAndCapture();
+  EXPECT_EQ(mapperOf(vs)->GetReusedFrameCount(), 2);
+}
+
+// A warning is given once per cause, not on every frame, and again when the cause comes back.
+TEST(vtkTesseraVolumeMapperState, AWarningIsGivenOncePerCause) {
+  Scene s = headScene(true, false, 64);
+  VtkScene vs(exactMapper(), s.volume, s.tf, s.ap, s.view);
+  int warnings = 0;
+  vtkNew<vtkCallbackCommand> count;
+  count->SetClientData(&warnings);
+  count->SetCallback([](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
+  vs.mapper->AddObserver(vtkCommand::WarningEvent, count);
+  vs.mapper->CroppingOn();
+  vs.mapper->SetCroppingRegionPlanes(vs.mapper->GetInput()->GetBounds());
+  vs.mapper->SetCroppingRegionFlagsToCross();
+  for (int i = 0; i < 4; ++i) {
+    vs.renderer->GetActiveCamera()->Azimuth(5.0);
+    vs.renderAndCapture();
+  }
+  EXPECT_EQ(warnings, 1);
+  vs.mapper->SetCroppingRegionFlagsToSubVolume();
+  vs.renderAndCapture();
+  vs.mapper->SetCroppingRegionFlagsToFence();
+  vs.renderAndCapture();
+  vs.renderAndCapture();
+  EXPECT_EQ(warnings, 2) << "the cause came back after a frame without it";
 }
 
 TEST(vtkTesseraVolumeMapperState, TransferFunctionEditReclassifiesAndKeepsTheBricks) {
@@ -209,8 +259,10 @@ TEST(vtkTesseraVolumeMapperState, RenderWindowAbortStopsTheFrame) {
   observer->SetCallback(abortFromInside);
   observer->SetClientData(vs.window.GetPointer());
   const unsigned long tag = vs.mapper->AddObserver(vtkCommand::VolumeMapperRenderStartEvent, observer);
+  vs.renderer->GetActiveCamera()->Azimuth(10.0);  // a new view (the same one would be drawn again, not cast)
   vs.window->Render();
   EXPECT_TRUE(mapperOf(vs)->GetLastFrameAborted());
+  vs.renderer->GetActiveCamera()->Azimuth(-10.0);
   vs.mapper->RemoveObserver(tag);
   vs.window->SetAbortRender(0);
   const render::Image again = vs.renderAndCapture();
