@@ -190,8 +190,18 @@ bool vtkTesseraVolumeMapper::GetEarlyRayTermination() const { return Impl->optio
 
 const char* vtkTesseraVolumeMapper::GetLastError() const { return Impl->lastError.c_str(); }
 
+void vtkTesseraVolumeMapper::SetSampleDistance(double distance) {
+  const double d = std::clamp(distance, 1e-6, 1e6);
+  if (d == this->SampleDistance && this->SampleDistanceSet) return;
+  this->SampleDistance = d;
+  this->SampleDistanceSet = true;
+  this->Modified();
+}
+
 double vtkTesseraVolumeMapper::GetEffectiveSampleDistance(vtkVolume* vol) {
-  if (!this->LockSampleDistanceToInputSpacing || !Impl->volume) return this->SampleDistance;
+  const bool fromSpacing =
+      this->LockSampleDistanceToInputSpacing || (this->AutoAdjustSampleDistances && !this->SampleDistanceSet);
+  if (!fromSpacing || !Impl->volume) return this->SampleDistance;
   const glm::dmat4 m = vol ? plugin::toGlm(vol->GetMatrix()) : glm::dmat4(1.0);
   const volume::Geometry g = render::placedGeometry(Impl->volume->geometry(), m);
   return std::min({g.spacing.x, g.spacing.y, g.spacing.z});
@@ -403,6 +413,8 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
 void vtkTesseraVolumeMapper::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SampleDistance: " << this->SampleDistance << "\n"
+     << indent << "SampleDistanceSet: " << this->SampleDistanceSet << "\n"
+     << indent << "AutoAdjustSampleDistances: " << this->AutoAdjustSampleDistances << "\n"
      << indent << "LockSampleDistanceToInputSpacing: " << this->LockSampleDistanceToInputSpacing << "\n"
      << indent << "AutoAdjustImageSubsampling: " << this->AutoAdjustImageSubsampling << "\n"
      << indent << "ImageSubsampling: " << this->ImageSubsampling << "\n"

@@ -62,12 +62,23 @@ public:
 
   ///@{
   /**
-   * Distance between samples along a ray, in world units (default 1). With
-   * LockSampleDistanceToInputSpacing on, the distance is the smallest world-space voxel spacing of the
-   * input (after the vtkVolume's scale) instead.
+   * Distance between samples along a ray, in world units. Which one a frame uses
+   * (GetEffectiveSampleDistance), first rule that applies:
+   *  1. LockSampleDistanceToInputSpacing on: the smallest world-space voxel spacing of the input (after
+   *     the vtkVolume's matrix);
+   *  2. SetSampleDistance was called (as programs written for vtkFixedPointVolumeRayCastMapper do), or
+   *     AutoAdjustSampleDistances is off: SampleDistance (default 1);
+   *  3. otherwise (AutoAdjustSampleDistances on, the default, as vtkGPUVolumeRayCastMapper has it): the
+   *     smallest world-space voxel spacing, so that data of any scale (0.016 mm or 50 m voxels) is sampled
+   *     about once per voxel rather than once per world unit.
+   * The GPU mapper ignores SetSampleDistance while AutoAdjustSampleDistances is on; here an explicit
+   * distance is honoured. Keeping up with the allotted time is the image subsampling's job (below).
    */
-  vtkSetClampMacro(SampleDistance, double, 1e-6, 1e6);
+  void SetSampleDistance(double distance);
   vtkGetMacro(SampleDistance, double);
+  vtkSetMacro(AutoAdjustSampleDistances, bool);
+  vtkGetMacro(AutoAdjustSampleDistances, bool);
+  vtkBooleanMacro(AutoAdjustSampleDistances, bool);
   vtkSetMacro(LockSampleDistanceToInputSpacing, bool);
   vtkGetMacro(LockSampleDistanceToInputSpacing, bool);
   vtkBooleanMacro(LockSampleDistanceToInputSpacing, bool);
@@ -163,6 +174,8 @@ protected:
   ~vtkTesseraVolumeMapper() override;
 
   double SampleDistance = 1.0;
+  bool SampleDistanceSet = false;  // SetSampleDistance was called
+  bool AutoAdjustSampleDistances = true;
   bool LockSampleDistanceToInputSpacing = false;
   bool AutoAdjustImageSubsampling = true;
   int ImageSubsampling = 1;

@@ -289,6 +289,25 @@ TEST(vtkTesseraVolumeMapperState, SampleDistanceLockedToTheSpacing) {
   EXPECT_DOUBLE_EQ(mapper->GetEffectiveSampleDistance(vs.volume), 3.0);
 }
 
+// Without SetSampleDistance, the distance follows the data's spacing (AutoAdjustSampleDistances on, as
+// vtkGPUVolumeRayCastMapper): a volume of 0.02 mm voxels is not sampled once per world unit.
+TEST(vtkTesseraVolumeMapperState, TheDefaultSampleDistanceFollowsTheSpacing) {
+  Scene s = headScene(true, false, 64);
+  auto mapper = vtkSmartPointer<vtkTesseraVolumeMapper>::New();
+  VtkScene vs(mapper, s.volume, s.tf, s.ap, s.view);
+  vs.volume->SetScale(0.02);
+  vs.renderAndCapture();
+  const glm::dvec3 sp = s.volume->geometry().spacing;
+  const double smallest = 0.02 * std::min({sp.x, sp.y, sp.z});
+  EXPECT_TRUE(mapper->GetAutoAdjustSampleDistances());
+  EXPECT_DOUBLE_EQ(mapper->GetEffectiveSampleDistance(vs.volume), smallest);
+  mapper->AutoAdjustSampleDistancesOff();
+  EXPECT_DOUBLE_EQ(mapper->GetEffectiveSampleDistance(vs.volume), 1.0);
+  mapper->AutoAdjustSampleDistancesOn();
+  mapper->SetSampleDistance(0.5 * smallest);  // an explicit distance is honoured
+  EXPECT_DOUBLE_EQ(mapper->GetEffectiveSampleDistance(vs.volume), 0.5 * smallest);
+}
+
 TEST(vtkTesseraVolumeMapperState, BadInputIsRefusedWithAMessage) {
   Scene s = headScene(false, false, 32);
   VtkScene vs(exactMapper(), s.volume, s.tf, s.ap, s.view);
