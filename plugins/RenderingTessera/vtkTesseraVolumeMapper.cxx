@@ -103,6 +103,7 @@ struct vtkTesseraVolumeMapper::Internals {
     bool operator==(const FrameKey&) const = default;
   };
   std::optional<FrameKey> lastFrame;
+  std::vector<float> windowDepth;  // RenderToImage: the frame's window depth, rows from the bottom
   int drawnWidth = 0, drawnHeight = 0, drawnSubsampling = 1;
   float drawnDepth = 1.0f;
 
@@ -205,6 +206,50 @@ double vtkTesseraVolumeMapper::GetEffectiveSampleDistance(vtkVolume* vol) {
   const glm::dmat4 m = vol ? plugin::toGlm(vol->GetMatrix()) : glm::dmat4(1.0);
   const volume::Geometry g = render::placedGeometry(Impl->volume->geometry(), m);
   return std::min({g.spacing.x, g.spacing.y, g.spacing.z});
+}
+
+namespace {
+int wholePixels(float pixels) { return std::clamp(int(std::lround(pixels)), 1, 16); }
+}  // namespace
+
+void vtkTesseraVolumeMapper::SetImageSampleDistance(float pixels) { this->SetImageSubsampling(wholePixels(pixels)); }
+
+void vtkTesseraVolumeMapper::SetMinimumImageSampleDistance(float pixels) {
+  if (this->MinimumImageSubsampling == wholePixels(pixels)) return;
+  this->MinimumImageSubsampling = wholePixels(pixels);
+  this->Modified();
+}
+
+void vtkTesseraVolumeMapper::SetMaximumImageSampleDistance(float pixels) { this->SetMaximumImageSubsampling(wholePixels(pixels)); }
+
+int vtkTesseraVolumeMapper::IsRenderSupported(vtkRenderWindow*, vtkVolumeProperty* property) {
+  return property && property->GetTransferFunctionMode() == vtkVolumeProperty::TF_1D ? 1 : 0;
+}
+
+void vtkTesseraVolumeMapper::SetMaskInput(vtkImageData* mask) {
+  if (!mask) return;
+  vtkErrorMacro(<< "masks (SetMaskInput) are not supported by vtkTesseraVolumeMapper; the volume renders unmasked");
+}
+
+void vtkTesseraVolumeMapper::GetColorImage(vtkImageData* out) {
+  if (!out) return;
+  const Internals& I = *Impl;
+  out->SetDimensions(std::max(I.drawnWidth, 1), std::max(I.drawnHeight, 1), 1);
+  out->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
+  if (I.pixels.size() == std::size_t(I.drawnWidth) * I.drawnHeight * 4)
+    std::copy(I.pixels.begin(), I.pixels.end(), static_cast<unsigned char*>(out->GetScalarPointer()));
+}
+
+void vtkTesseraVolumeMapper::GetDepthImage(vtkImageData* out) {
+  if (!out) return;
+  const Internals& I = *Impl;
+  out->SetDimensions(std::max(I.drawnWidth, 1), std::max(I.drawnHeight, 1), 1);
+  out->AllocateScalars(VTK_FLOAT, 1);
+  float* dst = static_cast<float*>(out->GetScalarPointer());
+  if (I.windowDepth.size() == std::size_t(I.drawnWidth) * I.drawnHeight)
+    std::copy(I.windowDepth.begin(), I.windowDepth.end(), dst);
+  else
+    std::fill(dst, dst + std::size_t(std::max(I.drawnWidth, 1)) * std::max(I.drawnHeight, 1), 1.0f);
 }
 
 void vtkTesseraVolumeMapper::ReleaseGraphicsResources(vtkWindow* win) {
@@ -354,7 +399,7 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
   int k = this->ImageSubsampling;
   if (this->AutoAdjustImageSubsampling) {
     I.controller.setMaxFactor(this->MaximumImageSubsampling);
-    k = I.controller.choose(1000.0 * vol->GetAllocatedRenderTime(), w, h);
+    k = std::max(I.controller.choose(1000.0 * vol->GetAllocatedRenderTime(), w, h), this->MinimumImageSubsampling);
   }
   if (I.options.subsample != k || I.options.upsample) {
     I.options.subsample = k;
@@ -365,7 +410,8 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
   Internals::FrameKey key{ren, this->GetMTime(), vol->GetMTime(), this->BrickBuildCount + this->AdoptedVolumeCount,
                           this->ClassificationCount, w, h, x0, y0, k, worldToNdc, view.depthLimit};
   if (I.lastFrame && *I.lastFrame == key) {
-    I.display.draw(ren, w, h, I.pixels.data(), I.drawnWidth, I.drawnHeight, I.drawnSubsampling, I.drawnDepth);
+    if (!this->RenderToImage)
+      I.display.draw(ren, w, h, I.pixels.data(), I.drawnWidth, I.drawnHeight, I.drawnSubsampling, I.drawnDepth);
     ++this->ReusedFrameCount;
     this->LastImageSubsampling = k;
     this->LastRaycastMs = 0.0;
@@ -396,8 +442,28 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
     unsigned char* dst = I.pixels.data() + std::size_t(j) * rw * 4;
     for (int i = 0; i < rw * 4; ++i) dst[i] = static_cast<unsigned char>(std::clamp(src[i], 0.0f, 1.0f) * 255.0f + 0.5f);
   }
+  if (this->FinalColorWindow != 1.0f || this->FinalColorLevel != 0.5f) {
+    const float window = this->FinalColorWindow != 0.0f ? this->FinalColorWindow : 1e-6f, level = this->FinalColorLevel;
+    for (std::size_t p = 0; p < I.pixels.size(); p += 4)
+      for (std::size_t c = 0; c < 3; ++c) {
+        const float v = (float(I.pixels[p + c]) / 255.0f - level) / window + 0.5f;
+        I.pixels[p + c] = static_cast<unsigned char>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f);
+      }
+  }
   const float depth = nearestDepth(vol->GetBounds(), worldToNdc);
-  I.display.draw(ren, w, h, I.pixels.data(), rw, rh, k, depth);
+  if (this->RenderToImage) {  // kept for GetColorImage / GetDepthImage, not drawn
+    I.windowDepth.assign(std::size_t(rw) * rh, 1.0f);
+    for (int j = 0; j < rh; ++j)
+      for (int i = 0; i < rw; ++i) {
+        const float t = image.depth[std::size_t(rh - 1 - j) * rw + i];
+        if (!std::isfinite(t)) continue;
+        const render::Ray r = view.camera.ray(i + 0.5, rh - 1 - j + 0.5, rw, rh);
+        const glm::dvec4 q = worldToNdc * glm::dvec4(r.origin + double(t) * r.direction, 1.0);
+        if (q.w > 0.0) I.windowDepth[std::size_t(j) * rw + i] = float(std::clamp(0.5 * q.z / q.w + 0.5, 0.0, 1.0));
+      }
+  } else {
+    I.display.draw(ren, w, h, I.pixels.data(), rw, rh, k, depth);
+  }
   I.drawnWidth = rw;
   I.drawnHeight = rh;
   I.drawnSubsampling = k;
@@ -425,5 +491,10 @@ void vtkTesseraVolumeMapper::PrintSelf(ostream& os, vtkIndent indent) {
      << indent << "BrickBuildCount: " << this->BrickBuildCount << "\n"
      << indent << "AdoptedVolumeCount: " << this->AdoptedVolumeCount << "\n"
      << indent << "ClassificationCount: " << this->ClassificationCount << "\n"
-     << indent << "ReusedFrameCount: " << this->ReusedFrameCount << "\n";
+     << indent << "ReusedFrameCount: " << this->ReusedFrameCount << "\n"
+     << indent << "MinimumImageSubsampling: " << this->MinimumImageSubsampling << "\n"
+     << indent << "FinalColorWindow: " << this->FinalColorWindow << "\n"
+     << indent << "FinalColorLevel: " << this->FinalColorLevel << "\n"
+     << indent << "UseJittering: " << this->UseJittering << "\n"
+     << indent << "RenderToImage: " << this->RenderToImage << "\n";
 }

@@ -47,6 +47,10 @@
 
 class vtkImageData;
 class vtkRenderWindow;
+class vtkVolumeProperty;
+
+class vtkImageData;
+class vtkRenderWindow;
 #ifndef __VTK_WRAP__
 namespace tessera::render {
 struct PreparedVolume;
@@ -101,6 +105,61 @@ public:
   vtkGetMacro(MaximumImageSubsampling, int);
   /** The factor the last frame used. */
   vtkGetMacro(LastImageSubsampling, int);
+  ///@}
+
+  ///@{
+  /**
+   * The image sample distances of vtkFixedPointVolumeRayCastMapper, in pixels between rays: the same
+   * knob as the image subsampling above, rounded to a whole factor of at least 1 (ImageSampleDistance =
+   * ImageSubsampling; Minimum / Maximum bound the factor chosen for interactive frames).
+   */
+  void SetImageSampleDistance(float pixels);
+  float GetImageSampleDistance() const { return float(this->ImageSubsampling); }
+  void SetMinimumImageSampleDistance(float pixels);
+  float GetMinimumImageSampleDistance() const { return float(this->MinimumImageSubsampling); }
+  void SetMaximumImageSampleDistance(float pixels);
+  float GetMaximumImageSampleDistance() const { return float(this->MaximumImageSubsampling); }
+  /**
+   * vtkFixedPointVolumeRayCastMapper's final colour window and level: each colour channel c of the
+   * finished (premultiplied) image becomes (c - level) / window + 0.5, clamped to [0, 1]; window 1,
+   * level 0.5 (the defaults) leave it as it is.
+   */
+  vtkSetMacro(FinalColorWindow, float);
+  vtkGetMacro(FinalColorWindow, float);
+  vtkSetMacro(FinalColorLevel, float);
+  vtkGetMacro(FinalColorLevel, float);
+  /** Seconds the last frame took: what the next one is expected to take. */
+  float GetEstimatedRenderTime(vtkRenderer*, vtkVolume*) { return float(this->LastFrameMs / 1000.0); }
+  float GetEstimatedRenderTime(vtkRenderer*) { return float(this->LastFrameMs / 1000.0); }
+  /**
+   * vtkGPUVolumeRayCastMapper's jittering. Accepted and kept; this mapper samples every ray on a fixed
+   * lattice, so the image does not change (a deterministic per-ray offset is planned).
+   */
+  vtkSetMacro(UseJittering, bool);
+  vtkGetMacro(UseJittering, bool);
+  vtkBooleanMacro(UseJittering, bool);
+  /**
+   * vtkGPUVolumeRayCastMapper's check: 1 when this mapper renders the property as set (one-dimensional
+   * transfer functions), 0 otherwise (two-dimensional ones). The window is not needed: no GPU is used.
+   */
+  int IsRenderSupported(vtkRenderWindow* window, vtkVolumeProperty* property);
+  /**
+   * Render to image (as vtkGPUVolumeRayCastMapper): with it on, frames are kept as images instead of
+   * being drawn. GetColorImage gives premultiplied RGBA (unsigned char, 4 components), GetDepthImage
+   * the window depth (float, 0 near .. 1 far; 1 where no ray hit anything opaque enough) of the first
+   * sample whose accumulated opacity reaches the engine's depth threshold; both are the size of the
+   * frame the engine cast (the viewport divided by the image subsampling), rows from the bottom.
+   */
+  vtkSetMacro(RenderToImage, bool);
+  vtkGetMacro(RenderToImage, bool);
+  vtkBooleanMacro(RenderToImage, bool);
+  void GetColorImage(vtkImageData* image);
+  void GetDepthImage(vtkImageData* image);
+  /**
+   * Masks (vtkGPUVolumeRayCastMapper::SetMaskInput, binary and label maps) are not supported: setting
+   * one is an error, given once, and the volume renders unmasked.
+   */
+  void SetMaskInput(vtkImageData* mask);
   ///@}
 
   ///@{
@@ -182,6 +241,11 @@ protected:
   int MaximumImageSubsampling = 6;
   int LastImageSubsampling = 1;
   bool IntermixIntersectingGeometry = true;
+  int MinimumImageSubsampling = 1;
+  float FinalColorWindow = 1.0f;
+  float FinalColorLevel = 0.5f;
+  bool UseJittering = false;
+  bool RenderToImage = false;
   bool AbortBuild = false;
   int BrickBuildCount = 0;
   int AdoptedVolumeCount = 0;

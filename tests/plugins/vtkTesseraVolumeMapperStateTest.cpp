@@ -308,6 +308,81 @@ TEST(vtkTesseraVolumeMapperState, TheDefaultSampleDistanceFollowsTheSpacing) {
   EXPECT_DOUBLE_EQ(mapper->GetEffectiveSampleDistance(vs.volume), 0.5 * smallest);
 }
 
+// What programs written for the other VTK mappers call on theirs: render to image (colour and window
+// depth), the final colour window / level, image sample distances, the render-time estimate, jittering,
+// IsRenderSupported, and a mask refused once.
+TEST(vtkTesseraVolumeMapperState, TheOtherMappersApiBehaves) {
+  Scene s = headScene(true, false, 64);
+  auto mapper = exactMapper();
+  VtkScene vs(mapper, s.volume, s.tf, s.ap, s.view);
+  const render::Image onScreen = vs.renderAndCapture();
+  EXPECT_GT(mapper->GetEstimatedRenderTime(vs.renderer, vs.volume), 0.0f);
+  EXPECT_EQ(mapper->IsRenderSupported(vs.window, vs.volume->GetProperty()), 1);
+  mapper->UseJitteringOn();
+  EXPECT_TRUE(mapper->GetUseJittering());
+  mapper->SetMaximumImageSampleDistance(4.4f);
+  mapper->SetMinimumImageSampleDistance(0.5f);
+  EXPECT_EQ(mapper->GetMaximumImageSampleDistance(), 4.0f);
+  EXPECT_EQ(mapper->GetMinimumImageSampleDistance(), 1.0f);
+
+  mapper->RenderToImageOn();
+  vs.renderer->GetActiveCamera()->Azimuth(1e-9);  // a new frame, not the last one drawn again
+  vs.window->Render();
+  vtkNew<vtkImageData> color, depth;
+  mapper->GetColorImage(color);
+  mapper->GetDepthImage(depth);
+  int dims[3];
+  color->GetDimensions(dims);
+  EXPECT_EQ(dims[0], s.view.width);
+  EXPECT_EQ(dims[1], s.view.height);
+  const auto* rgba = static_cast<const unsigned char*>(color->GetScalarPointer());
+  const auto* z = static_cast<const float*>(depth->GetScalarPointer());
+  int opaque = 0;
+  for (int p = 0; p < dims[0] * dims[1]; ++p) {
+    if (rgba[4 * p + 3] > 250) {
+      ++opaque;
+      EXPECT_GT(z[p], 0.0f);
+      EXPECT_LT(z[p], 1.0f);
+    }
+    if (rgba[4 * p + 3] == 0) EXPECT_EQ(z[p], 1.0f);
+  }
+  EXPECT_GT(opaque, 50) << "the head's bone is opaque";
+  // The colour image is what the window showed (rows from the bottom, premultiplied RGBA).
+  std::size_t differ = 0;
+  for (int j = 0; j < dims[1]; ++j)
+    for (int i = 0; i < dims[0]; ++i) {
+      const float* w = onScreen.pixel(i, dims[1] - 1 - j);
+      const unsigned char* c = rgba + 4 * (std::size_t(j) * dims[0] + i);
+      for (int k = 0; k < 3; ++k) differ += std::abs(w[k] * 255.0f - float(c[k])) > 2.0f ? 1 : 0;
+    }
+  EXPECT_EQ(differ, 0u);
+
+  // Window 0.5, level 0.5: each colour channel's contrast about 0.5 doubles.
+  mapper->SetFinalColorWindow(0.5f);
+  vs.window->Render();
+  vtkNew<vtkImageData> stretched;
+  mapper->GetColorImage(stretched);
+  const auto* st = static_cast<const unsigned char*>(stretched->GetScalarPointer());
+  for (int p = 0; p < dims[0] * dims[1] * 4; p += 4)
+    for (int k = 0; k < 3; ++k) {
+      const float expected = std::clamp((rgba[p + k] / 255.0f - 0.5f) / 0.5f + 0.5f, 0.0f, 1.0f) * 255.0f;
+      EXPECT_NEAR(float(st[p + k]), expected, 1.5f);
+    }
+  mapper->SetFinalColorWindow(1.0f);
+  mapper->RenderToImageOff();
+
+  int errors = 0;
+  vtkNew<vtkCallbackCommand> count;
+  count->SetClientData(&errors);
+  count->SetCallback([](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
+  mapper->AddObserver(vtkCommand::ErrorEvent, count);
+  vtkNew<vtkImageData> mask;
+  mask->SetDimensions(4, 4, 4);
+  mask->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  mapper->SetMaskInput(mask);
+  EXPECT_EQ(errors, 1);
+}
+
 TEST(vtkTesseraVolumeMapperState, BadInputIsRefusedWithAMessage) {
   Scene s = headScene(false, false, 32);
   VtkScene vs(exactMapper(), s.volume, s.tf, s.ap, s.view);
