@@ -52,4 +52,21 @@ window.GetRGBACharPixelData(0, 0, 95, 95, 0, pixels)
 lit = sum(1 for p in range(96 * 96) if pixels.GetValue(4 * p) > 10)
 name = Selector.NameOfKind(Selector.KindOf(mapper))
 print(f"{name} mapper lit {lit} of {96 * 96} pixels, bricks built {mapper.GetBrickBuildCount()}")
-sys.exit(0 if name == "tessera" and lit > 96 * 96 // 20 and mapper.GetBrickBuildCount() == 1 else 1)
+ok = name == "tessera" and lit > 96 * 96 // 20 and mapper.GetBrickBuildCount() == 1
+
+# The other mappers' API, called from Python: render to image gives the frame, window depth inside (0, 1).
+mapper.RenderToImageOn()
+mapper.UseJitteringOn()
+mapper.SetMaximumImageSampleDistance(2.0)
+renderer.GetActiveCamera().Azimuth(10.0)
+window.Render()
+from vtkmodules.vtkCommonDataModel import vtkImageData
+colour, depth = vtkImageData(), vtkImageData()
+mapper.GetColorImage(colour)
+mapper.GetDepthImage(depth)
+near = [depth.GetScalarComponentAsFloat(i, j, 0, 0) for i in range(96) for j in range(96)]
+hits = sum(1 for z in near if 0.0 < z < 1.0)
+print(f"render to image: {colour.GetDimensions()}, {hits} pixels with a depth, "
+      f"estimated {mapper.GetEstimatedRenderTime(renderer, volume):.4f} s")
+ok = ok and colour.GetDimensions()[:2] == (96, 96) and hits > 96 * 96 // 20 and mapper.IsRenderSupported(window, prop) == 1
+sys.exit(0 if ok else 1)
