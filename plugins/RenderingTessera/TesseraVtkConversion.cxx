@@ -139,9 +139,9 @@ std::vector<transfer::ColorPoint> colorPoints(vtkColorTransferFunction* f) {
 
 }  // namespace
 
-std::shared_ptr<volume::Volume> volumeFromImage(vtkImageData* image, vtkDataArray* scalars) {
+std::shared_ptr<volume::Volume> volumeFromImage(vtkImageData* image, vtkDataArray* scalars, bool cellScalars) {
   if (!image) fail("input", "no vtkImageData input");
-  if (!scalars) fail("input", "the image has no point scalars (cell data is not supported)");
+  if (!scalars) fail("input", "the image has no scalars");
   if (scalars->GetNumberOfComponents() != 1)
     fail("input", "the scalars have " + std::to_string(scalars->GetNumberOfComponents()) +
                       " components; the mapper renders one-component volumes");
@@ -150,9 +150,16 @@ std::shared_ptr<volume::Volume> volumeFromImage(vtkImageData* image, vtkDataArra
   volume::Geometry g;
   g.dims = glm::ivec3(ext[1] - ext[0] + 1, ext[3] - ext[2] + 1, ext[5] - ext[4] + 1);
   if (g.dims.x < 1 || g.dims.y < 1 || g.dims.z < 1) fail("input", "the image's extent is empty");
+  glm::dvec3 first(ext[0], ext[2], ext[4]);  // the first voxel's index (continuous for cells)
+  if (cellScalars)
+    for (int a = 0; a < 3; ++a)
+      if (g.dims[a] > 1) {
+        g.dims[a] -= 1;
+        first[a] += 0.5;
+      }
   if (vtkIdType(g.voxelCount()) != scalars->GetNumberOfTuples())
     fail("input", "the scalars hold " + std::to_string(scalars->GetNumberOfTuples()) + " values for " +
-                      std::to_string(g.voxelCount()) + " points");
+                      std::to_string(g.voxelCount()) + (cellScalars ? " cells" : " points"));
   const double* sp = image->GetSpacing();
   vtkMatrix3x3* dir = image->GetDirectionMatrix();
   for (int a = 0; a < 3; ++a) {
@@ -162,7 +169,7 @@ std::shared_ptr<volume::Volume> volumeFromImage(vtkImageData* image, vtkDataArra
     for (int r = 0; r < 3; ++r) g.direction[a][r] = sign * dir->GetElement(r, a);
   }
   if (!(std::abs(glm::determinant(g.direction)) > 1e-12)) fail("input", "the image's direction matrix is singular");
-  image->TransformIndexToPhysicalPoint(ext[0], ext[2], ext[4], &g.origin[0]);
+  image->TransformContinuousIndexToPhysicalPoint(first.x, first.y, first.z, &g.origin[0]);
   const volume::VoxelType type = voxelTypeFor(scalars->GetDataType());
   std::shared_ptr<volume::Volume> v;
   if (wrappable(scalars, type)) {

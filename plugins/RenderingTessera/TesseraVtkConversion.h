@@ -25,7 +25,11 @@ namespace tessera::plugin {
 // direction column), origin of the first voxel of the extent, direction matrix. unsigned char, short,
 // unsigned short and float in a standard (contiguous) array are used in place, without a copy (the
 // volume keeps the array alive); (signed) char becomes short, anything else float.
-TESSERAVTK_EXPORT std::shared_ptr<volume::Volume> volumeFromImage(vtkImageData* image, vtkDataArray* scalars);
+// Cell scalars (cellScalars true, as vtkGPUVolumeRayCastMapper renders them): one voxel per cell, at
+// the cell's centre (half a spacing inside the points' box on each axis with more than one point), so
+// the volume rendered is the box of cell centres.
+TESSERAVTK_EXPORT std::shared_ptr<volume::Volume> volumeFromImage(vtkImageData* image, vtkDataArray* scalars,
+                                                                  bool cellScalars = false);
 
 // Colour (RGB or grey), scalar opacity and gradient opacity of component 0. Functions whose nodes are
 // all linear (midpoint 0.5, sharpness 0, RGB space, linear scale) are copied node by node; others are

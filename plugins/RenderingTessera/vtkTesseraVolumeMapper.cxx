@@ -277,11 +277,16 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
   // 1. Input: rebrick only when the data changed.
   if (vtkAlgorithm* producer = this->GetInputAlgorithm()) producer->UpdateWholeExtent();
   vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
-  if (!input) return failed("the input is not a vtkImageData");
+  if (!input) {
+    vtkDataObject* given = this->GetInputDataObject(0, 0);
+    return failed(std::string("the input is ") + (given ? std::string("a ") + given->GetClassName() : "missing") +
+                  "; the mapper renders vtkImageData (resample other grids with vtkResampleToImage)");
+  }
   int cellFlag = 0;
   vtkDataArray* scalars = vtkAbstractMapper::GetScalars(input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId,
                                                         this->ArrayName, cellFlag);
-  if (scalars && cellFlag) return failed("cell scalars are not supported; give the mapper point scalars");
+  if (scalars && cellFlag == 2) return failed("the scalars are field data; the mapper renders point or cell scalars");
+  const bool cellScalars = scalars && cellFlag == 1;  // rendered at the cell centres, as the GPU mapper does
   const vtkMTimeType dataTime = std::max(input->GetMTime(), scalars ? scalars->GetMTime() : 0);
   bool rebuilt = false;
   const bool changed = !I.volume || input != I.builtInput || scalars != I.builtScalars || dataTime != I.builtTime;
@@ -292,7 +297,7 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
   } else if (changed) {
     try {
       const double convertStart = nowMs();
-      auto v = plugin::volumeFromImage(input, scalars);
+      auto v = plugin::volumeFromImage(input, scalars, cellScalars);
       this->LastConversionMs = nowMs() - convertStart;
       const auto prepared = std::move(I.prepared);
       const bool adopt = prepared && prepared->brickSize == I.options.brickSize && prepared->holds(*v);
@@ -333,6 +338,9 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
 
   // 2. Classification: only when the transfer functions really changed.
   vtkVolumeProperty* property = vol->GetProperty();
+  if (property && property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D)
+    return failed("two-dimensional transfer functions (TransferFunctionMode TF_2D) are not supported; use TF_1D "
+                  "with a scalar opacity and a gradient opacity function");
   try {
     if (!I.haveTf || property != I.classifiedProperty || property->GetMTime() != I.propertyTime) {
       transfer::TransferFunction tf = plugin::transferFunctionFrom(property);

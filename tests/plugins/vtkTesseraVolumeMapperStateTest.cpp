@@ -12,9 +12,12 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCommand.h"
+#include "vtkCellData.h"
 #include "vtkImageData.h"
+#include "vtkPointData.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkRectilinearGrid.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkVolume.h"
@@ -381,6 +384,43 @@ TEST(vtkTesseraVolumeMapperState, TheOtherMappersApiBehaves) {
   mask->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
   mapper->SetMaskInput(mask);
   EXPECT_EQ(errors, 1);
+}
+
+// Cell scalars render at the cell centres (as the GPU mapper renders them): an image whose cells hold a
+// point image's values, with its points half a spacing around those, gives the same picture.
+TEST(vtkTesseraVolumeMapperState, CellScalarsRenderAtTheCellCentres) {
+  Scene s = headScene(true, false, 64);
+  VtkScene vs(exactMapper(), s.volume, s.tf, s.ap, s.view);
+  const render::Image fromPoints = vs.renderAndCapture();
+  vtkImageData* points = vtkImageData::SafeDownCast(vs.mapper->GetInput());
+  int dims[3];
+  double spacing[3];
+  points->GetDimensions(dims);
+  points->GetSpacing(spacing);
+  auto cells = vtkSmartPointer<vtkImageData>::New();
+  cells->SetDimensions(dims[0] + 1, dims[1] + 1, dims[2] + 1);
+  cells->SetSpacing(spacing);
+  double corner[3];  // the points' origin, half a voxel back along each index axis
+  points->TransformContinuousIndexToPhysicalPoint(-0.5, -0.5, -0.5, corner);
+  cells->SetOrigin(corner);
+  cells->SetDirectionMatrix(points->GetDirectionMatrix());
+  cells->GetCellData()->SetScalars(points->GetPointData()->GetScalars());
+  vs.mapper->SetInputData(cells);
+  const render::Image fromCells = vs.renderAndCapture();
+  EXPECT_STREQ(mapperOf(vs)->GetLastError(), "");
+  EXPECT_EQ(compareColor(fromPoints, fromCells).pixelsOver, 0u);
+  EXPECT_EQ(compareColor(fromPoints, fromCells).maxAbs, 0.0);
+  // What is not rendered is refused with one clear message: a 2-D transfer function, another grid.
+  vs.volume->GetProperty()->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
+  vs.window->Render();
+  EXPECT_NE(std::string(mapperOf(vs)->GetLastError()).find("TF_2D"), std::string::npos) << mapperOf(vs)->GetLastError();
+  vs.volume->GetProperty()->SetTransferFunctionMode(vtkVolumeProperty::TF_1D);
+  vtkNew<vtkRectilinearGrid> grid;
+  grid->SetDimensions(4, 4, 4);
+  vs.mapper->SetInputDataObject(grid);
+  vs.window->Render();
+  EXPECT_NE(std::string(mapperOf(vs)->GetLastError()).find("a vtkRectilinearGrid"), std::string::npos)
+      << mapperOf(vs)->GetLastError();
 }
 
 TEST(vtkTesseraVolumeMapperState, BadInputIsRefusedWithAMessage) {
