@@ -386,6 +386,16 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
         view.crop.max[a] = hi;
       }
     }
+    // The camera's near and far clipping planes cut the volume as they cut geometry (FP and GPU do):
+    // planes perpendicular to the view direction at the clipping range's distances from the camera.
+    {
+      double range[2];
+      vcam->GetClippingRange(range);
+      glm::dvec3 right, up, fwd;
+      view.camera.basis(right, up, fwd);
+      view.clipPlanes.push_back({view.camera.position + range[0] * fwd, fwd});
+      view.clipPlanes.push_back({view.camera.position + range[1] * fwd, -fwd});
+    }
     if (vtkPlaneCollection* planes = this->GetClippingPlanes()) {
       for (int i = 0; i < planes->GetNumberOfItems(); ++i) {
         render::ClipPlane c;

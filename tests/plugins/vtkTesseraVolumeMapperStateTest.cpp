@@ -17,6 +17,7 @@
 #include "vtkPointData.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
 #include "vtkRectilinearGrid.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -421,6 +422,41 @@ TEST(vtkTesseraVolumeMapperState, CellScalarsRenderAtTheCellCentres) {
   vs.window->Render();
   EXPECT_NE(std::string(mapperOf(vs)->GetLastError()).find("a vtkRectilinearGrid"), std::string::npos)
       << mapperOf(vs)->GetLastError();
+}
+
+// The camera's clipping range cuts the volume as it cuts geometry (as FP and GPU do): a near plane
+// through the middle gives the image of a clipping plane there, and the far plane likewise.
+TEST(vtkTesseraVolumeMapperState, TheCamerasClippingRangeCutsTheVolume) {
+  Scene s = headScene(true, false, 64);
+  VtkScene vs(exactMapper(), s.volume, s.tf, s.ap, s.view);
+  vtkCamera* cam = vs.renderer->GetActiveCamera();
+  double eye[3], dop[3];
+  cam->GetPosition(eye);
+  cam->GetDirectionOfProjection(dop);
+  const double* centre = vs.volume->GetCenter();
+  const glm::dvec3 e(eye[0], eye[1], eye[2]), d(dop[0], dop[1], dop[2]);
+  const double middle = glm::dot(glm::dvec3(centre[0], centre[1], centre[2]) - e, d);
+  cam->SetClippingRange(0.1, 1e5);
+  const render::Image whole = vs.renderAndCapture();
+  cam->SetClippingRange(middle, 1e5);
+  const render::Image nearCut = vs.renderAndCapture();
+  EXPECT_LT(compareColor(whole, nearCut).psnr, 40.0) << "the near plane cut the head";
+  // The same cut by a clipping plane of the mapper.
+  cam->SetClippingRange(0.1, 1e5);
+  vtkNew<vtkPlane> plane;
+  const glm::dvec3 p = e + middle * d;
+  plane->SetOrigin(p.x, p.y, p.z);
+  plane->SetNormal(d.x, d.y, d.z);
+  vs.mapper->AddClippingPlane(plane);
+  const render::Image planeCut = vs.renderAndCapture();
+  EXPECT_EQ(compareColor(nearCut, planeCut).maxAbs, 0.0);
+  vs.mapper->RemoveAllClippingPlanes();
+  cam->SetClippingRange(0.1, middle);  // the far plane keeps the near half
+  const render::Image farCut = vs.renderAndCapture();
+  plane->SetNormal(-d.x, -d.y, -d.z);
+  vs.mapper->AddClippingPlane(plane);
+  cam->SetClippingRange(0.1, 1e5);
+  EXPECT_EQ(compareColor(farCut, vs.renderAndCapture()).maxAbs, 0.0);
 }
 
 TEST(vtkTesseraVolumeMapperState, BadInputIsRefusedWithAMessage) {
