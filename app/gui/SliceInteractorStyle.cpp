@@ -2,6 +2,8 @@
 // SliceInteractorStyle: click vs drag on the left button, wheel to slices, hover values.
 #include "app/gui/SliceInteractorStyle.h"
 
+#include <string>
+
 #include <cstdlib>
 
 #include "app/gui/SliceView.h"
@@ -39,6 +41,13 @@ void SliceInteractorStyle::OnMouseMove() {
   }
   if (view_) view_->hoverAt(p[0], p[1]);
   vtkInteractorStyleImage::OnMouseMove();  // zoom and pan while their buttons are held
+}
+
+void SliceInteractorStyle::OnKeyPress() {
+  const std::string key = this->Interactor ? this->Interactor->GetKeySym() : "";
+  if (view_ && key == "Up") view_->scroll(1);
+  else if (view_ && key == "Down") view_->scroll(-1);
+  else vtkInteractorStyleImage::OnKeyPress();
 }
 
 void SliceInteractorStyle::OnMouseWheelForward() {

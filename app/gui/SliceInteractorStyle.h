@@ -21,6 +21,7 @@ class SliceInteractorStyle : public vtkInteractorStyleImage {
   void OnMouseWheelForward() override;
   void OnMouseWheelBackward() override;
   void OnChar() override {}  // no VTK key bindings (r, w, s, 3, ...): the application has its own
+  void OnKeyPress() override;  // Up / Down: next / previous slice
 
  private:
   SliceView* view_ = nullptr;

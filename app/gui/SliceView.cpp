@@ -232,9 +232,19 @@ glm::dvec3 SliceView::worldAt(int x, int y) const {
 
 void SliceView::scroll(int slices) {
   if (!hasVolume_) return;
-  const glm::dvec3 s = doc_->volume()->geometry().spacing;
-  const double step = std::min({s.x, s.y, s.z});
-  glm::dvec3 c = doc_->crosshair() + normal() * (step * slices);
+  // Step by the acquired slices: along the index axis closest to the view's normal, from the nearest
+  // slice plane to the one `slices` further on (never to interpolated planes between them), moving the
+  // crosshair along the normal only.
+  const volume::Geometry& g = doc_->volume()->geometry();
+  const glm::dvec3 n = normal();
+  int axis = 0;
+  for (int a = 1; a < 3; ++a)
+    if (std::abs(glm::dot(g.direction[a], n)) > std::abs(glm::dot(g.direction[axis], n))) axis = a;
+  glm::dvec3 index = g.worldToIndex(doc_->crosshair());
+  const double towards = glm::dot(g.direction[axis], n) >= 0.0 ? 1.0 : -1.0;  // +1 index = +normal?
+  index[axis] = std::round(index[axis]) + towards * slices;
+  const glm::dvec3 target = g.indexToWorld(index);
+  glm::dvec3 c = doc_->crosshair() + n * glm::dot(target - doc_->crosshair(), n);
   double b[6];
   doc_->worldBounds(b);
   for (int a = 0; a < 3; ++a) c[a] = std::clamp(c[a], b[2 * a], b[2 * a + 1]);

@@ -263,6 +263,30 @@ class MainWindowTest : public QObject {
     QVERIFY(doc->crosshair().z > z0);
   }
 
+  // The wheel, PageUp and the arrow keys step by the acquired slice (2 mm here, with 0.98 mm pixels),
+  // onto slice planes, never to the interpolated planes between them.
+  void slicesStepByTheAcquiredSlice() {
+    loadJ2k();
+    VolumeDocument* doc = window_->document();
+    SliceView* axial = window_->sliceView(0);
+    const tessera::volume::Geometry g = doc->volume()->geometry();
+    const glm::dvec3 start = doc->crosshair() + glm::dvec3(0.0, 0.0, 0.7);  // between two slices
+    doc->setCrosshair(start);
+    axial->scroll(1);
+    const glm::dvec3 one = doc->crosshair();
+    const double k = g.worldToIndex(one).z;
+    QVERIFY2(std::abs(k - std::round(k)) < 1e-9, "on a slice plane");
+    QVERIFY(std::abs(one.x - start.x) < 1e-9 && std::abs(one.y - start.y) < 1e-9);  // along the normal only
+    axial->scroll(2);
+    QVERIFY2(std::abs(std::abs(doc->crosshair().z - one.z) - 2.0 * g.spacing.z) < 1e-9, "two slices of 2 mm");
+    const double before = g.worldToIndex(doc->crosshair()).z;
+    axial->setFocus();
+    QTest::keyClick(axial, Qt::Key_Up);
+    QVERIFY2(std::abs(std::abs(g.worldToIndex(doc->crosshair()).z - before) - 1.0) < 1e-9, "the Up arrow: one slice");
+    QTest::keyClick(axial, Qt::Key_Down);
+    QVERIFY(std::abs(g.worldToIndex(doc->crosshair()).z - before) < 1e-9);
+  }
+
   void orientationLettersAreRadiological() {
     QCOMPARE(window_->sliceView(0)->orientationLetters(), QStringList({"R", "L", "A", "P"}));
     QCOMPARE(window_->sliceView(1)->orientationLetters(), QStringList({"R", "L", "S", "I"}));
