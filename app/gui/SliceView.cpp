@@ -131,7 +131,6 @@ void SliceView::onVolumeChanged() {
     renderer_->AddActor(verticalActor_);
   }
   hasVolume_ = true;
-  annotation_->SetText(vtkCornerAnnotation::UpperLeft, nameOf(orientation_));
   onWindowLevelChanged();
   onSlabChanged();
   placeCamera(true);
@@ -174,7 +173,34 @@ void SliceView::placeCamera(bool reset) {
   renderer_->ResetCameraClippingRange();
   updateCrosshairLines();
   updateLetters();
+  updateOverlay();
   renderNow();
+}
+
+// DICOM-viewer corners: the view and slice (number, position along the view's patient axis) upper left,
+// window / level lower left, slice thickness (or the thick slab) lower right.
+void SliceView::updateOverlay() {
+  if (!hasVolume_) return;
+  const volume::Geometry& g = doc_->volume()->geometry();
+  const int axis = sliceAxis();
+  const glm::dvec3 c = doc_->crosshair();
+  const int k = int(std::lround(g.worldToIndex(c)[axis]));
+  const int patientAxis = orientation_ == SliceOrientation::Axial ? 2 : orientation_ == SliceOrientation::Coronal ? 1 : 0;
+  const char* axisName = patientAxis == 2 ? "z" : patientAxis == 1 ? "y" : "x";
+  const QString upper = QString("%1\nSlice %2 / %3\n%4 = %5 mm")
+                            .arg(nameOf(orientation_))
+                            .arg(std::clamp(k, 0, g.dims[axis] - 1) + 1)
+                            .arg(g.dims[axis])
+                            .arg(axisName)
+                            .arg(c[patientAxis], 0, 'f', 1);
+  annotation_->SetText(vtkCornerAnnotation::UpperLeft, upper.toUtf8().constData());
+  annotation_->SetText(vtkCornerAnnotation::LowerLeft,
+                       QString("W %1  L %2").arg(doc_->window(), 0, 'f', 0).arg(doc_->level(), 0, 'f', 0).toUtf8().constData());
+  const double along = g.spacing[axis] * std::abs(glm::dot(g.direction[axis], normal()));
+  const QString thickness = doc_->slabThickness() > 0.0
+                                ? QString("MIP slab %1 mm").arg(doc_->slabThickness(), 0, 'g', 3)
+                                : QString("Slice spacing %1 mm").arg(along, 0, 'g', 3);
+  annotation_->SetText(vtkCornerAnnotation::LowerRight, thickness.toUtf8().constData());
 }
 
 void SliceView::resetZoom() { placeCamera(true); }
@@ -184,11 +210,13 @@ void SliceView::onCrosshairChanged() { placeCamera(false); }
 void SliceView::onWindowLevelChanged() {
   slice_->GetProperty()->SetColorWindow(doc_->window());
   slice_->GetProperty()->SetColorLevel(doc_->level());
+  updateOverlay();
   renderNow();
 }
 
 void SliceView::onSlabChanged() {
   mapper_->SetSlabThickness(doc_->slabThickness());
+  updateOverlay();
   renderNow();
 }
 
@@ -230,6 +258,15 @@ glm::dvec3 SliceView::worldAt(int x, int y) const {
   return p + f * glm::dot(doc_->crosshair() - p, f);
 }
 
+int SliceView::sliceAxis() const {
+  const volume::Geometry& g = doc_->volume()->geometry();
+  const glm::dvec3 n = normal();
+  int axis = 0;
+  for (int a = 1; a < 3; ++a)
+    if (std::abs(glm::dot(g.direction[a], n)) > std::abs(glm::dot(g.direction[axis], n))) axis = a;
+  return axis;
+}
+
 void SliceView::scroll(int slices) {
   if (!hasVolume_) return;
   // Step by the acquired slices: along the index axis closest to the view's normal, from the nearest
@@ -237,9 +274,7 @@ void SliceView::scroll(int slices) {
   // crosshair along the normal only.
   const volume::Geometry& g = doc_->volume()->geometry();
   const glm::dvec3 n = normal();
-  int axis = 0;
-  for (int a = 1; a < 3; ++a)
-    if (std::abs(glm::dot(g.direction[a], n)) > std::abs(glm::dot(g.direction[axis], n))) axis = a;
+  const int axis = sliceAxis();
   glm::dvec3 index = g.worldToIndex(doc_->crosshair());
   const double towards = glm::dot(g.direction[axis], n) >= 0.0 ? 1.0 : -1.0;  // +1 index = +normal?
   index[axis] = std::round(index[axis]) + towards * slices;

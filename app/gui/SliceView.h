@@ -68,6 +68,9 @@ class SliceView : public QVTKOpenGLNativeWidget {
   void placeCamera(bool resetZoom);
   void updateCrosshairLines();
   void updateLetters();
+  void updateOverlay();
+  // The index axis closest to the view's normal: the one the slices are stacked along.
+  int sliceAxis() const;
 
   VolumeDocument* doc_;
   SliceOrientation orientation_;

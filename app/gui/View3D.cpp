@@ -94,8 +94,8 @@ View3D::View3D(VolumeDocument* doc, QWidget* parent) : QVTKOpenGLNativeWidget(pa
 View3D::~View3D() = default;
 
 // The view a volume opens with: from the front, unless the box is a thin slab (a single slice shown
-// with its thickness, a thin stack), which is seen face on - from the feet for an axial slab, as the
-// axial slice view shows it.
+// with its thickness, or a stack thinner than 5% of its width), which is seen face on - from the feet
+// for an axial slab, as the axial slice view shows it.
 std::string View3D::firstView(const volume::Geometry& g) {
   glm::dvec3 extent;
   for (int a = 0; a < 3; ++a) extent[a] = double(g.dims[a]) * g.spacing[a];
@@ -103,7 +103,7 @@ std::string View3D::firstView(const volume::Geometry& g) {
   for (int a = 1; a < 3; ++a)
     if (extent[a] < extent[thin]) thin = a;
   const double others = std::min(extent[(thin + 1) % 3], extent[(thin + 2) % 3]);
-  if (!(extent[thin] < 0.1 * others)) return "anterior";
+  if (!(g.dims[thin] <= 2 || extent[thin] < 0.05 * others)) return "anterior";  // a stack keeps the front view
   const glm::dvec3 normal = glm::abs(g.direction[thin]);  // the thin axis in patient coordinates (LPS)
   if (normal.z >= normal.x && normal.z >= normal.y) return "inferior";
   return normal.y >= normal.x ? "anterior" : "left";

@@ -430,10 +430,7 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
   if (I.lastFrame && *I.lastFrame == key) {
     if (!this->RenderToImage)
       I.display.draw(ren, w, h, I.pixels.data(), I.drawnWidth, I.drawnHeight, I.drawnSubsampling, I.drawnDepth);
-    ++this->ReusedFrameCount;
-    this->LastImageSubsampling = k;
-    this->LastRaycastMs = 0.0;
-    this->LastFrameMs = nowMs() - start;
+    ++this->ReusedFrameCount;  // the timings stay those of the frame shown (what the next cast will cost)
     return;
   }
   I.lastFrame.reset();

@@ -212,6 +212,7 @@ public:
   /**
    * Renders that drew the last image again instead of raycasting: nothing it depends on had changed
    * (camera, viewport, volume and its matrix and property, mapper settings, data, geometry depth).
+   * Such a Render leaves LastFrameMs / LastRaycastMs as they were: the cost of the frame shown.
    */
   vtkGetMacro(ReusedFrameCount, int);
   vtkGetMacro(LastFrameMs, double);
