@@ -258,6 +258,11 @@ glm::dvec3 SliceView::worldAt(int x, int y) const {
   return p + f * glm::dot(doc_->crosshair() - p, f);
 }
 
+QString SliceView::cornerText(int corner) const {
+  const char* text = annotation_->GetText(corner);
+  return text ? QString::fromUtf8(text) : QString();
+}
+
 int SliceView::sliceAxis() const {
   const volume::Geometry& g = doc_->volume()->geometry();
   const glm::dvec3 n = normal();

@@ -50,6 +50,8 @@ class SliceView : public QVTKOpenGLNativeWidget {
   glm::dvec3 worldAt(int x, int y) const;
   void renderNow();
   vtkRenderer* renderer() const { return renderer_; }
+  // The text of an overlay corner (vtkCornerAnnotation::UpperLeft, ...), for tests.
+  QString cornerText(int corner) const;
 
   // Called by the interactor style; dx, dy: pixels from where the drag began.
   void beginWindowLevel();

@@ -17,6 +17,7 @@
 
 #include "QVTKOpenGLNativeWidget.h"
 #include "app/gui/LoadController.h"
+#include "vtkCornerAnnotation.h"
 #include "app/gui/OpacityCurveWidget.h"
 #include "app/gui/TransferFunctionEditor.h"
 #include "app/gui/TransferPanel.h"
@@ -285,6 +286,13 @@ class MainWindowTest : public QObject {
     QVERIFY2(std::abs(std::abs(g.worldToIndex(doc->crosshair()).z - before) - 1.0) < 1e-9, "the Up arrow: one slice");
     QTest::keyClick(axial, Qt::Key_Down);
     QVERIFY(std::abs(g.worldToIndex(doc->crosshair()).z - before) < 1e-9);
+    // The corners say where one is (DICOM-viewer convention).
+    const int shown = int(std::lround(before)) + 1;
+    QVERIFY2(axial->cornerText(vtkCornerAnnotation::UpperLeft).contains(QString("Slice %1 / 20").arg(shown)),
+             qPrintable(axial->cornerText(vtkCornerAnnotation::UpperLeft)));
+    QVERIFY(axial->cornerText(vtkCornerAnnotation::LowerLeft).startsWith("W "));
+    QVERIFY2(axial->cornerText(vtkCornerAnnotation::LowerRight).contains("2 mm"),
+             qPrintable(axial->cornerText(vtkCornerAnnotation::LowerRight)));
   }
 
   void orientationLettersAreRadiological() {
