@@ -268,7 +268,7 @@ void MainWindow::showShortcuts() {
   for (QAction* a : all)
     if (!a->shortcut().isEmpty()) rows << qMakePair(a->shortcut().toString(QKeySequence::NativeText), QString(a->text()).remove('&'));
   rows << qMakePair(tr("Left drag (slice)"), tr("Window / level")) << qMakePair(tr("Click (slice)"), tr("Move the crosshair"))
-       << qMakePair(tr("Wheel (slice)"), tr("Next / previous slice")) << qMakePair(tr("Left drag (3D)"), tr("Rotate"))
+       << qMakePair(tr("Wheel, Up / Down (slice)"), tr("Next / previous acquired slice")) << qMakePair(tr("Left drag (3D)"), tr("Rotate"))
        << qMakePair(tr("Middle drag"), tr("Pan")) << qMakePair(tr("Right drag / wheel (3D)"), tr("Zoom"))
        << qMakePair(tr("Double-click a view"), tr("Maximise / restore"));
   auto* table = new QTableWidget(rows.size(), 2, &dialog);

@@ -51,6 +51,9 @@ namespace tessera::loaders {
 struct DicomMetadata {
   std::string patientName, patientId, studyDescription, studyDate, seriesDescription, modality;
   std::string seriesNumber, sopClass, transferSyntax, bodyPart;
+  // What a series chooser shows to tell patients, studies and series apart (DICOM's DA / TM text as
+  // stored: "20061012", "143015.000000"; "" when absent).
+  std::string patientBirthDate, studyUid, studyTime, seriesDate, seriesTime, kernel;
   std::vector<WindowPreset> windows;
   std::string units;  // "HU" for CT, "Gy" for RT dose, "" otherwise
 };

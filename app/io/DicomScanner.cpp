@@ -196,6 +196,12 @@ std::string describeFile(const fs::path& file, gdcm::Reader& reader, FileImage& 
   m.seriesDescription = r.text(tag::SeriesDescription);
   m.seriesNumber = r.text(tag::SeriesNumber);
   m.bodyPart = r.text(tag::BodyPart);
+  m.patientBirthDate = r.text(tag::PatientBirthDate);
+  m.studyUid = r.text(tag::StudyInstanceUid);
+  m.studyTime = r.text(tag::StudyTime);
+  m.seriesDate = r.text(tag::SeriesDate);
+  m.seriesTime = r.text(tag::SeriesTime);
+  m.kernel = r.text(tag::ConvolutionKernel);
   m.units = m.modality == "CT" ? "HU" : "";
   s.secondaryCapture = dicom::isSecondaryCapture(sop);
 

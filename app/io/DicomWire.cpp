@@ -32,7 +32,8 @@ struct adl_serializer<glm::vec<N, T, Q>> {
 namespace tessera::loaders {
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(WindowPreset, centre, width, name)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(DicomMetadata, patientName, patientId, studyDescription, studyDate, seriesDescription,
-                                   modality, seriesNumber, sopClass, transferSyntax, bodyPart, windows, units)
+                                   modality, seriesNumber, sopClass, transferSyntax, bodyPart, patientBirthDate,
+                                   studyUid, studyTime, seriesDate, seriesTime, kernel, windows, units)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(DicomFrame, file, frame, sopInstanceUid, hasPosition, position, row, column,
                                    pixelSpacing, sliceThickness, slope, intercept, pixelDataOffset)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(DicomSeries, uid, label, meta, rows, columns, bitsAllocated, bitsStored,

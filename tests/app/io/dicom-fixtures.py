@@ -100,6 +100,39 @@ directory_file(os.path.join(fileset, "S1", "DIRFILE"), [("PRIVATE", ["S1", "S2",
 directory_file(os.path.join(fileset, "S1", "S2", "DIRFILE"),
                [("IMAGE", ["S1", "S2", "I%d" % (k + 1)]) for k in range(4)])
 
+# A folder of three patients (a series each, two without a description, one patient with two studies),
+# and an RT Plan beside them (not a volume): what the series chooser must keep apart.
+patients = os.path.join(out, "three-patients")
+for p, (name, pid, birth, studies) in enumerate([
+        ("DOE^JANE", "P-0001", "19610203", [("20240105", "101500", "CT ABDOMEN", "3.0 B30f")]),
+        ("ROE^RICHARD", "P-0002", "19700912", [("20240105", "113000", "", "1.0 B70f"),
+                                               ("20240618", "090000", "CT FOLLOW-UP", "1.0 B70f")]),
+        ("POE^EDGAR", "P-0003", "19490119", [("20240106", "080000", "", "")])]):
+    for st, (date, time, description, kernel) in enumerate(studies):
+        study_uid, series_uid = generate_uid(), generate_uid()
+        for k in range(3):
+            d = read("CT_small.dcm")
+            d.PatientName, d.PatientID, d.PatientBirthDate = name, pid, birth
+            d.StudyInstanceUID, d.SeriesInstanceUID = study_uid, series_uid
+            d.StudyDate = d.SeriesDate = date
+            d.StudyTime, d.SeriesTime = time, time
+            d.SeriesNumber = st + 2
+            if description:
+                d.SeriesDescription = description
+            elif "SeriesDescription" in d:
+                del d.SeriesDescription
+            if kernel:
+                d.ConvolutionKernel = kernel
+            d.SOPInstanceUID = generate_uid()
+            d.file_meta.MediaStorageSOPInstanceUID = d.SOPInstanceUID
+            x, y, z = (float(v) for v in d.ImagePositionPatient)
+            d.ImagePositionPatient = [x, y, z + 2.0 * k]
+            folder = os.path.join(patients, "p%d" % p, "s%d" % st)
+            os.makedirs(folder, exist_ok=True)
+            save(d, os.path.join("three-patients", "p%d" % p, "s%d" % st, "im%d.dcm" % k))
+plan = read("rtplan.dcm")
+save(plan, os.path.join("three-patients", "rtplan.dcm"))
+
 # Scene files that name the fixtures, for tessera-render's end-to-end tests (app/cli/CMakeLists.txt).
 for name in ("abort-rtdose-no-number-of-frames", "j2k-signed-codestream-unsigned-header"):
     with open(os.path.join(out, name + ".json"), "w") as scene:
