@@ -25,12 +25,13 @@
 
 #include "core/io/Scene.h"
 #include "core/render/Raycaster.h"
+#include "core/util/Progress.h"
 #include "core/volume/Volume.h"
 
 namespace tessera::exporting {
 
-// Progress in [0, 1]; return false to cancel.
-using Progress = std::function<bool(double)>;
+// Progress in [0, 1]; return false to cancel (util::Progress, the one progress type).
+using util::Progress;
 
 inline constexpr int kMaxMultiplier = 8;
 

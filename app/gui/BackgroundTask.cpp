@@ -14,7 +14,7 @@
 
 namespace tessera::gui {
 
-TaskResult runWithProgress(QWidget* parent, const QString& label, const std::function<void(const TaskProgress&)>& work) {
+TaskResult runWithProgress(QWidget* parent, const QString& label, const std::function<void(const util::Progress&)>& work) {
   auto cancel = std::make_shared<std::atomic<bool>>(false);
   auto fraction = std::make_shared<std::atomic<int>>(0);
   QProgressDialog dialog(label, QObject::tr("Cancel"), 0, 1000, parent);

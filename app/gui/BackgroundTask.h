@@ -9,6 +9,8 @@
 #include <QString>
 #include <functional>
 
+#include "core/util/Progress.h"
+
 class QWidget;
 
 namespace tessera::gui {
@@ -19,7 +21,6 @@ struct TaskResult {
   QString error;  // the exception's message when neither ok nor cancelled
 };
 
-using TaskProgress = std::function<bool(double)>;
-TaskResult runWithProgress(QWidget* parent, const QString& label, const std::function<void(const TaskProgress&)>& work);
+TaskResult runWithProgress(QWidget* parent, const QString& label, const std::function<void(const util::Progress&)>& work);
 
 }  // namespace tessera::gui

@@ -37,7 +37,7 @@ bool isDicomPath(const QString& path) {
 
 LoadController::LoadController(QWidget* parentWindow) : QObject(parentWindow), window_(parentWindow) {}
 
-bool LoadController::runTask(const QString& label, const std::function<void(const TaskProgress&)>& work) {
+bool LoadController::runTask(const QString& label, const std::function<void(const util::Progress&)>& work) {
   busy_ = true;
   const TaskResult r = runWithProgress(window_, label, work);
   busy_ = false;
@@ -47,7 +47,7 @@ bool LoadController::runTask(const QString& label, const std::function<void(cons
 
 bool LoadController::run(const QString& label, const Job& job, loaders::LoadedVolume& out) {
   loaders::LoadedVolume result;
-  if (!runTask(label, [&](const TaskProgress& progress) { result = job(progress); })) return false;
+  if (!runTask(label, [&](const util::Progress& progress) { result = job(progress); })) return false;
   out = std::move(result);
   return true;
 }
@@ -56,7 +56,7 @@ void LoadController::finish(loaders::LoadedVolume v, const io::VolumeSource& sou
   const QString title = titleFor(v, source.path);
   loaders::showSingleSliceAsSlab(v);  // one slice: a slab of its thickness, never a black 3D view
   std::shared_ptr<const render::PreparedVolume> prepared;
-  if (!runTask(tr("Preparing %1 for 3D").arg(title), [&](const TaskProgress& progress) {
+  if (!runTask(tr("Preparing %1 for 3D").arg(title), [&](const util::Progress& progress) {
         prepared = render::prepareVolume(imageVolume(v.volume), brickSize_, 0, progress);
       }))
     return;  // cancelled or failed: the current volume stays

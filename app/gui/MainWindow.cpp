@@ -588,7 +588,7 @@ QStringList MainWindow::exportTo(const exporting::ExportRequest& request) {
   const exporting::PatientIdentifiers patient = patientIdentifiers();
   std::vector<std::filesystem::path> written;
   const TaskResult r = runWithProgress(this, tr("Exporting %1").arg(QString::fromStdString(request.path.filename().string())),
-                                       [&](const TaskProgress& progress) {
+                                       [&](const util::Progress& progress) {
                                          written = exporting::exportImages(*volume, scene, request, &patient, progress);
                                        });
   if (!r.ok) {

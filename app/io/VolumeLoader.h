@@ -21,12 +21,13 @@
 #include <vector>
 
 #include "core/io/Scene.h"
+#include "core/util/Progress.h"
 #include "core/volume/Volume.h"
 
 namespace tessera::loaders {
 
-// Progress in [0, 1]; returning false cancels the load.
-using Progress = std::function<bool(double)>;
+// Progress in [0, 1]; returning false cancels the load (util::Progress, the one progress type).
+using util::Progress;
 
 struct WindowPreset {
   double centre = 0.0, width = 0.0;

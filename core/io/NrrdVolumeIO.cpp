@@ -469,7 +469,7 @@ volume::Volume readNrrd(const std::filesystem::path& path) {
 
 
 void writeNrrd(const std::filesystem::path& path, const volume::Volume& vol, bool detached,
-               const ReadProgress& progress) {
+               const util::Progress& progress) {
   const std::string source = path.string();
   const volume::Geometry& g = vol.geometry();
   if (vol.byteSize() != vol.voxelCount() * volume::voxelSize(vol.type()) || vol.voxelCount() == 0)

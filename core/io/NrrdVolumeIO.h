@@ -47,6 +47,6 @@ volume::Volume readNrrd(const std::filesystem::path& path);
 // temporary name first and is renamed into place when complete, so a failed or cancelled write leaves
 // an existing file untouched and nothing half-written.
 void writeNrrd(const std::filesystem::path& path, const volume::Volume& volume, bool detached = false,
-               const ReadProgress& progress = {});
+               const util::Progress& progress = {});
 
 }  // namespace tessera::io

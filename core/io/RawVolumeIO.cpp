@@ -62,7 +62,7 @@ std::uint64_t checkedDataOffset(const std::filesystem::path& dataFile, std::uint
 
 volume::Volume readVoxels(const std::filesystem::path& dataFile, std::uint64_t offset, bool offsetFromEnd,
                           volume::VoxelType type, const volume::Geometry& geometry, bool bigEndian,
-                          const std::string& source, const std::string& where, const ReadProgress& progress) {
+                          const std::string& source, const std::string& where, const util::Progress& progress) {
   const std::uint64_t voxels = checkedVoxelCount(geometry.dims, source, where);
   const std::uint64_t dataBytes = voxels * volume::voxelSize(type);
   offset = checkedDataOffset(dataFile, offset, offsetFromEnd, dataBytes, voxels, volume::voxelSize(type), source,
@@ -90,7 +90,7 @@ volume::Volume readVoxels(const std::filesystem::path& dataFile, std::uint64_t o
 
 volume::Volume readRaw(const std::filesystem::path& path, volume::VoxelType type,
                        const volume::Geometry& geometry, bool bigEndian, std::uint64_t offset,
-                       const ReadProgress& progress) {
+                       const util::Progress& progress) {
   return readVoxels(path, offset, false, type, geometry, bigEndian, path.string(), "", progress);
 }
 

@@ -14,6 +14,7 @@
 #include <functional>
 #include <string>
 
+#include "core/util/Progress.h"
 #include "core/volume/Volume.h"
 
 namespace tessera::io {
@@ -22,13 +23,12 @@ namespace tessera::io {
 inline constexpr std::uint64_t kMaxVoxels = std::uint64_t(1) << 36;
 
 // Progress of a read in [0, 1]; returning false cancels it (util::Error "cancelled").
-using ReadProgress = std::function<bool(double)>;
 
 // Reads a raw file into a volume with the given geometry (dims, spacing, origin, direction). Errors
 // are util::Error naming the file.
 volume::Volume readRaw(const std::filesystem::path& path, volume::VoxelType type,
                        const volume::Geometry& geometry, bool bigEndian, std::uint64_t offset,
-                       const ReadProgress& progress = {});
+                       const util::Progress& progress = {});
 
 // The shared step: the voxel count of dims, refusing non-positive dims and more than kMaxVoxels voxels
 // with util::Error(source, where, ...).
@@ -41,7 +41,7 @@ std::uint64_t checkedVoxelCount(const glm::ivec3& dims, const std::string& sourc
 // after each. Errors are util::Error(source, where, reason).
 volume::Volume readVoxels(const std::filesystem::path& dataFile, std::uint64_t offset, bool offsetFromEnd,
                           volume::VoxelType type, const volume::Geometry& geometry, bool bigEndian,
-                          const std::string& source, const std::string& where, const ReadProgress& progress = {});
+                          const std::string& source, const std::string& where, const util::Progress& progress = {});
 
 // The byte-count check of readVoxels for a file holding `dataBytes` of voxels at `offset` (or at its
 // end): returns the offset the data start at. Errors are util::Error(source, where, reason).

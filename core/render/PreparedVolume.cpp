@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "core/render/PreparedVolume.h"
 
+#include "core/render/RenderSettings.h"
+
 #include "core/util/Error.h"
 #include "core/util/ThreadPool.h"
 #include "core/util/Timer.h"
@@ -15,7 +17,7 @@ bool PreparedVolume::holds(const volume::Volume& v) const {
 }
 
 std::shared_ptr<const PreparedVolume> prepareVolume(std::shared_ptr<const volume::Volume> volume, int brickSize,
-                                                    int threads, const ProgressCallback& progress) {
+                                                    int threads, const util::Progress& progress) {
   if (!volume) throw util::Error("<engine>", "volume", "no volume given");
   EngineOptions o;
   o.brickSize = brickSize;

@@ -9,7 +9,7 @@
 // which then render the first frame without bricking. Immutable once built; shared by pointer.
 #include <memory>
 
-#include "core/render/Raycaster.h"
+#include "core/util/Progress.h"
 #include "core/volume/BrickedVolume.h"
 
 namespace tessera::render {
@@ -29,6 +29,6 @@ struct PreparedVolume {
 // workers of its own (0: one per hardware thread), calling `progress` on this thread; a false return
 // cancels (util::Error "cancelled"). Throws util::Error for a missing volume or a bad brick size.
 std::shared_ptr<const PreparedVolume> prepareVolume(std::shared_ptr<const volume::Volume> volume, int brickSize,
-                                                    int threads = 0, const ProgressCallback& progress = {});
+                                                    int threads = 0, const util::Progress& progress = {});
 
 }  // namespace tessera::render

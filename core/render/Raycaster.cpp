@@ -78,7 +78,7 @@ struct Raycaster::Impl {
     workers.resize(pool->size());
   }
 
-  void rebrick(const std::shared_ptr<const volume::Volume>& v, const ProgressCallback& progress) {
+  void rebrick(const std::shared_ptr<const volume::Volume>& v, const util::Progress& progress) {
     util::Timer t;
     auto b = std::make_shared<const volume::BrickedVolume>(*v, options.brickSize, *pool, progress);
     // Commit only after success: a failed or cancelled build keeps the previous volume.
@@ -170,7 +170,7 @@ void Raycaster::setOptions(const EngineOptions& options) {
 }
 const EngineOptions& Raycaster::options() const { return impl_->options; }
 
-void Raycaster::setVolume(std::shared_ptr<const volume::Volume> volume, const ProgressCallback& progress) {
+void Raycaster::setVolume(std::shared_ptr<const volume::Volume> volume, const util::Progress& progress) {
   if (!volume) throw util::Error("<engine>", "volume", "no volume given");
   impl_->rebrick(volume, progress);
 }

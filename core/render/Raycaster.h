@@ -15,6 +15,7 @@
 #include <memory>
 
 #include "core/render/FrameStats.h"
+#include "core/util/Progress.h"
 #include "core/render/Image.h"
 #include "core/render/RenderSettings.h"
 #include "core/transfer/TransferFunction.h"
@@ -27,7 +28,6 @@ struct PreparedVolume;
 // Progress in [0, 1] for long work (bricking), called on the thread that called setVolume; return
 // false to cancel (setVolume then throws
 // util::Error("cancelled") and keeps the previous volume).
-using ProgressCallback = std::function<bool(double)>;
 // Polled between block lists during render(); returning true stops the frame early: the image is then
 // incomplete and lastStats().aborted is set (a GUI drops it and renders again).
 using AbortCheck = std::function<bool()>;
@@ -54,7 +54,7 @@ class Raycaster {
   void setOptions(const EngineOptions& options);
   const EngineOptions& options() const;
 
-  void setVolume(std::shared_ptr<const volume::Volume> volume, const ProgressCallback& progress = {});
+  void setVolume(std::shared_ptr<const volume::Volume> volume, const util::Progress& progress = {});
   // A volume bricked ahead of time (PreparedVolume.h): no bricking here when its brick size is this
   // engine's (otherwise it is rebricked from prepared->volume, as setVolume above).
   void setVolume(std::shared_ptr<const PreparedVolume> prepared);

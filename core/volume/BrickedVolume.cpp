@@ -135,7 +135,7 @@ void brickOne(const Volume& src, const BrickLayout& layout, const ValueBins& bin
 
 }  // namespace
 
-BrickedVolume::BrickedVolume(const Volume& src, int brickSize, util::ThreadPool& pool, const Progress& progress)
+BrickedVolume::BrickedVolume(const Volume& src, int brickSize, util::ThreadPool& pool, const util::Progress& progress)
     : layout_(src.dims(), brickSize), geometry_(src.geometry()), type_(src.type()) {
   min_ = src.minValue();
   max_ = src.maxValue();

@@ -19,6 +19,7 @@
 #include "core/volume/BrickLayout.h"
 #include "core/volume/MinMaxOctree.h"
 #include "core/volume/ValueBins.h"
+#include "core/util/Progress.h"
 #include "core/volume/Volume.h"
 
 namespace tessera::util {
@@ -31,10 +32,9 @@ class BrickedVolume {
  public:
   // Progress in [0, 1], called on the thread that builds (never on a worker); returning false cancels
   // (the build then throws util::Error "cancelled").
-  using Progress = std::function<bool(double)>;
 
   BrickedVolume() = default;
-  BrickedVolume(const Volume& source, int brickSize, util::ThreadPool& pool, const Progress& progress = {});
+  BrickedVolume(const Volume& source, int brickSize, util::ThreadPool& pool, const util::Progress& progress = {});
 
   const BrickLayout& layout() const { return layout_; }
   const Geometry& geometry() const { return geometry_; }

@@ -51,7 +51,7 @@ void refusalsAllowed(Parse&& parse) {
 // `who` names the loader in the message.
 void checkVolume(const volume::Volume& v, const std::string& who);
 
-// A progress callback (loaders::Progress, io::ReadProgress) that never cancels and checks the
+// A progress callback (util::Progress) that never cancels and checks the
 // documented contract: every value in [0, 1], never decreasing.
 std::function<bool(double)> checkedProgress(const std::string& who);
 

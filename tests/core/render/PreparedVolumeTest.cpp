@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "core/render/PreparedVolume.h"
+#include "core/render/Raycaster.h"
 #include "core/util/Error.h"
 #include "tests/reference/ImageMetrics.h"
 #include "tests/support/TestScenes.h"
