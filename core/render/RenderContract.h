@@ -35,18 +35,18 @@
 #include <vector>
 
 #include "core/render/RenderSettings.h"
+#include "core/transfer/OpacityCorrection.h"
 #include "core/volume/Geometry.h"
+#include "core/volume/ScalarSanitizing.h"
 
 namespace tessera::render {
 
 inline constexpr std::int64_t kMaxSamplesPerRay = 1 << 20;
 
-template <typename Real>
-inline Real correctOpacity(Real a, Real stepOverUnit) {
-  if (a <= Real(0)) return Real(0);
-  if (a >= Real(1)) return Real(1);
-  return Real(1) - std::pow(Real(1) - a, stepOverUnit);
-}
+// The opacity correction and the non-finite rule are defined by the layers that apply them (transfer/,
+// volume/) and stated here under the contract's names, so that every renderer calls the same code.
+using transfer::correctOpacity;
+using volume::sanitizeScalar;
 
 // Unlit below this world-space gradient magnitude: a millionth of the scalar range per smallest
 // voxel spacing - a gradient that would not change the volume's values visibly over a voxel.
@@ -61,18 +61,6 @@ inline void shadeColor(Real rgb[3], Real nDotL, Real ka, Real kd, Real ks, Pow p
   const Real diffuse = ka + kd * nDotL;
   const Real spec = ks * powFn(nDotL);
   for (int c = 0; c < 3; ++c) rgb[c] = std::clamp(rgb[c] * diffuse + spec, Real(0), Real(1));
-}
-
-template <typename T>
-inline double sanitizeScalar(T v, double finiteMin, double finiteMax) {
-  if constexpr (std::is_floating_point_v<T>) {
-    if (std::isnan(v) || v == -std::numeric_limits<T>::infinity()) return finiteMin;
-    if (v == std::numeric_limits<T>::infinity()) return finiteMax;
-  } else {
-    (void)finiteMin;
-    (void)finiteMax;
-  }
-  return double(v);
 }
 
 // Slab intersection of a ray (index space) with the box [lo, hi]; returns false if it misses.

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "core/render/RenderContract.h"
+#include "core/transfer/OpacityCorrection.h"
 
 namespace tessera::transfer {
 
@@ -33,7 +33,7 @@ void TransferTable::setStep(double stepOverUnit) {
   if (stepOverUnit == stepOverUnit_) return;
   stepOverUnit_ = stepOverUnit;
   for (std::size_t i = 0; i < entries_.size(); ++i)
-    entries_[i].a = float(render::correctOpacity(double(raw_[i]), stepOverUnit));
+    entries_[i].a = float(correctOpacity(double(raw_[i]), stepOverUnit));
 }
 
 }  // namespace tessera::transfer

@@ -7,7 +7,7 @@
 #include <limits>
 #include <mutex>
 
-#include "core/render/RenderContract.h"
+#include "core/volume/ScalarSanitizing.h"
 #include "core/util/Check.h"
 #include "core/util/Error.h"
 #include "core/util/ThreadPool.h"
@@ -17,7 +17,7 @@ namespace {
 
 template <typename T>
 T sanitized(T v, double lo, double hi) {
-  if constexpr (std::is_floating_point_v<T>) return T(render::sanitizeScalar(v, lo, hi));
+  if constexpr (std::is_floating_point_v<T>) return T(sanitizeScalar(v, lo, hi));
   return v;
 }
 

@@ -4,7 +4,7 @@
 // octrees.
 //
 // Built once per volume (and brick size). Samples keep the source voxel type; non-finite float voxels
-// are replaced as RenderContract.h states (sanitizeScalar). Padding samples beyond the volume replicate
+// are replaced as RenderContract.h states (sanitizeScalar, ScalarSanitizing.h). Padding samples beyond the volume replicate
 // the nearest edge sample. Each brick has a min-max octree over its cells (MinMaxOctree): a node covers
 // cells and stores the ValueBins interval of every sample those cells interpolate from - the cells'
 // corners, including the layer shared with the next brick - so "the transfer function is zero over the
