@@ -20,6 +20,10 @@ FrameCounters& FrameCounters::operator+=(const FrameCounters& o) {
   bricksSkipped += o.bricksSkipped;
   gradientsComputed += o.gradientsComputed;
   gradientCacheHits += o.gradientCacheHits;
+  rayPasses += o.rayPasses;
+  nodeJumps += o.nodeJumps;
+  packetSteps += o.packetSteps;
+  laneSteps += o.laneSteps;
   return *this;
 }
 
@@ -37,7 +41,9 @@ std::string FrameStats::toString() const {
     << c.raysTerminatedEarly << "\n"
     << "brick visits " << c.brickVisits << ", brick passages skipped " << c.bricksSkipped << "\n"
     << "gradients computed " << c.gradientsComputed << ", gradient cache hits " << c.gradientCacheHits
-    << "\n";
+    << "\n"
+    << "ray passes " << c.rayPasses << ", octree node jumps " << c.nodeJumps << ", packet steps " << c.packetSteps
+    << " (active lanes " << c.laneSteps << ")\n";
   return s.str();
 }
 

@@ -22,6 +22,10 @@ struct FrameCounters {
   std::uint64_t bricksSkipped = 0;        // ray passages through a skipped brick
   std::uint64_t gradientsComputed = 0;    // grid-point gradients evaluated
   std::uint64_t gradientCacheHits = 0;
+  std::uint64_t rayPasses = 0;     // rays taken into a brick visit (one per ray and brick it samples in)
+  std::uint64_t nodeJumps = 0;     // transparent octree nodes jumped over (exitRegion calls)
+  std::uint64_t packetSteps = 0;   // packet kernels: vector iterations
+  std::uint64_t laneSteps = 0;     // packet kernels: active lanes summed over the iterations
 
   FrameCounters& operator+=(const FrameCounters& o);
 };

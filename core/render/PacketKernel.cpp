@@ -179,16 +179,13 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
   using namespace kernel;
   const DF df;
   const DI di;
+  const DU du;
   const int L = int(hn::Lanes(df));
   constexpr bool composite = Mode == BlendMode::Composite;
   constexpr float kInf = std::numeric_limits<float>::infinity();
   const volume::BrickLayout& layout = *P.layout;
   const int B = P.brickSize, shift = P.shift;
   const glm::ivec3 brickCoord = layout.brickCoord(b), brickOrigin = brickCoord << shift;
-  // Whether sample m of ray r lies in this brick (the kernel's position arithmetic).
-  auto inBrick = [&](const RayState& r, std::int64_t m) {
-    return (cellBase(P, samplePosition(P, r, m)) >> shift) == brickCoord;
-  };
   const bool nodeSkipping = composite && P.brickSkipping && P.brickClass[b] == kBrickMixed;
   const bool cellTests = composite && P.cellCache && P.brickClass[b] != kBrickVisible;
   const bool cellOrNodeTests = nodeSkipping || cellTests;
@@ -240,6 +237,7 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
       queueIndex = std::max(queueIndex, taken - queueFirst);
       if (queueIndex < q.size()) {
         ++taken;
+        ++W.counters.rayPasses;
         const std::uint32_t id = q[queueIndex++];
         // The state of a ray a few places on is fetched while this one marches (it was written back
         // at another brick, often long ago).
@@ -288,33 +286,60 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
     else route(P, W, std::uint32_t(S.id[l]), brickOf(P, cellBase(P, samplePosition(P, r, r.n))), w);
     fill(l);
   };
-  // A lane in an invisible cell passes the following known-invisible cells in scalar code (one bit test
-  // per sample, the kernel's position arithmetic) instead of spending a packet step on each. Returns
-  // true when that takes it to the end of its run.
-  auto skipInvisible = [&](int l) {
-    const RayState& r = P.rays[S.id[l]];
-    std::int64_t m = S.n[l];
-    const std::int64_t end = S.end[l];
-    bool left = false;
-    for (; m < end && cellBits; ++m) {  // a shared visit may have no bits at all
-      const glm::ivec3 base = cellBase(P, samplePosition(P, r, m));
-      left = (base >> shift) != brickCoord;
-      if (left) break;
-      const glm::ivec3 local = base & P.mask;
-      if (!CellCache::test(cellBits, local.x | (local.y << shift) | (local.z << (2 * shift)))) break;
-    }
-    W.counters.skippedByCellCache += std::uint64_t(m - S.n[l]);
-    S.n[l] = std::int32_t(m);
-    S.lastCell[l] = -1;
-    return left || m >= end;
-  };
-  for (int l = 0; l < L; ++l) fill(l);
-
   const VF zero = hn::Zero(df), one = hn::Set(df, 1.0f);
   const VF maxX = hn::Set(df, P.maxPosition.x), maxY = hn::Set(df, P.maxPosition.y), maxZ = hn::Set(df, P.maxPosition.z);
   const VI cellMaxX = hn::Set(di, P.cellMax.x), cellMaxY = hn::Set(di, P.cellMax.y), cellMaxZ = hn::Set(di, P.cellMax.z);
   const VI mask = hn::Set(di, P.mask), oneI = hn::Set(di, 1);
   const VI brickX = hn::Set(di, brickCoord.x), brickY = hn::Set(di, brickCoord.y), brickZ = hn::Set(di, brickCoord.z);
+  // One lane's ray alone, L consecutive samples at a time: the first sample index in [m, end) whose
+  // cell fails `keep` (end when none), with the kernel's position arithmetic per sample; `stays` says
+  // whether that sample's cell is still in this brick (false at end). A lane that passes many cells this
+  // way (known-invisible cells, a transparent octree node) costs one vector test per L samples instead
+  // of a packet step, or a scalar test, per sample.
+  const VI iota = hn::Iota(di, 0);
+  auto advance = [&](int l, std::int64_t m, std::int64_t end, bool& stays, auto keep) {
+    const VF ox = hn::Set(df, S.ox[l]), oy = hn::Set(df, S.oy[l]), oz = hn::Set(df, S.oz[l]);
+    const VF sx = hn::Set(df, S.sx[l]), sy = hn::Set(df, S.sy[l]), sz = hn::Set(df, S.sz[l]);
+    const VI endV = hn::Set(di, std::int32_t(end));
+    for (;;) {
+      const VI kk = hn::Add(hn::Set(di, std::int32_t(m)), iota);
+      const VF k = hn::ConvertTo(df, kk);
+      const VI cx = hn::Min(hn::ConvertTo(di, hn::Min(hn::Max(hn::Add(ox, hn::Mul(k, sx)), zero), maxX)), cellMaxX);
+      const VI cy = hn::Min(hn::ConvertTo(di, hn::Min(hn::Max(hn::Add(oy, hn::Mul(k, sy)), zero), maxY)), cellMaxY);
+      const VI cz = hn::Min(hn::ConvertTo(di, hn::Min(hn::Max(hn::Add(oz, hn::Mul(k, sz)), zero), maxZ)), cellMaxZ);
+      const auto inBrick = hn::And(hn::Lt(kk, endV), hn::And(hn::And(hn::Eq(hn::ShiftRightSame(cx, shift), brickX),
+                                                                     hn::Eq(hn::ShiftRightSame(cy, shift), brickY)),
+                                                             hn::Eq(hn::ShiftRightSame(cz, shift), brickZ)));
+      const auto ok = hn::And(inBrick, keep(cx, cy, cz));
+      if (!hn::AllTrue(di, ok)) {
+        const std::size_t f = hn::FindKnownFirstTrue(di, hn::Not(ok));
+        stays = (laneBits(df, hn::RebindMask(df, inBrick)) >> f) & 1u;
+        return m + std::int64_t(f);
+      }
+      m += L;
+    }
+  };
+  // A lane in an invisible cell passes the following known-invisible cells of the brick. Returns true
+  // when that takes it out of the brick or to the end of its run.
+  auto skipInvisible = [&](int l) {
+    std::int64_t m = S.n[l];
+    bool stays = true;
+    if (cellBits) {  // a shared visit may have no bits at all
+      const std::int32_t* words = reinterpret_cast<const std::int32_t*>(cellBits);
+      m = advance(l, m, S.end[l], stays, [&](VI cx, VI cy, VI cz) {
+        const VI cell = hn::Or(hn::And(cx, mask), hn::Or(hn::ShiftLeftSame(hn::And(cy, mask), shift),
+                                                         hn::ShiftLeftSame(hn::And(cz, mask), 2 * shift)));
+        const VI word = hn::GatherIndex(di, words, hn::ShiftRight<5>(cell));
+        return hn::Eq(hn::And(hn::BitCast(di, hn::BitCast(du, word) >> hn::BitCast(du, hn::And(cell, hn::Set(di, 31)))), oneI), oneI);
+      });
+    }
+    W.counters.skippedByCellCache += std::uint64_t(m - S.n[l]);
+    S.n[l] = std::int32_t(m);
+    S.lastCell[l] = -1;
+    return !stays;
+  };
+  for (int l = 0; l < L; ++l) fill(l);
+
   const VF binMin = hn::Set(df, float(P.bins.minValue)), binScale = hn::Set(df, float(P.bins.scale));
   const VF binTop = hn::Set(df, float(P.bins.count - 1));
   const VI binTopI = hn::Set(di, P.bins.count - 1);
@@ -329,6 +354,8 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
   for (;;) {
     const MF active = hn::RebindMask(df, hn::Not(hn::Lt(hn::Load(di, S.id), hn::Zero(di))));
     if (hn::AllFalse(df, active)) break;
+    ++W.counters.packetSteps;
+    W.counters.laneSteps += hn::CountTrue(df, active);
     std::uint32_t retireBits = 0, terminateBits = 0, skipBits = 0;
     const VI n = hn::Load(di, S.n);
     const VF k = hn::ConvertTo(df, n);
@@ -367,12 +394,19 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
               forEachLane(jumpBits, [&](int l) {
                 glm::ivec3 lo, hi;
                 transparentNode(P, brickOrigin, glm::ivec3(xl[l], yl[l], zl[l]), std::uint8_t(clsLane[l]), lo, hi);
-                const RayState& r = P.rays[S.id[l]];
-                const std::int64_t m = exitRegion(P, r, S.n[l], lo, hi);
+                // The first sample past the node (what exitRegion finds, walked L samples at a time).
+                const VI loX = hn::Set(di, lo.x), loY = hn::Set(di, lo.y), loZ = hn::Set(di, lo.z);
+                const VI hiX = hn::Set(di, hi.x), hiY = hn::Set(di, hi.y), hiZ = hn::Set(di, hi.z);
+                bool stays = true;
+                const std::int64_t m = advance(l, S.n[l] + 1, S.end[l], stays, [&](VI cx, VI cy, VI cz) {
+                  return hn::Not(hn::Or(hn::Or(hn::Or(hn::Lt(cx, loX), hn::Gt(cx, hiX)), hn::Or(hn::Lt(cy, loY), hn::Gt(cy, hiY))),
+                                        hn::Or(hn::Lt(cz, loZ), hn::Gt(cz, hiZ))));
+                });
                 W.counters.skippedByNode += std::uint64_t(m - S.n[l]);
+                ++W.counters.nodeJumps;
                 S.n[l] = std::int32_t(m);
                 S.lastCell[l] = -1;
-                if (m >= S.end[l] || !inBrick(r, m)) retireBits |= 1u << l;
+                if (!stays) retireBits |= 1u << l;
               });
               stepping = hn::AndNot(jump, stepping);
               sampling = stepping;

@@ -410,6 +410,7 @@ void marchBrick(const KernelParams& P, WorkerState& W, const BrickVisit& visit, 
     for (std::size_t qi = from; qi < to; ++qi) {
       const std::uint32_t id = queue[qi];
       RayState& r = P.rays[id];
+      ++W.counters.rayPasses;
       int lastCell = -1;  // cell whose invisibility was last decided
       bool lastInvisible = false;
       int lastLeaf = -1;  // octree leaf last entered, and its class
@@ -451,6 +452,7 @@ void marchBrick(const KernelParams& P, WorkerState& W, const BrickVisit& visit, 
               transparentNode(P, brickOrigin, local, leafCls, lo, hi);
               const std::int64_t m = exitRegion(P, r, n, lo, hi);
               W.counters.skippedByNode += std::uint64_t(m - n);
+              ++W.counters.nodeJumps;
               lastCell = lastLeaf = -1;
               n = m - 1;  // the loop's ++n lands on m
               continue;
