@@ -1,22 +1,28 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// tessera::render::GradientGrid - every grid-point gradient of one brick, filled in one pass.
+// tessera::render::GradientGrid - the grid-point gradients of one brick, filled by sub-blocks as rays
+// need them.
 //
 // The packet kernels (PacketKernel.cpp) read a sample's 8 corner gradients with gathers, so they want
-// the brick's gradients in place rather than the lazy GradientCache's test-and-compute per corner.
-// fill() copies the brick plus a one-sample border (clamped at the volume's edges, which is the
-// contract's replicated border) into a float scratch of (B+3)^3, then takes central differences for
-// the (B+1)^3 grid points of the brick and the layer shared with the next one, in structure-of-arrays
-// form (x, y, z components apart). The values are those of CentralDifferences::atGridPoint bit for bit:
-// the same two samples, the same subtraction and the same halving (the kernels are compiled with
-// -ffp-contract=off). For B = 32: 3 x 33^3 floats = 431 KB of gradients and 168 KB of scratch per
-// worker. Filled lazily, at the first sample of a brick visit that needs a gradient, by fillGrid in
-// PacketKernel.cpp (compiled per instruction set there, so the loops vectorise to the path's width).
-// Measured against taking the first K shaded samples of a visit from the lazy GradientCache lane by
-// lane (CT head, one thread, AVX-512, tessera-render --stats): filling at once was fastest for every K
-// tried - bone 512^2 at 1 mm 77 ms (K = 0), 80 (512), 89 (4096), 87 (never fill); soft tissue 768^2 at
-// 0.5 mm 329, 345, 339, 394 ms - so the packet kernels always fill.
+// the brick's gradients in place rather than the lazy GradientCache's test-and-compute per corner. The
+// brick's (B+1)^3 grid points (its cells' corners, the layer shared with the next brick included) are
+// split into sub-blocks of S^3 cells (S = min(8, B)); a sub-block's (S+1)^3 grid points are filled in
+// one pass the first time a shaded sample of the brick visit lies in one of its cells: fillSubBlock
+// (PacketKernel.cpp, compiled per instruction set so its loops vectorise to the path's width) copies
+// the sub-block plus a one-sample border (clamped at the volume's edges, the contract's replicated
+// border) into a float scratch of (S+3)^3 and takes central differences, in structure-of-arrays form
+// (x, y, z components apart). Grid points shared by two sub-blocks get the same values from both. The
+// values are those of CentralDifferences::atGridPoint bit for bit: the same two samples, the same
+// subtraction and the same halving (the kernels are compiled with -ffp-contract=off). For B = 32:
+// 3 x 33^3 floats = 431 KB of gradients per worker, 64 sub-blocks.
+//
+// Measured against filling the whole brick at the visit's first shaded sample (the previous scheme),
+// CT head at 512^2, one thread, AVX-512, `tessera-render --stats --repeat 8`, fastest frame: bone
+// 74.6 -> 71.3 ms (grid points computed per frame 4.92 M -> 1.31 M), soft tissue 144.3 -> 120.1 ms
+// (5.32 M -> 2.04 M); same images.
+#include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace tessera::render {
@@ -25,24 +31,39 @@ class GradientGrid {
  public:
   void resize(int brickSize) {
     side_ = brickSize + 1;
-    const int e = brickSize + 3;
+    subShift_ = 0;
+    while ((1 << subShift_) < std::min(brickSize, kMaxSubBlock)) ++subShift_;
+    subSide_ = brickSize >> subShift_;
     const std::size_t n = std::size_t(side_) * side_ * side_;
     for (auto& c : g_) c.assign(n + kSlack, 0.0f);
+    const int e = (1 << subShift_) + 3;
     scratch_.assign(std::size_t(e) * e * e, 0.0f);
+    filled_.assign(std::size_t(subSide_) * subSide_ * subSide_ + 4, 0);  // + 4: read as 32-bit words
   }
   int side() const { return side_; }
+  int subShift() const { return subShift_; }  // log2 of the sub-block edge in cells
+  int subSide() const { return subSide_; }    // sub-blocks per brick axis
   const float* component(int axis) const { return g_[axis].data(); }
-  std::size_t byteSize() const { return (3 * g_[0].size() + scratch_.size()) * sizeof(float); }
+  std::size_t byteSize() const {
+    return (3 * g_[0].size() + scratch_.size()) * sizeof(float) + filled_.size();
+  }
+
+  // A new brick visit: no sub-block is filled.
+  void beginVisit() { std::fill(filled_.begin(), filled_.end(), std::uint8_t(0)); }
+  // Per sub-block (x fastest), 1 once filled this visit.
+  const std::uint8_t* filled() const { return filled_.data(); }
+  void markFilled(int subBlock) { filled_[std::size_t(subBlock)] = 1; }
 
   float* component(int axis) { return g_[axis].data(); }
   float* scratch() { return scratch_.data(); }
-  static constexpr int kMaxEdge = 256 + 3;  // scratch edge for the largest brick
 
  private:
   static constexpr std::size_t kSlack = 16;  // gathers never read past the end
-  int side_ = 0;
+  static constexpr int kMaxSubBlock = 8;
+  int side_ = 0, subShift_ = 0, subSide_ = 0;
   std::vector<float> g_[3];
   std::vector<float> scratch_;
+  std::vector<std::uint8_t> filled_;
 };
 
 }  // namespace tessera::render

@@ -121,28 +121,30 @@ inline VF tableLookup(const float* table, int size, VF x) {
   return tableLerp(table, i, i1, hn::Sub(x, hn::ConvertTo(df, i)), 1, 0);
 }
 
-// Fills grid with the gradients of brick `brick` (brick coordinates): see GradientGrid.h. Compiled
-// per target, so the conversion and difference loops vectorise to the path's width.
+// Fills sub-block `sub` (sub-block coordinates) of the gradients of brick `brick` (brick coordinates):
+// see GradientGrid.h. Compiled per target, so the conversion and difference loops vectorise to the
+// path's width.
 template <typename T>
-void fillGrid(GradientGrid& grid, const volume::BrickLayout& L, const T* data, const glm::ivec3& brick) {
-  const int B = L.brickSize(), e = B + 3, side = grid.side();
-  const glm::ivec3 dims = L.dims(), origin = brick * B;
-  // Bricked address of each scratch coordinate -1 .. B+1 per axis, clamped to the volume.
-  std::size_t axis[3][GradientGrid::kMaxEdge];
+void fillSubBlock(GradientGrid& grid, const volume::BrickLayout& L, const T* data, const glm::ivec3& brick,
+                  const glm::ivec3& sub) {
+  const int S = 1 << grid.subShift(), e = S + 3, side = grid.side();
+  const glm::ivec3 dims = L.dims(), first = sub * S, origin = brick * L.brickSize() + first;
+  // Bricked address of each scratch coordinate -1 .. S+1 per axis, clamped to the volume.
+  std::size_t axis[3][8 + 3];
   for (int a = 0; a < 3; ++a)
     for (int i = 0; i < e; ++i) axis[a][i] = L.axisAddress(a, std::clamp(origin[a] + i - 1, 0, dims[a] - 1));
-  const bool rowInside = origin.x + B - 1 <= dims.x - 1;  // x = 0 .. B-1 contiguous in the brick
-  float* HWY_RESTRICT S = grid.scratch();
+  const bool rowInside = origin.x + S - 1 <= dims.x - 1;  // x = 0 .. S-1 contiguous in the brick
+  float* HWY_RESTRICT scratch = grid.scratch();
   for (int z = 0; z < e; ++z)
     for (int y = 0; y < e; ++y) {
-      float* row = S + (std::size_t(z) * e + y) * e;
+      float* row = scratch + (std::size_t(z) * e + y) * e;
       const T* src = data + axis[1][y] + axis[2][z];
       if (rowInside) {
         row[0] = float(src[axis[0][0]]);
         const T* inner = src + axis[0][1];
-        for (int x = 0; x < B; ++x) row[x + 1] = float(inner[x]);
-        row[B + 1] = float(src[axis[0][B + 1]]);
-        row[B + 2] = float(src[axis[0][B + 2]]);
+        for (int x = 0; x < S; ++x) row[x + 1] = float(inner[x]);
+        row[S + 1] = float(src[axis[0][S + 1]]);
+        row[S + 2] = float(src[axis[0][S + 2]]);
       } else {
         for (int x = 0; x < e; ++x) row[x] = float(src[axis[0][x]]);
       }
@@ -151,11 +153,11 @@ void fillGrid(GradientGrid& grid, const volume::BrickLayout& L, const T* data, c
   float* HWY_RESTRICT gy = grid.component(1);
   float* HWY_RESTRICT gz = grid.component(2);
   const std::ptrdiff_t sy = e, sz = std::ptrdiff_t(e) * e;
-  for (int z = 0; z < side; ++z)
-    for (int y = 0; y < side; ++y) {
-      const float* c = S + (std::size_t(z + 1) * e + (y + 1)) * e + 1;
-      const std::size_t o = (std::size_t(z) * side + y) * side;
-      for (int x = 0; x < side; ++x) {
+  for (int z = 0; z <= S; ++z)
+    for (int y = 0; y <= S; ++y) {
+      const float* c = scratch + (std::size_t(z + 1) * e + (y + 1)) * e + 1;
+      const std::size_t o = (std::size_t(first.z + z) * side + (first.y + y)) * side + first.x;
+      for (int x = 0; x <= S; ++x) {
         gx[o + x] = 0.5f * (c[x + 1] - c[x - 1]);
         gy[o + x] = 0.5f * (c[x + sy] - c[x - sy]);
         gz[o + x] = 0.5f * (c[x + sz] - c[x - sz]);
@@ -208,7 +210,7 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
   const float* rawAlpha = table.rawAlpha();
   const std::uint32_t* visibleCounts = table.visibleCounts();
   GradientGrid& grid = W.grid;
-  bool gridFilled = false;
+  if constexpr (Gradient) grid.beginVisit();
   ++W.counters.brickVisits;
 
   LaneState S;
@@ -514,10 +516,26 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
           VF cb = lerp(hn::BitCast(df, b0), hn::BitCast(df, b1), tf);
           if constexpr (Gradient) {
             W.counters.samplesShaded += hn::CountTrue(df, contributing);
-            if (!gridFilled) {
-              fillGrid(W.grid, layout, static_cast<const T*>(P.data), brickCoord);
-              W.counters.gradientsComputed += std::uint64_t(gside) * gplane;
-              gridFilled = true;
+            // The sub-blocks of the lanes' cells not yet filled this visit are filled now.
+            const int ss = grid.subShift(), subAxisShift = shift - ss;
+            const VI sub = hn::Or(hn::ShiftRightSame(lxi, ss),
+                                  hn::Or(hn::ShiftLeftSame(hn::ShiftRightSame(lyi, ss), subAxisShift),
+                                         hn::ShiftLeftSame(hn::ShiftRightSame(lzi, ss), 2 * subAxisShift)));
+            const VI isFilled = hn::And(hn::GatherOffset(di, reinterpret_cast<const std::int32_t*>(grid.filled()), sub),
+                                        hn::Set(di, 0xFF));
+            const std::uint32_t missing = laneBits(df, hn::And(contributing, hn::RebindMask(df, hn::Eq(isFilled, hn::Zero(di)))));
+            if (missing) {
+              alignas(64) std::int32_t subLane[kMaxLanes];
+              hn::Store(sub, di, subLane);
+              forEachLane(missing, [&](int l) {
+                const int sb = subLane[l], m = (1 << subAxisShift) - 1;
+                if (grid.filled()[sb]) return;  // another lane's, filled just now
+                fillSubBlock(grid, layout, static_cast<const T*>(P.data), brickCoord,
+                             glm::ivec3(sb & m, (sb >> subAxisShift) & m, sb >> (2 * subAxisShift)));
+                grid.markFilled(sb);
+                const std::uint64_t points = (std::uint64_t(1) << ss) + 1;
+                W.counters.gradientsComputed += points * points * points;
+              });
             }
             // The 8 corner gradients, blended with the trilinear weights (kernel::trilinearBlend).
             const VI g0 = hn::Add(lxi, hn::Add(hn::Mul(lyi, hn::Set(di, gside)), hn::Mul(lzi, hn::Set(di, gplane))));
