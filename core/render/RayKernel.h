@@ -50,7 +50,6 @@ namespace tessera::render {
 struct RayState {
   glm::vec3 origin{0.0f};   // index-space position of sample nBase
   glm::vec3 step{0.0f};     // index-space offset between consecutive samples
-  glm::vec3 invStep{0.0f};  // 1 / step per axis (0 where step is 0), for region exits
   glm::vec3 light{0.0f};    // world-space unit vector towards the headlight (-ray direction)
   std::int64_t nBase = 0;
   std::int32_t n = 0, nLast = -1;
@@ -158,9 +157,9 @@ inline std::int64_t exitRegion(const KernelParams& P, const RayState& r, std::in
   for (int a = 0; a < 3; ++a) {
     const float s = r.step[a];
     if (s > 0.0f && hi[a] < P.cellMax[a])  // a box reaching the last cell extends to the volume's end
-      tExit = std::min(tExit, (double(hi[a] + 1) - double(r.origin[a])) * double(r.invStep[a]));
+      tExit = std::min(tExit, (double(hi[a] + 1) - double(r.origin[a])) / double(s));
     else if (s < 0.0f && lo[a] > 0)
-      tExit = std::min(tExit, (double(lo[a]) - double(r.origin[a])) * double(r.invStep[a]));
+      tExit = std::min(tExit, (double(lo[a]) - double(r.origin[a])) / double(s));
   }
   auto inside = [&](std::int64_t k) {
     const glm::ivec3 b = cellBase(P, samplePosition(P, r, k));

@@ -376,7 +376,6 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
       r.nLast = std::int32_t(last - first);
       r.origin = glm::vec3(o + (double(first) * dt) * d);
       r.step = glm::vec3(dt * d);
-      for (int a = 0; a < 3; ++a) r.invStep[a] = r.step[a] != 0.0f ? 1.0f / r.step[a] : 0.0f;
       r.light = glm::vec3(-ray.direction);
       if (entryPoints) {
         const float te = entry.depth(id);
