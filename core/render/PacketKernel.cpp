@@ -254,16 +254,22 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
         S.sx[l] = r.step.x;
         S.sy[l] = r.step.y;
         S.sz[l] = r.step.z;
-        S.lx[l] = r.light.x;
-        S.ly[l] = r.light.y;
-        S.lz[l] = r.light.z;
-        S.r[l] = r.rgba[0];
-        S.g[l] = r.rgba[1];
-        S.b[l] = r.rgba[2];
-        S.a[l] = r.rgba[3];
+        if (Gradient && P.shading) {
+          const glm::vec3& light = P.lights[id];
+          S.lx[l] = light.x;
+          S.ly[l] = light.y;
+          S.lz[l] = light.z;
+        }
+        if constexpr (composite) {
+          S.r[l] = r.rgba[0];
+          S.g[l] = r.rgba[1];
+          S.b[l] = r.rgba[2];
+          S.a[l] = r.rgba[3];
+        } else {
+          S.extreme[l] = r.acc.extreme;
+          S.count[l] = r.acc.count;
+        }
         S.depth[l] = r.depth;
-        S.extreme[l] = r.extreme;
-        S.count[l] = r.count;
         S.lastCell[l] = -1;
         return;
       }
@@ -277,15 +283,17 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
   auto retire = [&](int l, bool terminated) {
     RayState& r = P.rays[S.id[l]];
     r.n = S.n[l];
-    r.rgba[0] = S.r[l];
-    r.rgba[1] = S.g[l];
-    r.rgba[2] = S.b[l];
-    r.rgba[3] = S.a[l];
+    if constexpr (composite) {
+      r.rgba[0] = S.r[l];
+      r.rgba[1] = S.g[l];
+      r.rgba[2] = S.b[l];
+      r.rgba[3] = S.a[l];
+    } else {
+      r.acc.extreme = S.extreme[l];
+      r.acc.count = S.count[l];
+    }
     r.depth = S.depth[l];
-    r.extreme = S.extreme[l];
-    r.count = S.count[l];
-    if (terminated || r.n > r.nLast) r.active = false;
-    else route(P, W, std::uint32_t(S.id[l]), brickOf(P, cellBase(P, samplePosition(P, r, r.n))), w);
+    if (!terminated && r.n <= r.nLast) route(P, W, std::uint32_t(S.id[l]), brickOf(P, cellBase(P, samplePosition(P, r, r.n))), w);
     fill(l);
   };
   const VF zero = hn::Zero(df), one = hn::Set(df, 1.0f);

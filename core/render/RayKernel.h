@@ -44,22 +44,29 @@
 
 namespace tessera::render {
 
-// One ray's state between brick visits.
-// Sample indices n are relative to the ray's first lattice sample nBase (absolute index nBase + n,
-// at t = (nBase + n) * dt); a ray takes at most kMaxSamplesPerRay samples, so they fit 32 bits.
-struct RayState {
+// One ray's state between brick visits: one cache line, so taking a ray into a brick visit (and
+// writing it back) touches one line. Sample indices n are relative to the ray's first lattice sample
+// nBase (absolute index nBase + n, at t = (nBase + n) * dt); a ray takes at most kMaxSamplesPerRay
+// samples, so they fit 32 bits. The light direction, which only shading reads, is kept apart
+// (KernelParams::lights).
+struct alignas(64) RayState {
+  // The running result of MIP / MinIP (extreme, count) and average (sum, count).
+  struct Extremes {
+    float extreme;
+    std::int32_t count;
+    double sum;
+  };
   glm::vec3 origin{0.0f};   // index-space position of sample nBase
   glm::vec3 step{0.0f};     // index-space offset between consecutive samples
-  glm::vec3 light{0.0f};    // world-space unit vector towards the headlight (-ray direction)
   std::int64_t nBase = 0;
   std::int32_t n = 0, nLast = -1;
-  float rgba[4] = {0, 0, 0, 0};
+  union {
+    float rgba[4] = {0, 0, 0, 0};  // composite: premultiplied colour and opacity
+    Extremes acc;                  // every other blend mode (all zero bits to start: 0, 0, 0.0)
+  };
   float depth = std::numeric_limits<float>::infinity();
-  float extreme = 0.0f;  // running maximum / minimum (MIP / MinIP)
-  double sum = 0.0;      // running sum (average)
-  std::int32_t count = 0;
-  bool active = false;
 };
+static_assert(sizeof(RayState) == 64, "a ray's state is one cache line");
 
 // Per-frame flat view the kernels read.
 struct KernelParams {
@@ -95,6 +102,7 @@ struct KernelParams {
   int leafSide = 1;                               // leaves per brick axis
 
   RayState* rays = nullptr;
+  const glm::vec3* lights = nullptr;  // per ray: world-space unit vector towards the headlight (-ray direction)
   CellCache* cells = nullptr;
   // [worker * brickCount + brick]: each worker appends only to its own block of queue headers, so
   // workers never write the same cache line.
@@ -141,8 +149,8 @@ inline std::size_t brickOf(const KernelParams& P, const glm::ivec3& base) {
 inline bool brickSkippable(const KernelParams& P, const RayState& r, std::size_t b) {
   switch (P.blend) {
     case BlendMode::Composite: return P.brickClass[b] == kBrickTransparent;
-    case BlendMode::Maximum: return r.count > 0 && P.brickMax[b] <= r.extreme;
-    case BlendMode::Minimum: return r.count > 0 && P.brickMin[b] >= r.extreme;
+    case BlendMode::Maximum: return r.acc.count > 0 && P.brickMax[b] <= r.acc.extreme;
+    case BlendMode::Minimum: return r.acc.count > 0 && P.brickMin[b] >= r.acc.extreme;
     case BlendMode::Average: return false;
   }
   return false;
@@ -197,10 +205,7 @@ inline void route(const KernelParams& P, WorkerState& W, std::uint32_t id, std::
     W.counters.skippedByBrick += std::uint64_t(m - r.n);
     ++W.counters.bricksSkipped;
     r.n = std::int32_t(m);
-    if (m > r.nLast) {
-      r.active = false;
-      return;
-    }
+    if (m > r.nLast) return;
     b = brickOf(P, cellBase(P, samplePosition(P, r, m)));
   }
   P.queues[std::size_t(w) * P.brickCount + b].push_back(id);
@@ -326,7 +331,7 @@ inline void classifyOnce(const KernelParams& P, float s, float out[4]) {
 // Gradient opacity and shading of a classified sample from its world-space gradient gw (|gw|^2 = g2);
 // returns false when the sample ends up transparent. The contract's functions (RenderContract.h):
 // correctOpacity after the gradient-opacity factor, shadeColor with the specular table.
-inline bool gradientStage(const KernelParams& P, const RayState& r, const glm::vec3& gw, Classified& c) {
+inline bool gradientStage(const KernelParams& P, const glm::vec3& light, const glm::vec3& gw, Classified& c) {
   const float g2 = gw.x * gw.x + gw.y * gw.y + gw.z * gw.z;
   if (P.gradientOpacity) {
     const float gm = std::sqrt(g2);
@@ -336,7 +341,7 @@ inline bool gradientStage(const KernelParams& P, const RayState& r, const glm::v
     if (!(c.a > 0.0f)) return false;
   }
   if (P.shading && g2 >= P.unshadedGradient2) {
-    const float ndl = std::min(1.0f, std::abs(gw.x * r.light.x + gw.y * r.light.y + gw.z * r.light.z) / std::sqrt(g2));
+    const float ndl = std::min(1.0f, std::abs(gw.x * light.x + gw.y * light.y + gw.z * light.z) / std::sqrt(g2));
     shadeColor(c.rgb, ndl, P.ambient, P.diffuse, P.specular,
                [&](float x) { return tableLookup(P.specularPow, 1025, x * 1024.0f); });
   }
@@ -358,17 +363,17 @@ inline bool composite(const KernelParams& P, RayState& r, std::int64_t n, const 
 }
 template <BlendMode Mode>
 inline void extreme(const KernelParams& P, RayState& r, std::int64_t n, float s) {
-  const bool better = Mode == BlendMode::Maximum ? s > r.extreme : s < r.extreme;
-  if (r.count == 0 || better) {
-    r.extreme = s;
+  const bool better = Mode == BlendMode::Maximum ? s > r.acc.extreme : s < r.acc.extreme;
+  if (r.acc.count == 0 || better) {
+    r.acc.extreme = s;
     r.depth = depthOf(P, r, n);
   }
-  r.count = 1;
+  r.acc.count = 1;
 }
 inline void average(const KernelParams& P, RayState& r, std::int64_t n, float s) {
-  if (r.count == 0) r.depth = depthOf(P, r, n);
-  r.sum += double(s);
-  ++r.count;
+  if (r.acc.count == 0) r.depth = depthOf(P, r, n);
+  r.acc.sum += double(s);
+  ++r.acc.count;
 }
 
 }  // namespace kernel
@@ -522,7 +527,7 @@ void marchBrick(const KernelParams& P, WorkerState& W, const BrickVisit& visit, 
             } else {
               gi = cornerGradient<Estimator>(P, W, data, cellAddress, *off, base, local, nearest);
             }
-            if (!gradientStage(P, r, toWorld(P.gradientToWorld, gi), c)) continue;
+            if (!gradientStage(P, P.lights[id], toWorld(P.gradientToWorld, gi), c)) continue;
           }
           if (kernel::composite(P, r, n, c)) {
             terminated = true;
@@ -532,10 +537,7 @@ void marchBrick(const KernelParams& P, WorkerState& W, const BrickVisit& visit, 
         }
       }
       r.n = std::int32_t(n);
-      if (terminated || n > r.nLast) {
-        r.active = false;
-        continue;
-      }
+      if (terminated || n > r.nLast) continue;
       route(P, W, id, brickOf(P, cellBase(P, samplePosition(P, r, n))), w);
     }
   }

@@ -63,6 +63,7 @@ struct Raycaster::Impl {
   CellCache cells;
   std::vector<WorkerState> workers;
   std::vector<RayState, util::HugePageAllocator<RayState>> rays;
+  std::vector<glm::vec3, util::HugePageAllocator<glm::vec3>> lights;  // per ray, when shading
   std::vector<std::uint8_t> traced;  // per ray: 1 when it has a state in `rays` this frame
   std::vector<std::vector<std::uint32_t>> queues;
   EntryPointBuffer entry;
@@ -213,7 +214,8 @@ MemoryStats Raycaster::memory() const {
   }
   m.cellCacheBytes = I.cells.byteSize();
   for (const auto& w : I.workers) m.gradientCacheBytes += w.gradients.byteSize() + w.grid.byteSize();
-  m.frameBytes = I.rays.capacity() * sizeof(RayState) + I.traced.capacity() + I.entry.byteSize();
+  m.frameBytes = I.rays.capacity() * sizeof(RayState) + I.lights.capacity() * sizeof(glm::vec3) + I.traced.capacity() +
+                 I.entry.byteSize();
   for (const auto& q : I.queues) m.frameBytes += q.capacity() * sizeof(std::uint32_t);
   return m;
 }
@@ -349,6 +351,9 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   rays.resize(pixels);
   traced.resize(pixels);
   P.rays = rays.data();
+  const bool lit = gradient && P.shading;
+  if (lit) lights.resize(pixels);
+  P.lights = lit ? lights.data() : nullptr;
   const bool anyRays = anyBox && !allTransparent;
   pool->parallelFor(std::size_t(rh), [&](int w, std::size_t j) {
     WorkerState& W = workers[w];
@@ -376,7 +381,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
       r.nLast = std::int32_t(last - first);
       r.origin = glm::vec3(o + (double(first) * dt) * d);
       r.step = glm::vec3(dt * d);
-      r.light = glm::vec3(-ray.direction);
+      if (lit) lights[id] = glm::vec3(-ray.direction);
       if (entryPoints) {
         const float te = entry.depth(id);
         std::int64_t m = std::int64_t(r.nLast) + 1;
@@ -386,7 +391,6 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
         if (m > r.nLast) continue;
         r.n = std::int32_t(m);
       }
-      r.active = true;
       kernel::route(P, W, id, kernel::brickOf(P, kernel::cellBase(P, kernel::samplePosition(P, r, r.n))), w);
     }
   });
@@ -450,8 +454,8 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
       float* px = low.pixel(i, int(j));
       if (composite) {
         std::copy(r.rgba, r.rgba + 4, px);
-      } else if (r.count > 0) {
-        const float s = ap.blend == BlendMode::Average ? float(r.sum / double(r.count)) : r.extreme;
+      } else if (r.acc.count > 0) {
+        const float s = ap.blend == BlendMode::Average ? float(r.acc.sum / double(r.acc.count)) : r.acc.extreme;
         kernel::classifyOnce(P, s, px);
       }
       low.depth[j * rw + i] = r.depth;
