@@ -149,10 +149,24 @@ void fillSubBlock(GradientGrid& grid, const volume::BrickLayout& L, const T* dat
         for (int x = 0; x < e; ++x) row[x] = float(src[axis[0][x]]);
       }
     }
+  const std::ptrdiff_t sy = e, sz = std::ptrdiff_t(e) * e;
+  if (grid.packed()) {
+    std::uint32_t* HWY_RESTRICT words = grid.words();
+    for (int z = 0; z <= S; ++z)
+      for (int y = 0; y <= S; ++y) {
+        const float* c = scratch + (std::size_t(z + 1) * e + (y + 1)) * e + 1;
+        const std::size_t o = (std::size_t(first.z + z) * side + (first.y + y)) * side + first.x;
+        for (int x = 0; x <= S; ++x) {
+          const std::int32_t dx = std::int32_t(c[x + 1] - c[x - 1]), dy = std::int32_t(c[x + sy] - c[x - sy]),
+                             dz = std::int32_t(c[x + sz] - c[x - sz]);
+          words[o + x] = std::uint32_t(dx & 1023) | (std::uint32_t(dy & 1023) << 10) | (std::uint32_t(dz & 1023) << 20);
+        }
+      }
+    return;
+  }
   float* HWY_RESTRICT gx = grid.component(0);
   float* HWY_RESTRICT gy = grid.component(1);
   float* HWY_RESTRICT gz = grid.component(2);
-  const std::ptrdiff_t sy = e, sz = std::ptrdiff_t(e) * e;
   for (int z = 0; z <= S; ++z)
     for (int y = 0; y <= S; ++y) {
       const float* c = scratch + (std::size_t(z + 1) * e + (y + 1)) * e + 1;
@@ -458,18 +472,29 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
       gatherRow<T>(brick, a4, dx, lastX, anyLastX, v4, v5);
       gatherRow<T>(brick, a6, dx, lastX, anyLastX, v6, v7);
       if constexpr (composite) {
-        // A cell entered for the first time: the exact test (opacity zero over its corners' range).
+        // A cell entered for the first time: the exact test (kernel::cellTransparent).
         if (!hn::AllFalse(df, testCell)) {
           const VF lo = hn::Min(hn::Min(hn::Min(v0, v1), hn::Min(v2, v3)), hn::Min(hn::Min(v4, v5), hn::Min(v6, v7)));
           const VF hi = hn::Max(hn::Max(hn::Max(v0, v1), hn::Max(v2, v3)), hn::Max(hn::Max(v4, v5), hn::Max(v6, v7)));
           // ValueBins::lowBin / highBin
           const VF plo = hn::Min(hn::Max(hn::Mul(hn::Sub(lo, binMin), binScale), zero), binTop);
           const VF phi = hn::Min(hn::Max(hn::Mul(hn::Sub(hi, binMin), binScale), zero), binTop);
-          const VI binLo = hn::Max(hn::Sub(hn::ConvertTo(di, plo), oneI), hn::Zero(di));
-          const VI binHi = hn::Min(hn::Add(hn::ConvertTo(di, phi), hn::Set(di, 2)), binTopI);
+          const VI binLo = hn::Max(hn::Sub(hn::ConvertTo(di, plo), hn::Set(di, P.bins.lowMargin)), hn::Zero(di));
+          const VI binHi = hn::Min(hn::Add(hn::ConvertTo(di, phi), hn::Set(di, P.bins.highMargin)), binTopI);
           const std::int32_t* counts = reinterpret_cast<const std::int32_t*>(visibleCounts);
           const VI cLo = hn::GatherIndex(di, counts, binLo), cHi = hn::GatherIndex(di, counts, hn::Add(binHi, oneI));
-          const MF transparent = hn::And(testCell, hn::RebindMask(df, hn::Eq(cLo, cHi)));
+          MF transparent = hn::And(testCell, hn::RebindMask(df, hn::Eq(cLo, cHi)));
+          const MF constant = hn::AndNot(transparent, hn::And(testCell, hn::Eq(lo, hi)));
+          if (!hn::AllFalse(df, constant)) {  // zero opacity at the entries a constant cell's value reads
+            const VI i = hn::ConvertTo(di, plo), i1 = hn::Min(hn::Add(i, oneI), binTopI);
+            const VI c0 = hn::GatherIndex(di, counts, i), c1 = hn::GatherIndex(di, counts, hn::Add(i, oneI));
+            const VI c2 = hn::GatherIndex(di, counts, hn::Add(i1, oneI));
+            const MF onEntry = hn::Eq(plo, hn::ConvertTo(df, i));
+            const MF zero0 = hn::RebindMask(df, hn::Eq(c0, c1)), zero1 = hn::RebindMask(df, hn::Eq(c1, c2));
+            // i1 is i or i + 1, so counts[i1 + 1] - counts[i1] is entry i1's visibility when i1 = i + 1
+            // and entry i's (again) when i1 = i.
+            transparent = hn::Or(transparent, hn::And(constant, hn::And(zero0, hn::Or(onEntry, zero1))));
+          }
           const std::uint32_t bits = laneBits(df, transparent);
           if (bits && !visit.shared) {
             if (!cellBitsW) cellBits = cellBitsW = P.cells->write(b);
@@ -556,14 +581,33 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
             VF gi[3] = {zero, zero, zero};
             // Corners c and c + 1 are x neighbours, adjacent in each component: one 64-bit gather each.
             const VI g0b = hn::ShiftLeft<2>(g0);
-            for (int c = 0; c < 8; c += 2) {
-              const VI bytes = hn::Add(g0b, hn::Set(di, corner[c] * 4));
-              VI lo[3], hi[3];
-              for (int axis = 0; axis < 3; ++axis) gatherPair(grid.component(axis), bytes, lo[axis], hi[axis]);
-              for (int axis = 0; axis < 3; ++axis)
-                gi[axis] = hn::Add(gi[axis], hn::Mul(wgt[c], hn::BitCast(df, lo[axis])));
-              for (int axis = 0; axis < 3; ++axis)
-                gi[axis] = hn::Add(gi[axis], hn::Mul(wgt[c + 1], hn::BitCast(df, hi[axis])));
+            if (grid.packed()) {
+              // One word per corner (GradientGrid.h): the three 10-bit differences, halved.
+              const VF half = hn::Set(df, 0.5f);
+              auto decode = [&](VI w, VF g[3]) {
+                g[0] = hn::Mul(half, hn::ConvertTo(df, hn::ShiftRight<22>(hn::ShiftLeft<22>(w))));
+                g[1] = hn::Mul(half, hn::ConvertTo(df, hn::ShiftRight<22>(hn::ShiftLeft<12>(w))));
+                g[2] = hn::Mul(half, hn::ConvertTo(df, hn::ShiftRight<22>(hn::ShiftLeft<2>(w))));
+              };
+              for (int c = 0; c < 8; c += 2) {
+                VI lo, hi;
+                gatherPair(grid.words(), hn::Add(g0b, hn::Set(di, corner[c] * 4)), lo, hi);
+                VF gl[3], gh[3];
+                decode(lo, gl);
+                decode(hi, gh);
+                for (int axis = 0; axis < 3; ++axis) gi[axis] = hn::Add(gi[axis], hn::Mul(wgt[c], gl[axis]));
+                for (int axis = 0; axis < 3; ++axis) gi[axis] = hn::Add(gi[axis], hn::Mul(wgt[c + 1], gh[axis]));
+              }
+            } else {
+              for (int c = 0; c < 8; c += 2) {
+                const VI bytes = hn::Add(g0b, hn::Set(di, corner[c] * 4));
+                VI lo[3], hi[3];
+                for (int axis = 0; axis < 3; ++axis) gatherPair(grid.component(axis), bytes, lo[axis], hi[axis]);
+                for (int axis = 0; axis < 3; ++axis)
+                  gi[axis] = hn::Add(gi[axis], hn::Mul(wgt[c], hn::BitCast(df, lo[axis])));
+                for (int axis = 0; axis < 3; ++axis)
+                  gi[axis] = hn::Add(gi[axis], hn::Mul(wgt[c + 1], hn::BitCast(df, hi[axis])));
+              }
             }
             // To world space (kernel::toWorld).
             const glm::mat3& M = P.gradientToWorld;

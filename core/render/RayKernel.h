@@ -320,6 +320,22 @@ inline Classified classify(const KernelParams& P, float s, bool rawOpacity) {
   return c;
 }
 
+// The exact invisibility test of a cell whose 8 corner values span [lo, hi]: zero opacity over the
+// widened bin interval (ValueBins), or - for a constant cell (lo == hi), every sample of which is
+// exactly lo, since trilinear interpolation of equal values returns the value - zero opacity at the
+// entries classify() reads for lo with non-zero weight (entry i alone when lo falls on it, as integer
+// voxels always do). The second test lets cells of a constant background that the transfer function
+// maps to zero be skipped even where opacity rises in the very next bin (a ramp starting at the
+// background value).
+inline bool cellTransparent(const KernelParams& P, float lo, float hi) {
+  const transfer::TransferTable& T = *P.table;
+  if (T.transparent(P.bins.lowBin(lo), P.bins.highBin(hi))) return true;
+  if (lo != hi) return false;
+  const float x = P.bins.position(lo);
+  const int i = int(x), i1 = std::min(i + 1, P.bins.count - 1);
+  return T.transparent(i, i) && (x == float(i) || T.transparent(i1, i1));
+}
+
 // Classifies the extreme / mean scalar of a MIP / MinIP / average ray (no opacity correction): the
 // premultiplied pixel.
 inline void classifyOnce(const KernelParams& P, float s, float out[4]) {
@@ -491,7 +507,7 @@ void marchBrick(const KernelParams& P, WorkerState& W, const BrickVisit& visit, 
               lo = std::min(lo, v[c]);
               hi = std::max(hi, v[c]);
             }
-            if (P.table->transparent(P.bins.lowBin(lo), P.bins.highBin(hi))) {
+            if (cellTransparent(P, lo, hi)) {
               if (!visit.shared) {
                 if (!cellBitsW) cellBits = cellBitsW = P.cells->write(b);
                 CellCache::set(cellBitsW, cell);

@@ -299,7 +299,9 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   for (auto& w : workers) {
     w.counters = FrameCounters();
     if (gradient && packet) {
-      if (w.grid.side() != layout.brickSize() + 1) w.grid.resize(layout.brickSize());
+      const bool packed = GradientGrid::packable(bricked->type() != volume::VoxelType::Float32, bricked->minValue(),
+                                                 bricked->maxValue());
+      if (w.grid.side() != layout.brickSize() + 1 || w.grid.packed() != packed) w.grid.resize(layout.brickSize(), packed);
     } else if (gradient && P.gradientCache) {
       w.gradients.resize(layout.brickSize());
     }

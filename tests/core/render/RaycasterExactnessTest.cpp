@@ -34,6 +34,10 @@ std::vector<Scene> scenes() {
        [] { return testing::bandTF(0.45, 0.6); }, true, 0.37},
       {"sphere_u8_unshaded", [] { return testing::fixture("sphere", {30, 33, 35}, volume::VoxelType::UInt8); },
        [] { return testing::bandTF(60, 250); }, false, 0.5},
+      // Opacity zero at the background value itself and rising from the next one: the background is
+      // skipped (exact bins for integer voxels, constant cells), everything else sampled.
+      {"sphere_u8_ramp_from_background", [] { return testing::fixture("sphere", {30, 33, 35}, volume::VoxelType::UInt8); },
+       [] { return testing::xrayRampTF(0, 255); }, true, 0.6},
   };
 }
 
@@ -125,7 +129,7 @@ TEST_P(Exactness, ThreadCountsGiveBitIdenticalImages) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, Exactness,
-                         ::testing::Combine(::testing::Range(0, 5), ::testing::Bool(), ::testing::ValuesIn(paths())),
+                         ::testing::Combine(::testing::Range(0, 6), ::testing::Bool(), ::testing::ValuesIn(paths())),
                          [](const auto& info) {
                            return scenes()[std::get<0>(info.param)].name +
                                   (std::get<1>(info.param) ? "_parallel_" : "_perspective_") +
@@ -234,6 +238,28 @@ TEST(Exactness, VolumeBehindTheEyeNeedsNoRays) {
     EXPECT_EQ(rc.lastStats().counters.rays, 0u);
     EXPECT_EQ(rc.lastStats().counters.entryNodesProjected, 0u);
     for (float v : img.rgba) ASSERT_EQ(v, 0.0f);
+  }
+}
+
+// The background of an integer volume that the transfer function maps to zero opacity is skipped even
+// where opacity rises in the very next value (a ramp from the background up): integer voxels read
+// exactly their own table entries, so their bins are not widened. With the widening of float volumes
+// nothing would be skipped here.
+TEST(Exactness, ABackgroundAtZeroOpacityIsSkippedNextToARamp) {
+  const Scene s = scenes()[5];
+  const auto vol = s.volume();
+  const View view = orbitView(vol->geometry(), 20.0, 10.0, false, 64);
+  for (Isa isa : paths()) {
+    EngineOptions o;
+    o.threads = 2;
+    o.isa = isa;
+    Raycaster rc(o);
+    rc.setVolume(vol);
+    rc.setTransferFunction(s.tf());
+    rc.render(appearance(true, s.dt), view);
+    const FrameCounters& c = rc.lastStats().counters;
+    EXPECT_GT(c.skippedByEntryPoint + c.skippedByBrick + c.skippedByNode + c.skippedByCellCache, c.samples)
+        << isaName(isa);
   }
 }
 

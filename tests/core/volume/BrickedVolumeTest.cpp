@@ -43,8 +43,9 @@ TEST(BrickedVolume, OctreeLeavesCoverTheirCellsCorners) {
                   const double val = v.value(std::min(i + (c & 1), v.dims().x - 1), std::min(j + ((c >> 1) & 1), v.dims().y - 1),
                                              std::min(k + (c >> 2), v.dims().z - 1));
                   const float pos = bv.bins().position(float(val));
-                  // Table interpolation reads bins floor(pos) and floor(pos) + 1 (clamped).
-                  const int i0 = int(pos), i1 = std::min(i0 + 1, bv.bins().count - 1);
+                  // Table interpolation reads bins floor(pos) and, with non-zero weight only where pos
+                  // is not an integer, floor(pos) + 1 (clamped); integer voxels sit on their bins.
+                  const int i0 = int(pos), i1 = pos == float(i0) ? i0 : std::min(i0 + 1, bv.bins().count - 1);
                   ASSERT_LE(int(r.lo), i0) << "leaf misses a low corner value";
                   ASSERT_GE(int(r.hi), i1) << "leaf misses a high corner value";
                 }
