@@ -21,12 +21,16 @@
 // 74.6 -> 71.3 ms (grid points computed per frame 4.92 M -> 1.31 M), soft tissue 144.3 -> 120.1 ms
 // (5.32 M -> 2.04 M); same images.
 //
-// Packed form: where every central difference of the volume is an integer in [-511, 511] (8-bit
-// voxels; 16-bit ones whose value range is at most 511), a grid point's three differences (before the
-// halving) are packed as 10-bit fields of one 32-bit word (x in bits 0-9, y 10-19, z 20-29), so the
-// kernels fetch a corner's whole gradient with one gather element instead of three, and two x
-// neighbours with one 64-bit element. Decoding (sign-extend, convert, halve) gives the float values
-// bit for bit, as the integer difference of two integer-valued floats is exact. 33^3 words: 144 KB.
+// Packed forms (Format), for integer voxels: a grid point's three central differences before the
+// halving are integers, so they can be stored as such and decoded (sign-extend, convert, halve) to the
+// float values bit for bit - the difference of two integer-valued floats is exact.
+//  * Packed10, where every difference lies in [-511, 511] (8-bit voxels; 16-bit ones whose value
+//    range is at most 511): 10-bit fields of one 32-bit word (x in bits 0-9, y 10-19, z 20-29), so a
+//    corner's whole gradient is one gather element instead of three, and two x neighbours one 64-bit
+//    element. 33^3 words: 144 KB.
+//  * Packed16, where the value range is at most 32767 (CT): two 32-bit words per grid point, x and y
+//    as the halves of the first, z the second, so a corner is one 64-bit element. 287 KB.
+//  * Float otherwise (float voxels, 16-bit ones of wider range): three float arrays.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -36,29 +40,33 @@ namespace tessera::render {
 
 class GradientGrid {
  public:
-  void resize(int brickSize, bool packed) {
+  enum class Format { Float, Packed10, Packed16 };
+  // The form a volume's gradients take: see above.
+  static Format formatFor(bool integerVoxels, double minValue, double maxValue) {
+    if (!integerVoxels) return Format::Float;
+    if (maxValue - minValue <= 511.0) return Format::Packed10;
+    return maxValue - minValue <= 32767.0 ? Format::Packed16 : Format::Float;
+  }
+
+  void resize(int brickSize, Format format) {
     side_ = brickSize + 1;
-    packed_ = packed;
+    format_ = format;
     subShift_ = 0;
     while ((1 << subShift_) < std::min(brickSize, kMaxSubBlock)) ++subShift_;
     subSide_ = brickSize >> subShift_;
     const std::size_t n = std::size_t(side_) * side_ * side_;
-    for (auto& c : g_) c.assign(packed ? 0 : n + kSlack, 0.0f);
-    words_.assign(packed ? n + kSlack : 0, 0u);
+    for (auto& c : g_) c.assign(format == Format::Float ? n + kSlack : 0, 0.0f);
+    words_.assign(format == Format::Packed10 ? n + kSlack : format == Format::Packed16 ? 2 * n + kSlack : 0, 0u);
     const int e = (1 << subShift_) + 3;
     scratch_.assign(std::size_t(e) * e * e, 0.0f);
     filled_.assign(std::size_t(subSide_) * subSide_ * subSide_ + 4, 0);  // + 4: read as 32-bit words
   }
   int side() const { return side_; }
-  bool packed() const { return packed_; }
-  // Whether a volume's gradients take the packed form: integer voxels whose value range is at most 511.
-  static bool packable(bool integerVoxels, double minValue, double maxValue) {
-    return integerVoxels && maxValue - minValue <= 511.0;
-  }
+  Format format() const { return format_; }
   int subShift() const { return subShift_; }  // log2 of the sub-block edge in cells
   int subSide() const { return subSide_; }    // sub-blocks per brick axis
   const float* component(int axis) const { return g_[axis].data(); }
-  const std::uint32_t* words() const { return words_.data(); }  // the packed form
+  const std::uint32_t* words() const { return words_.data(); }  // the packed forms
   std::size_t byteSize() const {
     return (3 * g_[0].size() + scratch_.size()) * sizeof(float) + words_.size() * sizeof(std::uint32_t) +
            filled_.size();
@@ -78,7 +86,7 @@ class GradientGrid {
   static constexpr std::size_t kSlack = 16;  // gathers never read past the end
   static constexpr int kMaxSubBlock = 8;
   int side_ = 0, subShift_ = 0, subSide_ = 0;
-  bool packed_ = false;
+  Format format_ = Format::Float;
   std::vector<float> g_[3];
   std::vector<std::uint32_t> words_;
   std::vector<float> scratch_;

@@ -150,7 +150,8 @@ void fillSubBlock(GradientGrid& grid, const volume::BrickLayout& L, const T* dat
       }
     }
   const std::ptrdiff_t sy = e, sz = std::ptrdiff_t(e) * e;
-  if (grid.packed()) {
+  if (grid.format() != GradientGrid::Format::Float) {
+    const bool ten = grid.format() == GradientGrid::Format::Packed10;
     std::uint32_t* HWY_RESTRICT words = grid.words();
     for (int z = 0; z <= S; ++z)
       for (int y = 0; y <= S; ++y) {
@@ -159,7 +160,12 @@ void fillSubBlock(GradientGrid& grid, const volume::BrickLayout& L, const T* dat
         for (int x = 0; x <= S; ++x) {
           const std::int32_t dx = std::int32_t(c[x + 1] - c[x - 1]), dy = std::int32_t(c[x + sy] - c[x - sy]),
                              dz = std::int32_t(c[x + sz] - c[x - sz]);
-          words[o + x] = std::uint32_t(dx & 1023) | (std::uint32_t(dy & 1023) << 10) | (std::uint32_t(dz & 1023) << 20);
+          if (ten) {
+            words[o + x] = std::uint32_t(dx & 1023) | (std::uint32_t(dy & 1023) << 10) | (std::uint32_t(dz & 1023) << 20);
+          } else {
+            words[2 * (o + x)] = std::uint32_t(dx & 0xFFFF) | (std::uint32_t(dy) << 16);
+            words[2 * (o + x) + 1] = std::uint32_t(dz);
+          }
         }
       }
     return;
@@ -581,7 +587,19 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
             VF gi[3] = {zero, zero, zero};
             // Corners c and c + 1 are x neighbours, adjacent in each component: one 64-bit gather each.
             const VI g0b = hn::ShiftLeft<2>(g0);
-            if (grid.packed()) {
+            if (grid.format() == GradientGrid::Format::Packed16) {
+              // One 64-bit element per corner (GradientGrid.h): x and y as int16 halves, then z.
+              const VF half = hn::Set(df, 0.5f);
+              const VI g0q = hn::ShiftLeft<3>(g0);
+              for (int c = 0; c < 8; ++c) {
+                VI xy, z;
+                gatherPair(grid.words(), hn::Add(g0q, hn::Set(di, corner[c] * 8)), xy, z);
+                const VF g[3] = {hn::Mul(half, hn::ConvertTo(df, hn::ShiftRight<16>(hn::ShiftLeft<16>(xy)))),
+                                 hn::Mul(half, hn::ConvertTo(df, hn::ShiftRight<16>(xy))),
+                                 hn::Mul(half, hn::ConvertTo(df, z))};
+                for (int axis = 0; axis < 3; ++axis) gi[axis] = hn::Add(gi[axis], hn::Mul(wgt[c], g[axis]));
+              }
+            } else if (grid.format() == GradientGrid::Format::Packed10) {
               // One word per corner (GradientGrid.h): the three 10-bit differences, halved.
               const VF half = hn::Set(df, 0.5f);
               auto decode = [&](VI w, VF g[3]) {

@@ -299,9 +299,9 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   for (auto& w : workers) {
     w.counters = FrameCounters();
     if (gradient && packet) {
-      const bool packed = GradientGrid::packable(bricked->type() != volume::VoxelType::Float32, bricked->minValue(),
-                                                 bricked->maxValue());
-      if (w.grid.side() != layout.brickSize() + 1 || w.grid.packed() != packed) w.grid.resize(layout.brickSize(), packed);
+      const GradientGrid::Format format = GradientGrid::formatFor(bricked->type() != volume::VoxelType::Float32,
+                                                                  bricked->minValue(), bricked->maxValue());
+      if (w.grid.side() != layout.brickSize() + 1 || w.grid.format() != format) w.grid.resize(layout.brickSize(), format);
     } else if (gradient && P.gradientCache) {
       w.gradients.resize(layout.brickSize());
     }
