@@ -100,6 +100,10 @@ Measured timeOrbit(testing::VtkScene& vs, const std::vector<OrbitStep>& orbit, i
   frames.add("first", orbit[0], size, m.firstMs, tesseraRaycastMs(vs.mapper));
   for (const auto& o : orbit) {
     vs.setView(o.view);
+    // View 0 repeats the first frame's camera: Tessera's mapper would redraw its last image instead
+    // of casting (vtkTesseraVolumeMapper's frame reuse), so the volume is marked modified to time a
+    // cast of that view like every mapper's.
+    if (&o == &orbit.front()) vs.volume->Modified();
     const double ms = timedRender(vs.window);
     frames.add("orbit", o, size, ms, tesseraRaycastMs(vs.mapper));
   }
