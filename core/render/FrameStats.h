@@ -8,11 +8,12 @@
 namespace tessera::render {
 
 struct FrameCounters {
-  std::uint64_t rays = 0;               // rays that intersect the sampling box
+  std::uint64_t rays = 0;               // rays that intersect the sampling box (and, with entry points,
+                                        // whose pixel a visible octree node covers)
   std::uint64_t entryNodesProjected = 0;  // octree nodes drawn into the entry-point buffer
   std::uint64_t samples = 0;            // samples reconstructed and classified
   std::uint64_t samplesShaded = 0;      // samples that needed a gradient
-  std::uint64_t skippedByEntryPoint = 0;  // lattice samples before the entry point
+  std::uint64_t skippedByEntryPoint = 0;  // lattice samples before the entry point (of the rays above)
   std::uint64_t skippedByBrick = 0;       // lattice samples inside skipped (transparent) bricks
   std::uint64_t skippedByNode = 0;        // lattice samples inside transparent octree nodes
   std::uint64_t skippedByCellCache = 0;   // samples in cells known invisible

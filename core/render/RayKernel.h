@@ -431,6 +431,7 @@ void marchBrick(const KernelParams& P, WorkerState& W, const BrickVisit& visit, 
       const std::uint32_t id = queue[qi];
       RayState& r = P.rays[id];
       ++W.counters.rayPasses;
+      const glm::vec3 light = P.lights ? P.lights[id] : glm::vec3(0.0f);  // only when shading
       int lastCell = -1;  // cell whose invisibility was last decided
       bool lastInvisible = false;
       int lastLeaf = -1;  // octree leaf last entered, and its class
@@ -543,7 +544,7 @@ void marchBrick(const KernelParams& P, WorkerState& W, const BrickVisit& visit, 
             } else {
               gi = cornerGradient<Estimator>(P, W, data, cellAddress, *off, base, local, nearest);
             }
-            if (!gradientStage(P, P.lights[id], toWorld(P.gradientToWorld, gi), c)) continue;
+            if (!gradientStage(P, light, toWorld(P.gradientToWorld, gi), c)) continue;
           }
           if (kernel::composite(P, r, n, c)) {
             terminated = true;

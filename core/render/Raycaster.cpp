@@ -365,6 +365,8 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
       if (!anyRays) continue;
       const double px = (i + 0.5) * k, py = (double(j) + 0.5) * k;
       if (px < cullX0 || px > cullX1 || py < cullY0 || py > cullY1) continue;
+      // A pixel that no visible octree node covers samples nothing visible: no set-up at all.
+      if (entryPoints && entry.depth(id) == std::numeric_limits<float>::infinity()) continue;
       const Ray ray = gen.ray(px, py);
       const glm::dvec3 o = Minv * (ray.origin - O), d = Minv * ray.direction;
       double t0, t1;
@@ -373,26 +375,25 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
         continue;
       t1 = std::min(t1, depthLimitAt(view, px, py));
       if (!sampleRange(t0, t1, dt, first, last)) continue;
+      // The entry point: samples before the first visible node's depth (one sample earlier still) are
+      // skipped; a ray whose every sample lies before it needs no state.
+      std::int64_t n0 = 0;
+      if (entryPoints) {
+        n0 = std::max<std::int64_t>(0, std::int64_t(std::floor(double(entry.depth(id)) / dt)) - 1 - first);
+        W.counters.skippedByEntryPoint += std::uint64_t(std::min<std::int64_t>(n0, last - first + 1));
+      }
       ++W.counters.rays;
+      if (n0 > last - first) continue;
       // Only the rays that sample anything get a state: the image already holds what a miss shows.
       traced[id] = 1;
       RayState& r = rays[id];
       r = RayState();
       r.nBase = first;
-      r.n = 0;
+      r.n = std::int32_t(n0);
       r.nLast = std::int32_t(last - first);
       r.origin = glm::vec3(o + (double(first) * dt) * d);
       r.step = glm::vec3(dt * d);
       if (lit) lights[id] = glm::vec3(-ray.direction);
-      if (entryPoints) {
-        const float te = entry.depth(id);
-        std::int64_t m = std::int64_t(r.nLast) + 1;
-        if (te != std::numeric_limits<float>::infinity())
-          m = std::max<std::int64_t>(0, std::int64_t(std::floor(double(te) / dt)) - 1 - first);
-        W.counters.skippedByEntryPoint += std::uint64_t(std::min<std::int64_t>(m, r.nLast + 1));
-        if (m > r.nLast) continue;
-        r.n = std::int32_t(m);
-      }
       kernel::route(P, W, id, kernel::brickOf(P, kernel::cellBase(P, kernel::samplePosition(P, r, r.n))), w);
     }
   });
