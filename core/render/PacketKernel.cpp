@@ -321,6 +321,12 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
   const VI cellMaxX = hn::Set(di, P.cellMax.x), cellMaxY = hn::Set(di, P.cellMax.y), cellMaxZ = hn::Set(di, P.cellMax.z);
   const VI mask = hn::Set(di, P.mask), oneI = hn::Set(di, 1);
   const VI brickX = hn::Set(di, brickCoord.x), brickY = hn::Set(di, brickCoord.y), brickZ = hn::Set(di, brickCoord.z);
+  // The lanes' cell-invisibility bits (CellCache's bit order read as 32-bit words): true where set.
+  auto cellBitSet = [&](const std::uint64_t* bits, VI cell) {
+    const VI word = hn::GatherIndex(di, reinterpret_cast<const std::int32_t*>(bits), hn::ShiftRight<5>(cell));
+    return hn::Eq(hn::And(hn::BitCast(di, hn::BitCast(du, word) >> hn::BitCast(du, hn::And(cell, hn::Set(di, 31)))), oneI),
+                  oneI);
+  };
   // One lane's ray alone, L consecutive samples at a time: the first sample index in [m, end) whose
   // cell fails `keep` (end when none), with the kernel's position arithmetic per sample; `stays` says
   // whether that sample's cell is still in this brick (false at end). A lane that passes many cells this
@@ -355,12 +361,9 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
     std::int64_t m = S.n[l];
     bool stays = true;
     if (cellBits) {  // a shared visit may have no bits at all
-      const std::int32_t* words = reinterpret_cast<const std::int32_t*>(cellBits);
       m = advance(l, m, S.end[l], stays, [&](VI cx, VI cy, VI cz) {
-        const VI cell = hn::Or(hn::And(cx, mask), hn::Or(hn::ShiftLeftSame(hn::And(cy, mask), shift),
-                                                         hn::ShiftLeftSame(hn::And(cz, mask), 2 * shift)));
-        const VI word = hn::GatherIndex(di, words, hn::ShiftRight<5>(cell));
-        return hn::Eq(hn::And(hn::BitCast(di, hn::BitCast(du, word) >> hn::BitCast(du, hn::And(cell, hn::Set(di, 31)))), oneI), oneI);
+        return cellBitSet(cellBits, hn::Or(hn::And(cx, mask), hn::Or(hn::ShiftLeftSame(hn::And(cy, mask), shift),
+                                                                      hn::ShiftLeftSame(hn::And(cz, mask), 2 * shift))));
       });
     }
     W.counters.skippedByCellCache += std::uint64_t(m - S.n[l]);
@@ -446,12 +449,7 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
             const MF unknown = hn::And(hn::And(changed, sampling),
                                        hn::RebindMask(df, hn::Ne(cls, hn::Set(di, kLeafVisible))));
             if (cellBits && !hn::AllFalse(df, unknown)) {
-              const VI word = hn::GatherIndex(di, reinterpret_cast<const std::int32_t*>(cellBits),
-                                              hn::ShiftRight<5>(cell));
-              const VI bit = hn::And(hn::BitCast(di, hn::BitCast(hn::RebindToUnsigned<DI>(), word) >>
-                                                         hn::BitCast(hn::RebindToUnsigned<DI>(), hn::And(cell, hn::Set(di, 31)))),
-                                     oneI);
-              const MF known = hn::And(unknown, hn::RebindMask(df, hn::Eq(bit, oneI)));
+              const MF known = hn::And(unknown, hn::RebindMask(df, cellBitSet(cellBits, cell)));
               skipBits = laneBits(df, known);
               sampling = hn::AndNot(known, sampling);
               testCell = hn::AndNot(known, unknown);

@@ -366,7 +366,8 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
       const double px = (i + 0.5) * k, py = (double(j) + 0.5) * k;
       if (px < cullX0 || px > cullX1 || py < cullY0 || py > cullY1) continue;
       // A pixel that no visible octree node covers samples nothing visible: no set-up at all.
-      if (entryPoints && entry.depth(id) == std::numeric_limits<float>::infinity()) continue;
+      const float entryDepth = entryPoints ? entry.depth(id) : 0.0f;
+      if (entryDepth == std::numeric_limits<float>::infinity()) continue;
       const Ray ray = gen.ray(px, py);
       const glm::dvec3 o = Minv * (ray.origin - O), d = Minv * ray.direction;
       double t0, t1;
@@ -379,7 +380,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
       // skipped; a ray whose every sample lies before it needs no state.
       std::int64_t n0 = 0;
       if (entryPoints) {
-        n0 = std::max<std::int64_t>(0, std::int64_t(std::floor(double(entry.depth(id)) / dt)) - 1 - first);
+        n0 = std::max<std::int64_t>(0, std::int64_t(std::floor(double(entryDepth) / dt)) - 1 - first);
         W.counters.skippedByEntryPoint += std::uint64_t(std::min<std::int64_t>(n0, last - first + 1));
       }
       ++W.counters.rays;

@@ -99,15 +99,10 @@ struct vtkTesseraVolumeMapper::Internals {
     int builds = 0, classifications = 0;          // (property and matrix included), the data's and the TF's
     int w = 0, h = 0, x0 = 0, y0 = 0, subsampling = 0;
     glm::dmat4 worldToNdc{0.0};
-    std::vector<float> depth;  // the opaque geometry's depth limits, when intermixed
-    // The same frame as `o` would be with depth limits `oDepth` (compared in place, not copied).
-    bool sameAs(const FrameKey& o, const std::vector<float>& oDepth) const {
-      return renderer == o.renderer && mapperTime == o.mapperTime && volumeTime == o.volumeTime &&
-             builds == o.builds && classifications == o.classifications && w == o.w && h == o.h && x0 == o.x0 &&
-             y0 == o.y0 && subsampling == o.subsampling && worldToNdc == o.worldToNdc && depth == oDepth;
-    }
+    bool operator==(const FrameKey&) const = default;
   };
   std::optional<FrameKey> lastFrame;
+  std::vector<float> lastDepth;  // with lastFrame: the opaque geometry's depth limits, when intermixed
   std::vector<float> windowDepth;  // RenderToImage: the frame's window depth, rows from the bottom
   int drawnWidth = 0, drawnHeight = 0, drawnSubsampling = 1;
   float drawnDepth = 1.0f;
@@ -431,8 +426,8 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
   }
   // Nothing changed since the last complete frame (an expose, another view redrawn): draw it again.
   Internals::FrameKey key{ren, this->GetMTime(), vol->GetMTime(), this->BrickBuildCount + this->AdoptedVolumeCount,
-                          this->ClassificationCount, w, h, x0, y0, k, worldToNdc, {}};
-  if (I.lastFrame && I.lastFrame->sameAs(key, view.depthLimit)) {
+                          this->ClassificationCount, w, h, x0, y0, k, worldToNdc};
+  if (I.lastFrame && *I.lastFrame == key && I.lastDepth == view.depthLimit) {
     if (!this->RenderToImage)
       I.display.draw(ren, w, h, I.pixels.data(), I.drawnWidth, I.drawnHeight, I.drawnSubsampling, I.drawnDepth);
     ++this->ReusedFrameCount;  // the timings stay those of the frame shown (what the next cast will cost)
@@ -488,8 +483,8 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
   I.drawnHeight = rh;
   I.drawnSubsampling = k;
   I.drawnDepth = depth;
-  key.depth = std::move(view.depthLimit);  // the view is not read again
-  I.lastFrame = std::move(key);
+  I.lastDepth = std::move(view.depthLimit);  // the view is not read again
+  I.lastFrame = key;
 
   this->LastImageSubsampling = k;
   this->LastRaycastMs = raycastMs;
