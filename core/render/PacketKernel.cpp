@@ -263,7 +263,10 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
         const std::uint32_t id = q[queueIndex++];
         // The state of a ray a few places on is fetched while this one marches (it was written back
         // at another brick, often long ago).
-        if (queueIndex + 8 < q.size()) __builtin_prefetch(&P.rays[q[queueIndex + 8]]);
+        if (queueIndex + 8 < q.size()) {
+          __builtin_prefetch(&P.rays[q[queueIndex + 8]]);
+          if (Gradient && P.shading) __builtin_prefetch(&P.lights[q[queueIndex + 8]]);
+        }
         const RayState& r = P.rays[id];
         S.id[l] = std::int32_t(id);
         S.n[l] = r.n;
