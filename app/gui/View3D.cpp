@@ -37,6 +37,7 @@ View3D::View3D(VolumeDocument* doc, QWidget* parent) : QVTKOpenGLNativeWidget(pa
   volume_->SetMapper(mapper_);
   volume_->SetProperty(property_);
   mapper_->SetBlendModeToComposite();
+  mapper_->SetAverageIntensityModeToClassifiedMean();  // the application's X-ray: the mean through the colour map
 
   vtkRenderWindowInteractor* interactor = window_->GetInteractor();
   vtkNew<vtkInteractorStyleTrackballCamera> style;

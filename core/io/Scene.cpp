@@ -7,6 +7,8 @@
 #include <cmath>
 #include <fstream>
 #include <initializer_list>
+#include <iterator>
+#include <limits>
 #include <system_error>
 #include <utility>
 #include <vector>
@@ -483,9 +485,9 @@ Scene parseScene(std::string_view text, const std::string& sourceName, const fs:
   const Reader r(sourceName);
   if (!root.isObject()) r.fail("", "expected an object at the top level, found " + describeValue(root));
   r.checkKeys(root, "",
-              {"version", "volume", "transfer", "shading", "interpolation", "blend", "sampleDistance",
-               "opacityUnitDistance", "terminationThreshold", "camera", "image", "crop", "clipPlanes",
-               "volumeTransform", "engine"});
+              {"version", "volume", "transfer", "shading", "interpolation", "blend", "isoValues", "averageRange",
+               "sampleDistance", "opacityUnitDistance", "terminationThreshold", "camera", "image", "crop",
+               "clipPlanes", "volumeTransform", "engine"});
 
   Scene s;
   optional(root, "", "version", [&](const Json& x, const std::string& p) {
@@ -503,11 +505,19 @@ Scene parseScene(std::string_view text, const std::string& sourceName, const fs:
                                      : render::Interpolation::Nearest;
   });
   optional(root, "", "blend", [&](const Json& x, const std::string& p) {
-    const std::string& b = r.word(x, p, {"composite", "maximum", "minimum", "average"});
-    s.appearance.blend = b == "composite" ? render::BlendMode::Composite
-                         : b == "maximum" ? render::BlendMode::Maximum
-                         : b == "minimum" ? render::BlendMode::Minimum
-                                          : render::BlendMode::Average;
+    const std::string& b = r.word(x, p, {render::kBlendModeNames[0], render::kBlendModeNames[1], render::kBlendModeNames[2], render::kBlendModeNames[3],
+                                         render::kBlendModeNames[4], render::kBlendModeNames[5], render::kBlendModeNames[6]});
+    s.appearance.blend = render::BlendMode(std::find(std::begin(render::kBlendModeNames), std::end(render::kBlendModeNames), b) -
+                                           std::begin(render::kBlendModeNames));
+  });
+  optional(root, "", "isoValues", [&](const Json& x, const std::string& p) {
+    if (!x.isArray()) r.fail(p, "expected an array of numbers (the isosurface values), found " + describeValue(x));
+    s.appearance.isoValues = r.numbers(x, p, x.asArray().size(), "(the isosurface values)");
+  });
+  optional(root, "", "averageRange", [&](const Json& x, const std::string& p) {
+    const auto n = r.numbers(x, p, 2, "[min, max]");
+    if (!(n[0] <= n[1])) r.fail(p, "min must not exceed max");
+    s.appearance.averageRange = {n[0], n[1]};
   });
   optional(root, "", "sampleDistance",
            [&](const Json& x, const std::string& p) { s.appearance.sampleDistance = r.number(x, p); });
@@ -646,22 +656,18 @@ std::string writeScene(const Scene& s) {
   shading.set("power", a.shading.specularPower);
   root.set("shading", std::move(shading));
   root.set("interpolation", a.interpolation == render::Interpolation::Linear ? "linear" : "nearest");
-  const char* blend = "composite";
-  switch (a.blend) {
-    case render::BlendMode::Composite:
-      blend = "composite";
-      break;
-    case render::BlendMode::Maximum:
-      blend = "maximum";
-      break;
-    case render::BlendMode::Minimum:
-      blend = "minimum";
-      break;
-    case render::BlendMode::Average:
-      blend = "average";
-      break;
+  root.set("blend", std::string(render::kBlendModeNames[int(a.blend)]));
+  if (!a.isoValues.empty()) {
+    Json iso = Json::array();
+    for (double v : a.isoValues) iso.push(Json(v));
+    root.set("isoValues", std::move(iso));
   }
-  root.set("blend", blend);
+  if (a.averageRange != render::Appearance().averageRange) {
+    // JSON has no infinity: an open end is written as the largest double.
+    const double big = std::numeric_limits<double>::max();
+    root.set("averageRange", Json(Json::Array{std::clamp(a.averageRange[0], -big, big),
+                                              std::clamp(a.averageRange[1], -big, big)}));
+  }
   root.set("sampleDistance", a.sampleDistance);
   root.set("opacityUnitDistance", a.opacityUnitDistance);
   root.set("terminationThreshold", a.terminationThreshold);

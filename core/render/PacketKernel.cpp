@@ -723,7 +723,11 @@ MarchFn selectForType(BlendMode mode, bool gradient) {
       return gradient ? &marchPacket<T, true, BlendMode::Composite> : &marchPacket<T, false, BlendMode::Composite>;
     case BlendMode::Maximum: return &marchPacket<T, false, BlendMode::Maximum>;
     case BlendMode::Minimum: return &marchPacket<T, false, BlendMode::Minimum>;
-    case BlendMode::Average: return nullptr;
+    // The scalar kernel runs these (packetKernel below).
+    case BlendMode::Average:
+    case BlendMode::Additive:
+    case BlendMode::OpacityWeightedAverage:
+    case BlendMode::Isosurface: return nullptr;
   }
   return nullptr;
 }
@@ -751,7 +755,11 @@ namespace tessera::render {
 
 MarchFn packetKernel(Isa isa, volume::VoxelType type, bool linear, BlendMode mode, bool gradient,
                      const volume::BrickLayout& layout) {
-  if (!linear || mode == BlendMode::Average) return nullptr;
+  // Composite, MIP and MinIP have packet kernels; the averages, additive and isosurface modes (rarer,
+  // and cheap or skipped per sample) run the scalar kernel on every ISA, so they are bit-identical
+  // across ISAs by construction.
+  if (!linear || (mode != BlendMode::Composite && mode != BlendMode::Maximum && mode != BlendMode::Minimum))
+    return nullptr;
   // Corner addresses are 32-bit byte offsets from the brick: the step to the next brick plane must fit.
   const std::int64_t plane = std::int64_t(layout.brickVoxels()) * layout.bricks().x * layout.bricks().y;
   if (plane * std::int64_t(volume::voxelSize(type)) >= (std::int64_t(1) << 31) - 64) return nullptr;

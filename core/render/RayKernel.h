@@ -50,7 +50,7 @@ namespace tessera::render {
 // samples, so they fit 32 bits. The light direction, which only shading reads, is kept apart
 // (KernelParams::lights).
 struct alignas(64) RayState {
-  // The running result of MIP / MinIP (extreme, count) and average (sum, count).
+  // The running result of MIP / MinIP (extreme, count), the averages and additive (sum, count).
   struct Extremes {
     float extreme;
     std::int32_t count;
@@ -65,6 +65,7 @@ struct alignas(64) RayState {
     Extremes acc;                  // every other blend mode (all zero bits to start: 0, 0, 0.0)
   };
   float depth = std::numeric_limits<float>::infinity();
+  float previous = std::numeric_limits<float>::quiet_NaN();  // isosurface: the last sample's scalar (NaN: none yet)
 };
 static_assert(sizeof(RayState) == 64, "a ray's state is one cache line");
 
@@ -91,6 +92,10 @@ struct KernelParams {
   float terminationThreshold = 2.0f;  // > 1: never
   bool cellCache = false, gradientCache = false, brickSkipping = false;
   BlendMode blend = BlendMode::Composite;
+  float rangeLow = 0.0f, rangeHigh = 0.0f;  // the volume's value range (normalisedScalar)
+  float averageLow = -std::numeric_limits<float>::infinity(), averageHigh = std::numeric_limits<float>::infinity();
+  const float* isoValues = nullptr;  // isosurface: the values with non-zero opacity, ascending
+  int isoCount = 0;
 
   const std::uint8_t* brickClass = nullptr;  // composite: per brick, kBrickTransparent / Mixed / Visible
   const float* brickMin = nullptr;                 // per brick value range (MIP / MinIP skipping)
@@ -146,12 +151,29 @@ inline std::size_t brickOf(const KernelParams& P, const glm::ivec3& base) {
   return P.layout->brickIndex(base.x >> P.shift, base.y >> P.shift, base.z >> P.shift);
 }
 
+// Whether an iso value lies in [lo, hi].
+inline bool isoValueIn(const KernelParams& P, float lo, float hi) {
+  const float* end = P.isoValues + P.isoCount;
+  const float* v = std::lower_bound(P.isoValues, end, lo);
+  return v != end && *v <= hi;
+}
+
+// Whether a ray may pass brick b without sampling it, the image unchanged. Isosurface: no iso value
+// lies between the ray's last scalar and the brick's values (all of [min(prev, brickMin), max(prev,
+// brickMax)]), so no crossing can happen inside or at its faces; the brick's minimum then stands for the
+// samples passed, which lie on the same side of every iso value.
 inline bool brickSkippable(const KernelParams& P, const RayState& r, std::size_t b) {
   switch (P.blend) {
-    case BlendMode::Composite: return P.brickClass[b] == kBrickTransparent;
+    case BlendMode::Composite:
+    case BlendMode::Additive: return P.brickClass[b] == kBrickTransparent;
     case BlendMode::Maximum: return r.acc.count > 0 && P.brickMax[b] <= r.acc.extreme;
     case BlendMode::Minimum: return r.acc.count > 0 && P.brickMin[b] >= r.acc.extreme;
-    case BlendMode::Average: return false;
+    case BlendMode::Average:
+    case BlendMode::OpacityWeightedAverage: return false;
+    case BlendMode::Isosurface: {
+      const float lo = P.brickMin[b], hi = P.brickMax[b], prev = r.previous;
+      return std::isnan(prev) ? !isoValueIn(P, lo, hi) : !isoValueIn(P, std::min(prev, lo), std::max(prev, hi));
+    }
   }
   return false;
 }
@@ -204,6 +226,7 @@ inline void route(const KernelParams& P, WorkerState& W, std::uint32_t id, std::
     const std::int64_t m = exitBrick(P, r, r.n, b);
     W.counters.skippedByBrick += std::uint64_t(m - r.n);
     ++W.counters.bricksSkipped;
+    if (P.blend == BlendMode::Isosurface) r.previous = P.brickMin[b];
     r.n = std::int32_t(m);
     if (m > r.nLast) return;
     b = brickOf(P, cellBase(P, samplePosition(P, r, m)));
@@ -347,6 +370,13 @@ inline void classifyOnce(const KernelParams& P, float s, float out[4]) {
 // Gradient opacity and shading of a classified sample from its world-space gradient gw (|gw|^2 = g2);
 // returns false when the sample ends up transparent. The contract's functions (RenderContract.h):
 // correctOpacity after the gradient-opacity factor, shadeColor with the specular table.
+inline void shadeStage(const KernelParams& P, const glm::vec3& light, const glm::vec3& gw, float g2, Classified& c) {
+  if (P.shading && g2 >= P.unshadedGradient2) {
+    const float ndl = std::min(1.0f, std::abs(gw.x * light.x + gw.y * light.y + gw.z * light.z) / std::sqrt(g2));
+    shadeColor(c.rgb, ndl, P.ambient, P.diffuse, P.specular,
+               [&](float x) { return tableLookup(P.specularPow, 1025, x * 1024.0f); });
+  }
+}
 inline bool gradientStage(const KernelParams& P, const glm::vec3& light, const glm::vec3& gw, Classified& c) {
   const float g2 = gw.x * gw.x + gw.y * gw.y + gw.z * gw.z;
   if (P.gradientOpacity) {
@@ -356,11 +386,7 @@ inline bool gradientStage(const KernelParams& P, const glm::vec3& light, const g
     c.a = correctOpacity(c.a, P.stepOverUnit);
     if (!(c.a > 0.0f)) return false;
   }
-  if (P.shading && g2 >= P.unshadedGradient2) {
-    const float ndl = std::min(1.0f, std::abs(gw.x * light.x + gw.y * light.y + gw.z * light.z) / std::sqrt(g2));
-    shadeColor(c.rgb, ndl, P.ambient, P.diffuse, P.specular,
-               [&](float x) { return tableLookup(P.specularPow, 1025, x * 1024.0f); });
-  }
+  shadeStage(P, light, gw, g2, c);
   return true;
 }
 
@@ -386,10 +412,51 @@ inline void extreme(const KernelParams& P, RayState& r, std::int64_t n, float s)
   }
   r.acc.count = 1;
 }
+inline bool inAverageRange(const KernelParams& P, float s) { return s >= P.averageLow && s <= P.averageHigh; }
 inline void average(const KernelParams& P, RayState& r, std::int64_t n, float s) {
+  if (!inAverageRange(P, s)) return;
   if (r.acc.count == 0) r.depth = depthOf(P, r, n);
   r.acc.sum += double(s);
   ++r.acc.count;
+}
+// Additive and opacity-weighted average: opacity (uncorrected) times the normalised scalar.
+inline float opacityWeighted(const KernelParams& P, float s) {
+  return classify(P, s, true).a * normalisedScalar(s, P.rangeLow, P.rangeHigh);
+}
+inline void additive(const KernelParams& P, RayState& r, std::int64_t n, float s) {
+  const float w = opacityWeighted(P, s);
+  if (!(w > 0.0f)) return;
+  if (r.depth == std::numeric_limits<float>::infinity()) r.depth = depthOf(P, r, n);
+  r.acc.sum += double(w * P.stepOverUnit);
+}
+inline void weightedAverage(const KernelParams& P, RayState& r, std::int64_t n, float s) {
+  if (!inAverageRange(P, s)) return;
+  if (r.acc.count == 0) r.depth = depthOf(P, r, n);
+  r.acc.sum += double(opacityWeighted(P, s));
+  ++r.acc.count;
+}
+// Isosurface: the iso values crossed since the ray's previous sample, in the order the ray meets them,
+// each classified at its value (raw opacity), shaded by `shade` (the gradient at sample n) and
+// composited. Returns true when the ray terminates.
+template <typename Shade>
+inline bool isosurface(const KernelParams& P, RayState& r, std::int64_t n, float s, Shade&& shade) {
+  const float prev = r.previous;
+  r.previous = s;
+  if (std::isnan(prev) || prev == s) return false;
+  const float lo = std::min(prev, s), hi = std::max(prev, s);
+  // isoCrossed(prev, s, v) holds exactly for v in (lo, hi].
+  const float* first = std::upper_bound(P.isoValues, P.isoValues + P.isoCount, lo);
+  const float* last = std::upper_bound(first, P.isoValues + P.isoCount, hi);
+  if (first == last) return false;
+  const bool ascending = s > prev;
+  for (std::ptrdiff_t k = 0, count = last - first; k < count; ++k) {
+    const float v = ascending ? first[k] : last[-1 - k];
+    TESSERA_DCHECK(isoCrossed(prev, s, v));
+    Classified c = classify(P, v, true);
+    shade(c);
+    if (composite(P, r, n, c)) return true;
+  }
+  return false;
 }
 
 }  // namespace kernel
@@ -406,9 +473,10 @@ void marchBrick(const KernelParams& P, WorkerState& W, const BrickVisit& visit, 
   const glm::ivec3 bc = P.layout->brickCoord(b);
   const glm::ivec3 brickOrigin = bc << P.shift;
   // Transparent bricks are only visited with skipping off; fully visible ones need no tests at all.
-  constexpr bool isComposite = Mode == BlendMode::Composite;
-  const bool nodeSkipping = isComposite && P.brickSkipping && P.brickClass[b] == kBrickMixed;
-  const bool cellTests = isComposite && P.cellCache && P.brickClass[b] != kBrickVisible;
+  // Composite and additive skip what is transparent: a zero-opacity sample adds nothing to either.
+  constexpr bool skipsTransparent = Mode == BlendMode::Composite || Mode == BlendMode::Additive;
+  const bool nodeSkipping = skipsTransparent && P.brickSkipping && P.brickClass[b] == kBrickMixed;
+  const bool cellTests = skipsTransparent && P.cellCache && P.brickClass[b] != kBrickVisible;
   const bool cellOrNodeTests = nodeSkipping || cellTests;
   const std::uint8_t* leafClass = P.leafClass + b * std::size_t(P.leafSide * P.leafSide * P.leafSide);
   const std::size_t brickBase = b * P.brickVoxels;
@@ -458,7 +526,7 @@ void marchBrick(const KernelParams& P, WorkerState& W, const BrickVisit& visit, 
         // ray enters - transparent leaves are jumped over with their largest transparent ancestor,
         // fully visible ones need no cell test - then the cell invisibility bit.
         bool newCell = false;
-        if constexpr (isComposite) {
+        if constexpr (skipsTransparent) {
           if (cellOrNodeTests && cell != lastCell) {
             lastCell = cell;
             lastInvisible = false;
@@ -501,7 +569,7 @@ void marchBrick(const KernelParams& P, WorkerState& W, const BrickVisit& visit, 
         }
         // A cell entered for the first time: the exact invisibility test (opacity zero over the
         // interval of its 8 corners), remembered in the cell cache.
-        if constexpr (isComposite) {
+        if constexpr (skipsTransparent) {
           if (newCell) {
             float lo = v[0], hi = v[0];
             for (int c = 1; c < 8; ++c) {
@@ -525,26 +593,53 @@ void marchBrick(const KernelParams& P, WorkerState& W, const BrickVisit& visit, 
         const float s = reconstruct<Linear>(v, f, nearest);
         ++W.counters.samples;
 
+        // The sample's world-space gradient (kernels with Gradient only).
+        auto sampleGradient = [&]() {
+          glm::vec3 gi;
+          if constexpr (Linear) {
+            if (!gradientsLoaded) {
+              cellGradients<Estimator>(P, W, data, cellAddress, *off, base, local, g);
+              gradientsLoaded = true;
+            }
+            gi = trilinearBlend(g, f);
+          } else {
+            gi = cornerGradient<Estimator>(P, W, data, cellAddress, *off, base, local, nearest);
+          }
+          return toWorld(P.gradientToWorld, gi);
+        };
+
         if constexpr (Mode == BlendMode::Maximum || Mode == BlendMode::Minimum) {
           extreme<Mode>(P, r, n, s);
         } else if constexpr (Mode == BlendMode::Average) {
           average(P, r, n, s);
+        } else if constexpr (Mode == BlendMode::Additive) {
+          additive(P, r, n, s);
+        } else if constexpr (Mode == BlendMode::OpacityWeightedAverage) {
+          weightedAverage(P, r, n, s);
+        } else if constexpr (Mode == BlendMode::Isosurface) {
+          bool haveGradient = false;
+          glm::vec3 gw(0.0f);
+          const bool ended = isosurface(P, r, n, s, [&](Classified& c) {
+            if constexpr (Gradient) {
+              if (!haveGradient) {
+                gw = sampleGradient();
+                haveGradient = true;
+                ++W.counters.samplesShaded;
+              }
+              shadeStage(P, light, gw, gw.x * gw.x + gw.y * gw.y + gw.z * gw.z, c);
+            }
+          });
+          if (ended) {
+            terminated = true;
+            ++W.counters.raysTerminatedEarly;
+            break;
+          }
         } else {
           Classified c = classify(P, s, Gradient && P.gradientOpacity);
           if (!(c.a > 0.0f)) continue;
           if constexpr (Gradient) {
             ++W.counters.samplesShaded;
-            glm::vec3 gi;
-            if constexpr (Linear) {
-              if (!gradientsLoaded) {
-                cellGradients<Estimator>(P, W, data, cellAddress, *off, base, local, g);
-                gradientsLoaded = true;
-              }
-              gi = trilinearBlend(g, f);
-            } else {
-              gi = cornerGradient<Estimator>(P, W, data, cellAddress, *off, base, local, nearest);
-            }
-            if (!gradientStage(P, light, toWorld(P.gradientToWorld, gi), c)) continue;
+            if (!gradientStage(P, light, sampleGradient(), c)) continue;
           }
           if (kernel::composite(P, r, n, c)) {
             terminated = true;

@@ -36,6 +36,11 @@ MarchFn selectForBlend(BlendMode mode, bool gradient) {
     case BlendMode::Maximum: return &marchBrick<T, Linear, false, BlendMode::Maximum>;
     case BlendMode::Minimum: return &marchBrick<T, Linear, false, BlendMode::Minimum>;
     case BlendMode::Average: return &marchBrick<T, Linear, false, BlendMode::Average>;
+    case BlendMode::Additive: return &marchBrick<T, Linear, false, BlendMode::Additive>;
+    case BlendMode::OpacityWeightedAverage: return &marchBrick<T, Linear, false, BlendMode::OpacityWeightedAverage>;
+    case BlendMode::Isosurface:
+      return gradient ? &marchBrick<T, Linear, true, BlendMode::Isosurface>
+                      : &marchBrick<T, Linear, false, BlendMode::Isosurface>;
   }
   return nullptr;
 }
@@ -246,7 +251,21 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   glm::dvec3 boxLo, boxHi;
   const bool anyBox = samplingBox(geo.dims, view.crop.enabled, view.crop.min, view.crop.max, boxLo, boxHi);
   const bool composite = ap.blend == BlendMode::Composite;
+  const bool isosurface = ap.blend == BlendMode::Isosurface;
   const bool allTransparent = composite && table->fullyTransparent();
+  // The iso values that can draw anything (non-zero opacity), ascending.
+  std::vector<float> isoValues;
+  if (isosurface) {
+    for (double v : ap.isoValues) isoValues.push_back(float(v));
+    std::sort(isoValues.begin(), isoValues.end());
+    isoValues.erase(std::unique(isoValues.begin(), isoValues.end()), isoValues.end());
+    KernelParams probe;
+    probe.table = table.get();
+    probe.bins = bricked->bins();
+    isoValues.erase(std::remove_if(isoValues.begin(), isoValues.end(),
+                                   [&](float v) { return !(kernel::classify(probe, v, true).a > 0.0f); }),
+                    isoValues.end());
+  }
 
   // Flat kernel view.
   KernelParams P;
@@ -263,7 +282,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   P.stepOverUnit = float(dt / ap.opacityUnitDistance);
   P.sampleDistance = dt;
   P.shading = ap.shading.enabled;
-  P.gradientOpacity = table->usesGradientOpacity();
+  P.gradientOpacity = composite && table->usesGradientOpacity();  // the other modes ignore it (as VTK's GPU mapper)
   P.ambient = float(ap.shading.ambient);
   P.diffuse = float(ap.shading.diffuse);
   P.specular = float(ap.shading.specular);
@@ -275,10 +294,19 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   // Never 0 in float (a constant volume's range gives ~1e-72): a zero gradient must stay unlit.
   P.unshadedGradient2 = std::max(float(g0 * g0), std::numeric_limits<float>::min());
   P.terminationThreshold = options.earlyTermination ? float(ap.terminationThreshold) : 2.0f;
-  P.cellCache = options.cellCache && composite;
+  const bool additive = ap.blend == BlendMode::Additive;
+  P.cellCache = options.cellCache && (composite || additive);
   P.gradientCache = options.gradientCache;
-  P.brickSkipping = options.brickSkipping && ap.blend != BlendMode::Average;
+  P.brickSkipping = options.brickSkipping && ap.blend != BlendMode::Average && ap.blend != BlendMode::OpacityWeightedAverage;
   P.blend = ap.blend;
+  P.rangeLow = bricked->minValue();
+  P.rangeHigh = bricked->maxValue();
+  P.averageLow = float(std::max(ap.averageRange[0], -double(std::numeric_limits<float>::max())));
+  P.averageHigh = float(std::min(ap.averageRange[1], double(std::numeric_limits<float>::max())));
+  if (std::isinf(ap.averageRange[0])) P.averageLow = -std::numeric_limits<float>::infinity();
+  if (std::isinf(ap.averageRange[1])) P.averageHigh = std::numeric_limits<float>::infinity();
+  P.isoValues = isoValues.data();
+  P.isoCount = int(isoValues.size());
   P.brickClass = brickClass.data();
   P.brickMin = bricked->brickMin().data();
   P.brickMax = bricked->brickMax().data();
@@ -291,7 +319,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   P.queues = queues.data();
   P.workers = int(workers.size());
   P.brickCount = layout.brickCount();
-  const bool gradient = composite && (P.shading || P.gradientOpacity);
+  const bool gradient = (composite && (P.shading || P.gradientOpacity)) || (isosurface && P.shading);
   const bool linear = ap.interpolation == Interpolation::Linear;
   const MarchFn packet = isa == Isa::Scalar ? nullptr : packetKernel(isa, bricked->type(), linear, ap.blend, gradient, layout);
   const MarchFn march = packet ? packet : selectKernel(bricked->type(), linear, ap.blend, gradient);
@@ -353,7 +381,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   rays.resize(pixels);
   traced.resize(pixels);
   P.rays = rays.data();
-  const bool lit = gradient && P.shading;
+  const bool lit = gradient && P.shading;  // composite or isosurface
   if (lit) lights.resize(pixels);
   P.lights = lit ? lights.data() : nullptr;
   const bool anyRays = anyBox && !allTransparent;
@@ -456,8 +484,16 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
       if (!traced[j * rw + i]) continue;  // transparent, depth +infinity: as the image starts
       const RayState& r = rays[j * rw + i];
       float* px = low.pixel(i, int(j));
-      if (composite) {
+      if (composite || isosurface) {
         std::copy(r.rgba, r.rgba + 4, px);
+      } else if (additive) {
+        const float g = float(std::clamp(r.acc.sum, 0.0, 1.0));
+        px[0] = px[1] = px[2] = g;
+        px[3] = 1.0f;
+      } else if (r.acc.count > 0 && ap.blend == BlendMode::OpacityWeightedAverage) {
+        const float g = float(std::clamp(r.acc.sum / double(r.acc.count), 0.0, 1.0));
+        px[0] = px[1] = px[2] = g;
+        px[3] = 1.0f;
       } else if (r.acc.count > 0) {
         const float s = ap.blend == BlendMode::Average ? float(r.acc.sum / double(r.acc.count)) : r.acc.extreme;
         kernel::classifyOnce(P, s, px);

@@ -23,7 +23,19 @@
 //  * Non-finite voxels (NaN, +-Inf in float data) are read as the volume's finite minimum / maximum:
 //    NaN and -Inf as the minimum, +Inf as the maximum (sanitizeScalar), once, when bricking.
 //  * Maximum / minimum / average blend: the extreme (or mean) scalar along the ray is classified once,
-//    without opacity correction; the pixel is (rgb * a, a).
+//    without opacity correction; the pixel is (rgb * a, a). Average counts only the samples whose scalar
+//    lies in Appearance::averageRange (none counted: the pixel stays empty).
+//  * The blend modes of VTK's GPU mapper, as it computes them (vtkVolumeShaderComposer.h), with
+//    w(s) = opacity(s) * normalisedScalar(s) (scalar normalised to the volume's value range) and no
+//    colour or gradient opacity: Additive, g = clamp(sum of w(s) * dt / unitDistance, 0, 1);
+//    OpacityWeightedAverage, g = clamp(mean of w(s) over the samples in averageRange, 0, 1), empty
+//    when none counts. The pixel is (g, g, g, 1) wherever the ray takes a sample; depth: the first
+//    sample with w > 0 (additive) or counted (average).
+//  * Isosurface: iso value v is crossed between consecutive samples a (sample n-1) and b (sample n)
+//    when (a < v) != (b < v) (isoCrossed); every value crossed is composited, in the order the ray
+//    meets them (ascending when b > a), with the colour and opacity at v (no opacity correction: a
+//    surface's opacity does not depend on the step) shaded with the gradient at sample n; early
+//    termination and depth as in compositing. Values with zero opacity draw nothing and are dropped.
 //  * A ray takes at most kMaxSamplesPerRay samples (the first ones); a finer sample distance is clamped
 //    to that budget per ray rather than hanging the program.
 #include <glm/glm.hpp>
@@ -52,6 +64,19 @@ using volume::sanitizeScalar;
 // voxel spacing - a gradient that would not change the volume's values visibly over a voxel.
 inline double unshadedGradient(double scalarRange, double minSpacing) {
   return 1e-6 * std::max(scalarRange, 1e-30) / minSpacing;
+}
+
+// The scalar normalised to the volume's value range [lo, hi] (additive and opacity-weighted average);
+// 0 for a constant volume.
+template <typename Real>
+inline Real normalisedScalar(Real s, Real lo, Real hi) {
+  return hi > lo ? (s - lo) / (hi - lo) : Real(0);
+}
+
+// Whether the scalar crosses iso value v between consecutive samples a and b.
+template <typename Real>
+inline bool isoCrossed(Real a, Real b, Real v) {
+  return (a < v) != (b < v);
 }
 
 // Blinn-Phong with a headlight, two-sided. n_dot_l is |n . l| of the unit normal; pow via a caller

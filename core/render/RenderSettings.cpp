@@ -28,6 +28,9 @@ void Appearance::validate() const {
           "must be positive");
   require(terminationThreshold > 0.0 && terminationThreshold <= 1.0, "terminationThreshold",
           "must lie in (0, 1]");
+  require(!std::isnan(averageRange[0]) && !std::isnan(averageRange[1]) && averageRange[0] <= averageRange[1],
+          "averageRange", "needs min <= max (infinite ends allowed)");
+  for (double v : isoValues) require(finite(v), "isoValues", "must be finite");
 }
 
 void View::validate() const {

@@ -7,6 +7,8 @@
 // the scene file and the benchmarks.
 #include <glm/glm.hpp>
 
+#include <limits>
+#include <string_view>
 #include <vector>
 
 #include "core/render/Camera.h"
@@ -15,7 +17,15 @@
 namespace tessera::render {
 
 enum class Interpolation { Nearest, Linear };
-enum class BlendMode { Composite, Maximum, Minimum, Average };
+// Composite: front-to-back emission-absorption. Maximum / Minimum / Average: the extreme or mean scalar
+// along the ray, classified once. The rest follow VTK's GPU mapper (vtkVolumeMapper's blend modes of the
+// same names; RenderContract.h states each): Additive, the clamped sum of opacity-weighted normalised
+// scalars as a grey level; OpacityWeightedAverage (VTK's AVERAGE_INTENSITY_BLEND), their mean as a grey
+// level; Isosurface, the shaded surfaces where the scalar crosses Appearance::isoValues.
+enum class BlendMode { Composite, Maximum, Minimum, Average, Additive, OpacityWeightedAverage, Isosurface };
+// The name of each blend mode (scene files, benchmark tables), in BlendMode's order.
+inline constexpr std::string_view kBlendModeNames[] = {"composite", "maximum",         "minimum",   "average",
+                                                       "additive",  "weightedAverage", "isosurface"};
 
 struct Shading {
   bool enabled = false;
@@ -41,6 +51,11 @@ struct Appearance {
   // Compositing stops once accumulated opacity reaches this value (1.0: only when saturated, which
   // keeps the image exact). The reference renderer honours the same threshold.
   double terminationThreshold = 0.99;
+  // Average and OpacityWeightedAverage count only samples whose scalar lies in [min, max] (VTK's
+  // AverageIPScalarRange); the default counts every sample.
+  glm::dvec2 averageRange{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  // Isosurface: the scalar values whose crossings are drawn (any order; finite).
+  std::vector<double> isoValues;
 
   void validate() const;
 };

@@ -4,11 +4,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <string>
 
 #include "core/util/Error.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
@@ -204,16 +206,35 @@ transfer::TransferFunction transferFunctionFrom(vtkVolumeProperty* p) {
   return tf;
 }
 
-render::Appearance appearanceFrom(vtkVolumeProperty* p, int blendMode, double sampleDistance) {
+render::Appearance appearanceFrom(vtkVolumeProperty* p, const BlendSettings& blend, double sampleDistance) {
   render::Appearance ap;
-  switch (blendMode) {
+  switch (blend.mode) {
     case vtkVolumeMapper::COMPOSITE_BLEND: ap.blend = render::BlendMode::Composite; break;
     case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND: ap.blend = render::BlendMode::Maximum; break;
     case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND: ap.blend = render::BlendMode::Minimum; break;
-    case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND: ap.blend = render::BlendMode::Average; break;
+    case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
+      ap.blend = blend.averageClassifiedMean ? render::BlendMode::Average : render::BlendMode::OpacityWeightedAverage;
+      break;
+    case vtkVolumeMapper::ADDITIVE_BLEND: ap.blend = render::BlendMode::Additive; break;
+    case vtkVolumeMapper::ISOSURFACE_BLEND: ap.blend = render::BlendMode::Isosurface; break;
     default:
-      fail("BlendMode", "blend mode " + std::to_string(blendMode) +
-                            " is not supported (composite, maximum, minimum and average intensity are)");
+      fail("BlendMode", "blend mode " + std::to_string(blend.mode) +
+                            " is not supported (composite, maximum, minimum, average intensity, additive and "
+                            "isosurface are)");
+  }
+  const double lo = blend.averageRange[0], hi = blend.averageRange[1];
+  if (std::isnan(lo) || std::isnan(hi) || lo > hi)
+    fail("AverageIPScalarRange", "needs min <= max, got [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  // VTK's default range is [VTK_DOUBLE_MIN, VTK_DOUBLE_MAX]: every sample counts.
+  ap.averageRange = {lo <= -1e299 ? -std::numeric_limits<double>::infinity() : lo,
+                     hi >= 1e299 ? std::numeric_limits<double>::infinity() : hi};
+  if (ap.blend == render::BlendMode::Isosurface && p) {
+    vtkContourValues* iso = p->GetIsoSurfaceValues();
+    for (int i = 0; iso && i < iso->GetNumberOfContours(); ++i) {
+      const double v = iso->GetValue(i);
+      if (!std::isfinite(v)) fail("IsoSurfaceValues", "value " + std::to_string(i) + " is not finite");
+      ap.isoValues.push_back(v);
+    }
   }
   ap.sampleDistance = sampleDistance;
   if (p) {

@@ -38,9 +38,17 @@ TESSERAVTK_EXPORT std::shared_ptr<volume::Volume> volumeFromImage(vtkImageData* 
 transfer::TransferFunction transferFunctionFrom(vtkVolumeProperty* property);
 inline constexpr int kSamplesPerSegment = 64;
 
-// Shading, interpolation and opacity unit distance of component 0, the blend mode
-// (vtkVolumeMapper::*_BLEND) and the sample distance.
-render::Appearance appearanceFrom(vtkVolumeProperty* property, int blendMode, double sampleDistance);
+// What the mapper says about blending: vtkVolumeMapper::*_BLEND, the average's convention
+// (vtkTesseraVolumeMapper::AverageIntensityMode) and its AverageIPScalarRange.
+struct BlendSettings {
+  int mode = 0;
+  bool averageClassifiedMean = false;
+  double averageRange[2] = {-1e300, 1e300};
+};
+
+// Shading, interpolation and opacity unit distance of component 0, the blend mode with the property's
+// iso values, and the sample distance.
+render::Appearance appearanceFrom(vtkVolumeProperty* property, const BlendSettings& blend, double sampleDistance);
 
 // The camera as the engine's: aspect is the viewport's (width / height), used to turn a horizontal
 // view angle into the vertical one. Window centre (tiled rendering) is kept.

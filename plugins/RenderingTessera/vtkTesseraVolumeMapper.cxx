@@ -19,6 +19,7 @@
 #include "core/util/Error.h"
 #include "vtkCamera.h"
 #include "vtkCommand.h"
+#include "vtkContourValues.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
@@ -404,7 +405,11 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
         view.clipPlanes.push_back(c);
       }
     }
-    ap = plugin::appearanceFrom(property, this->BlendMode, this->GetEffectiveSampleDistance(vol));
+    plugin::BlendSettings blend;
+    blend.mode = this->BlendMode;
+    blend.averageClassifiedMean = this->AverageIntensityMode == AVERAGE_CLASSIFIED_MEAN;
+    this->GetAverageIPScalarRange(blend.averageRange);
+    ap = plugin::appearanceFrom(property, blend, this->GetEffectiveSampleDistance(vol));
   } catch (const util::Error& e) {
     return failed(e.what());
   }
@@ -425,7 +430,11 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
     I.engine.setOptions(I.options);
   }
   // Nothing changed since the last complete frame (an expose, another view redrawn): draw it again.
-  Internals::FrameKey key{ren, this->GetMTime(), vol->GetMTime(), this->BrickBuildCount + this->AdoptedVolumeCount,
+  // The property's iso values are a sub-object whose edits need not reach the volume's time.
+  vtkMTimeType volumeTime = vol->GetMTime();
+  if (vol->GetProperty() && vol->GetProperty()->GetIsoSurfaceValues())
+    volumeTime = std::max(volumeTime, vol->GetProperty()->GetIsoSurfaceValues()->GetMTime());
+  Internals::FrameKey key{ren, this->GetMTime(), volumeTime, this->BrickBuildCount + this->AdoptedVolumeCount,
                           this->ClassificationCount, w, h, x0, y0, k, worldToNdc};
   if (I.lastFrame && *I.lastFrame == key && I.lastDepth == view.depthLimit) {
     if (!this->RenderToImage)

@@ -128,6 +128,17 @@ public:
   vtkGetMacro(FinalColorWindow, float);
   vtkSetMacro(FinalColorLevel, float);
   vtkGetMacro(FinalColorLevel, float);
+  /**
+   * What AVERAGE_INTENSITY_BLEND computes. OpacityWeighted (the default) is vtkGPUVolumeRayCastMapper's:
+   * the mean over the samples in the AverageIPScalarRange of opacity(s) times s normalised to the
+   * scalar range, drawn as an opaque grey level. ClassifiedMean is Tessera's X-ray: the mean scalar
+   * (over the same samples) classified once through the colour and opacity functions.
+   */
+  enum AverageIntensityModes { AVERAGE_OPACITY_WEIGHTED = 0, AVERAGE_CLASSIFIED_MEAN = 1 };
+  vtkSetClampMacro(AverageIntensityMode, int, AVERAGE_OPACITY_WEIGHTED, AVERAGE_CLASSIFIED_MEAN);
+  vtkGetMacro(AverageIntensityMode, int);
+  void SetAverageIntensityModeToOpacityWeighted() { this->SetAverageIntensityMode(AVERAGE_OPACITY_WEIGHTED); }
+  void SetAverageIntensityModeToClassifiedMean() { this->SetAverageIntensityMode(AVERAGE_CLASSIFIED_MEAN); }
   /** Seconds the last frame took: what the next one is expected to take. */
   float GetEstimatedRenderTime(vtkRenderer*, vtkVolume*) { return float(this->LastFrameMs / 1000.0); }
   float GetEstimatedRenderTime(vtkRenderer*) { return float(this->LastFrameMs / 1000.0); }
@@ -246,6 +257,7 @@ protected:
   float FinalColorWindow = 1.0f;
   float FinalColorLevel = 0.5f;
   bool UseJittering = false;
+  int AverageIntensityMode = AVERAGE_OPACITY_WEIGHTED;
   bool RenderToImage = false;
   bool AbortBuild = false;
   int BrickBuildCount = 0;

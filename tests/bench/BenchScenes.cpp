@@ -155,19 +155,7 @@ BenchVolume marschnerLobb(int size) {
                      [&] { return volume::makeFixture(spec); });
 }
 
-std::string Preset::blendName() const {
-  switch (appearance.blend) {
-    case render::BlendMode::Composite:
-      return "composite";
-    case render::BlendMode::Maximum:
-      return "maximum";
-    case render::BlendMode::Minimum:
-      return "minimum";
-    case render::BlendMode::Average:
-      return "average";
-  }
-  return "?";
-}
+std::string Preset::blendName() const { return std::string(render::kBlendModeNames[int(appearance.blend)]); }
 
 std::vector<Preset> presetsFor(const BenchVolume& v, double sampleDistance) {
   const bool ct = v.name != "ml";

@@ -3,7 +3,7 @@
 # real render windows on a private Xvfb display (with-xvfb.sh, also used for test discovery).
 add_library(tessera_vtk_test_support STATIC support/VtkScene.cpp ${PROJECT_SOURCE_DIR}/tests/support/TestScenes.cpp)
 target_include_directories(tessera_vtk_test_support PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tessera_vtk_test_support PUBLIC tessera_reference VTK::RenderingCore VTK::RenderingVolume
+target_link_libraries(tessera_vtk_test_support PUBLIC tessera_reference Tessera::RenderingTessera VTK::RenderingCore VTK::RenderingVolume
                       VTK::CommonDataModel)
 target_compile_definitions(tessera_vtk_test_support PUBLIC TESSERA_SAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/data-cache")
 

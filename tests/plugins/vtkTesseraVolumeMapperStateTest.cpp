@@ -471,7 +471,7 @@ TEST(vtkTesseraVolumeMapperState, BadInputIsRefusedWithAMessage) {
       << mapperOf(vs)->GetLastError();
 
   vs.mapper->SetInputData(toVtkImage(*s.volume));
-  vs.mapper->SetBlendMode(vtkVolumeMapper::ADDITIVE_BLEND);
+  vs.mapper->SetBlendModeToSlice();
   vs.window->Render();
   EXPECT_NE(std::string(mapperOf(vs)->GetLastError()).find("not supported"), std::string::npos)
       << mapperOf(vs)->GetLastError();

@@ -7,6 +7,7 @@
 #include "core/render/RenderContract.h"
 #include "tests/plugins/support/MapperChecks.h"
 #include "vtkFixedPointVolumeRayCastMapper.h"
+#include "vtkGPUVolumeRayCastMapper.h"
 #include "vtkMatrix4x4.h"
 #include "vtkPlane.h"
 #include "vtkVolume.h"
@@ -71,16 +72,73 @@ TEST(vtkTesseraVolumeMapper, NearestAndLinearInterpolationEachMatch) {
 
 TEST(vtkTesseraVolumeMapper, EveryBlendModeMatches) {
   for (const render::BlendMode mode :
-       {render::BlendMode::Maximum, render::BlendMode::Minimum, render::BlendMode::Average}) {
+       {render::BlendMode::Maximum, render::BlendMode::Minimum, render::BlendMode::Average,
+        render::BlendMode::Additive, render::BlendMode::OpacityWeightedAverage, render::BlendMode::Isosurface}) {
     Scene s = headScene(false, true, 128);
     s.tf = xrayRampTF(-1000.0, 2000.0);
     s.ap.blend = mode;
+    s.ap.isoValues = {-400.0, 500.0};
+    if (mode == render::BlendMode::Additive) s.ap.opacityUnitDistance = 40.0;  // a sum that stays below 1
     VtkScene vs(exactMapper(), s.volume, s.tf, s.ap, s.view);
     const render::Image img = vs.renderAndCapture();
     expectClose(img, reference(s), "blend " + std::to_string(int(mode)));
-    if (mode != render::BlendMode::Minimum) {
-      EXPECT_GT(litFraction(img), 0.1);
+    if (mode == render::BlendMode::OpacityWeightedAverage) {  // a dim grey: the mean of opacity x scalar
+      EXPECT_GT(*std::max_element(img.rgba.begin(), img.rgba.end()), 0.99f) << "opaque where the rays sample";
+      float brightest = 0.0f;
+      for (std::size_t i = 0; i < img.rgba.size(); i += 4) brightest = std::max(brightest, img.rgba[i]);
+      EXPECT_GT(brightest, 0.005f);  // the X-ray ramp's opacities are small
+    } else if (mode != render::BlendMode::Minimum) {
+      EXPECT_GT(litFraction(img), 0.1) << int(mode);
     }
+  }
+}
+
+// The blend modes vtkFixedPointVolumeRayCastMapper does not have (it composites instead), against
+// vtkGPUVolumeRayCastMapper (Mesa llvmpipe) on the same scene: Tessera follows the GPU mapper's
+// definitions (RenderContract.h), so the two agree up to sampling (GPU: 8-bit textures of the
+// transfer functions, its own ray start on the box face) - bounds from the measured agreement.
+TEST(vtkTesseraVolumeMapper, VtkBlendModesAgreeWithTheGpuMapper) {
+  struct Case {
+    render::BlendMode mode;
+    bool shaded;
+    double psnr;
+  };
+  // Measured: composite 59.9 dB, additive 79.5, weighted average 81.2 (the same definition: they differ
+  // by the GPU's 8-bit tables), isosurface 31.4 / 31.6 (shaded) - the surfaces coincide; the difference is
+  // at the box faces, where the GPU's first sample lies on the face and ours on the lattice.
+  for (const Case& c : {Case{render::BlendMode::Composite, false, 50.0}, Case{render::BlendMode::Additive, false, 65.0},
+                        Case{render::BlendMode::OpacityWeightedAverage, false, 65.0},
+                        Case{render::BlendMode::Isosurface, false, 25.0}, Case{render::BlendMode::Isosurface, true, 25.0}}) {
+    Scene s = headScene(c.shaded, true, 128);
+    // VTK 9.1's GPU mapper draws nothing for this head's direction matrix (y flipped) on llvmpipe: both
+    // get the same voxels with an identity direction.
+    s.volume = withIdentityDirection(*s.volume);
+    s.tf = xrayRampTF(-1000.0, 2000.0);
+    s.ap.blend = c.mode;
+    s.ap.sampleDistance = 0.5;
+    s.ap.isoValues = {-400.0, 500.0};
+    if (c.mode == render::BlendMode::Additive) s.ap.opacityUnitDistance = 40.0;
+    if (c.mode == render::BlendMode::Isosurface) s.tf.opacity = {{-1000.0, 0.3}, {2000.0, 0.9}};
+    auto tessera = exactMapper();
+    tessera->SetSampleDistance(float(s.ap.sampleDistance));
+    VtkScene vt(tessera, s.volume, s.tf, s.ap, s.view);
+    const render::Image ours = vt.renderAndCapture();
+    auto gpu = vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New();
+    gpu->SetAutoAdjustSampleDistances(0);
+    gpu->SetSampleDistance(float(s.ap.sampleDistance));
+    VtkScene vg(gpu, s.volume, s.tf, s.ap, s.view);
+    const render::Image theirs = vg.renderAndCapture();
+    const std::string what = std::string(render::kBlendModeNames[int(c.mode)]) + (c.shaded ? " shaded" : "");
+    saveForInspection(ours, testName() + "-" + what + "-tessera");
+    saveForInspection(theirs, testName() + "-" + what + "-gpu");
+    const ColorError e = compareColor(ours, theirs);
+    std::cout << "[ measured ] " << what << " against the GPU mapper: PSNR " << e.psnr << " dB, RMSE " << e.rmse
+              << ", max abs " << e.maxAbs * 255 << " steps, " << e.pixelsOver << " pixels over 8 steps\n";
+    float brightest = 0.0f;
+    for (std::size_t i = 0; i < theirs.rgba.size(); ++i)
+      if (i % 4 != 3) brightest = std::max(brightest, theirs.rgba[i]);
+    EXPECT_GT(brightest, 2.5f / 255.0f) << what << ": the GPU mapper draws the scene";
+    EXPECT_GE(e.psnr, c.psnr) << what;
   }
 }
 

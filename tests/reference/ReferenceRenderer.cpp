@@ -148,6 +148,8 @@ struct Frame {
   bool gradients = false;           // shading or gradient opacity needs them
   double unshaded = 0.0;            // world gradient magnitude below which a sample stays unlit
   double stepOverUnit = 1.0;        // dt / opacity unit distance
+  double rangeLo = 0.0, rangeHi = 0.0;  // the volume's value range (normalisedScalar)
+  std::vector<double> isoValues;    // isosurface: the values with non-zero opacity, ascending
 };
 
 struct Pixel {
@@ -195,6 +197,8 @@ void composite(const Frame& f, const Sampler<T>& sampler, const render::Ray& ray
   px.rgba[3] = alpha;
 }
 
+bool inAverageRange(const render::Appearance& ap, double s) { return s >= ap.averageRange[0] && s <= ap.averageRange[1]; }
+
 // Maximum, minimum and average: one scalar per ray, classified once by colour and opacity only.
 template <typename T>
 void projection(const Frame& f, const Sampler<T>& sampler, const dvec3& o, const dvec3& d, std::int64_t first,
@@ -202,11 +206,15 @@ void projection(const Frame& f, const Sampler<T>& sampler, const dvec3& o, const
   const render::BlendMode blend = f.appearance->blend;
   const double dt = f.appearance->sampleDistance;
   double best = sampler.scalar(o + double(first) * dt * d), sum = 0.0;
-  double tBest = double(first) * dt;
+  double tBest = double(first) * dt, tFirstCounted = kInfinity;
+  std::int64_t counted = 0;
   for (std::int64_t n = first; n <= last; ++n) {
     const double t = double(n) * dt;
     const double s = sampler.scalar(o + t * d);
-    sum += s;
+    if (blend == render::BlendMode::Average && inAverageRange(*f.appearance, s)) {
+      sum += s;
+      if (counted++ == 0) tFirstCounted = t;
+    }
     if ((blend == render::BlendMode::Maximum && s > best) ||
         (blend == render::BlendMode::Minimum && s < best)) {
       best = s;
@@ -214,8 +222,9 @@ void projection(const Frame& f, const Sampler<T>& sampler, const dvec3& o, const
     }
   }
   if (blend == render::BlendMode::Average) {
-    best = sum / double(last - first + 1);
-    tBest = double(first) * dt;
+    if (counted == 0) return;  // no sample in the average's range: the pixel stays empty
+    best = sum / double(counted);
+    tBest = tFirstCounted;
   }
   const double a = f.tf->evalOpacity(best);
   const std::array<double, 3> c = f.tf->evalColor(best);
@@ -224,6 +233,76 @@ void projection(const Frame& f, const Sampler<T>& sampler, const dvec3& o, const
   px.rgba[2] = c[2] * a;
   px.rgba[3] = a;
   px.depth = tBest;
+}
+
+// Additive and the opacity-weighted average (VTK's GPU mapper): a grey level from the opacity-weighted
+// normalised scalars, opaque wherever the ray samples.
+template <typename T>
+void weightedSum(const Frame& f, const Sampler<T>& sampler, const dvec3& o, const dvec3& d, std::int64_t first,
+                 std::int64_t last, Pixel& px) {
+  const render::Appearance& ap = *f.appearance;
+  const bool additive = ap.blend == render::BlendMode::Additive;
+  double sum = 0.0;
+  std::int64_t counted = 0;
+  for (std::int64_t n = first; n <= last; ++n) {
+    const double t = double(n) * ap.sampleDistance;
+    const double s = sampler.scalar(o + t * d);
+    if (!additive && !inAverageRange(ap, s)) continue;
+    const double w = f.tf->evalOpacity(s) * render::normalisedScalar(s, f.rangeLo, f.rangeHi);
+    if (additive) {
+      if (!(w > 0.0)) continue;
+      if (px.depth == kInfinity) px.depth = t;
+      sum += w * f.stepOverUnit;
+    } else {
+      if (counted++ == 0) px.depth = t;
+      sum += w;
+    }
+  }
+  if (!additive && counted == 0) return;
+  const double g = std::clamp(additive ? sum : sum / double(counted), 0.0, 1.0);
+  px.rgba[0] = px.rgba[1] = px.rgba[2] = g;
+  px.rgba[3] = 1.0;
+}
+
+// Isosurface: every iso value crossed between consecutive samples, in the order the ray meets them,
+// with the colour and (uncorrected) opacity at the value, shaded with the gradient at the later sample.
+template <typename T>
+void isosurfaces(const Frame& f, const Sampler<T>& sampler, const render::Ray& ray, const dvec3& o, const dvec3& d,
+                 std::int64_t first, std::int64_t last, Pixel& px) {
+  const render::Appearance& ap = *f.appearance;
+  const render::Shading& sh = ap.shading;
+  double color[3] = {0.0, 0.0, 0.0}, alpha = 0.0, prev = 0.0;
+  std::vector<double> crossed;
+  for (std::int64_t n = first; n <= last && alpha < ap.terminationThreshold; ++n) {
+    const double t = double(n) * ap.sampleDistance;
+    const dvec3 p = o + t * d;
+    const double s = sampler.scalar(p);
+    crossed.clear();
+    if (n > first)
+      for (double v : f.isoValues)
+        if (render::isoCrossed(prev, s, v)) crossed.push_back(v);
+    if (s < prev) std::reverse(crossed.begin(), crossed.end());
+    prev = s;
+    dvec3 g(0.0);
+    if (sh.enabled && !crossed.empty()) g = f.gradientToWorld * sampler.gradient(p);
+    const double gLength = glm::length(g);
+    for (double v : crossed) {
+      const double a = f.tf->evalOpacity(v);
+      const std::array<double, 3> c = f.tf->evalColor(v);
+      double rgb[3] = {c[0], c[1], c[2]};
+      if (sh.enabled && gLength >= f.unshaded) {
+        const double power = sh.specularPower;
+        render::shadeColor(rgb, std::abs(glm::dot(g / gLength, -ray.direction)), sh.ambient, sh.diffuse, sh.specular,
+                           [power](double x) { return std::pow(x, power); });
+      }
+      if (px.depth == kInfinity) px.depth = t;
+      for (int k = 0; k < 3; ++k) color[k] += (1.0 - alpha) * a * rgb[k];
+      alpha += (1.0 - alpha) * a;
+      if (alpha >= ap.terminationThreshold) break;
+    }
+  }
+  for (int k = 0; k < 3; ++k) px.rgba[k] = color[k];
+  px.rgba[3] = alpha;
 }
 
 template <typename T>
@@ -241,10 +320,15 @@ Pixel renderPixel(const Frame& f, const Sampler<T>& sampler, int x, int y) {
   tExit = std::min(tExit, render::depthLimitAt(*f.view, x + 0.5, y + 0.5));
   std::int64_t first = 0, last = -1;
   if (!render::sampleRange(tEnter, tExit, f.appearance->sampleDistance, first, last)) return px;
-  if (f.appearance->blend == render::BlendMode::Composite)
-    composite(f, sampler, ray, o, d, first, last, px);
-  else
-    projection(f, sampler, o, d, first, last, px);
+  switch (f.appearance->blend) {
+    case render::BlendMode::Composite: composite(f, sampler, ray, o, d, first, last, px); break;
+    case render::BlendMode::Maximum:
+    case render::BlendMode::Minimum:
+    case render::BlendMode::Average: projection(f, sampler, o, d, first, last, px); break;
+    case render::BlendMode::Additive:
+    case render::BlendMode::OpacityWeightedAverage: weightedSum(f, sampler, o, d, first, last, px); break;
+    case render::BlendMode::Isosurface: isosurfaces(f, sampler, ray, o, d, first, last, px); break;
+  }
   return px;
 }
 
@@ -288,6 +372,12 @@ render::Image renderReference(const volume::Volume& volume, const transfer::Tran
   const dvec3& sp = geometry.spacing;
   f.unshaded = render::unshadedGradient(volume.maxValue() - volume.minValue(), std::min({sp.x, sp.y, sp.z}));
   f.stepOverUnit = appearance.sampleDistance / appearance.opacityUnitDistance;
+  f.rangeLo = volume.minValue();
+  f.rangeHi = volume.maxValue();
+  for (double v : appearance.isoValues)
+    if (tf.evalOpacity(v) > 0.0) f.isoValues.push_back(v);
+  std::sort(f.isoValues.begin(), f.isoValues.end());
+  f.isoValues.erase(std::unique(f.isoValues.begin(), f.isoValues.end()), f.isoValues.end());
 
   render::Image image(view.width, view.height);
   int workers = threads > 0 ? threads : int(std::thread::hardware_concurrency());

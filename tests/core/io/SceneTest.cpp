@@ -344,7 +344,8 @@ TEST_F(SceneFile, Errors_wrongTypesAndLengths) {
   expectError(withFixture(R"("interpolation": "cubic")"),
               {"interpolation: expected 'linear' or 'nearest', found 'cubic'"});
   expectError(withFixture(R"("blend": "maximun")"),
-              {"blend: expected 'composite', 'maximum', 'minimum' or 'average'", "did you mean 'maximum'?"});
+              {"blend: expected 'composite', 'maximum', 'minimum', 'average', 'additive', 'weightedAverage' or 'isosurface'",
+               "did you mean 'maximum'?"});
   expectError(withFixture(R"("crop": {"min": [0, 0, 0], "max": null})"),
               {"crop.max: expected an array of 3 numbers"});
   expectError(R"({"volume": "x.nrrd"})", {"volume: expected an object, found a string"});

@@ -26,6 +26,7 @@ struct AccuracyCase {
   BlendMode blend;
   bool parallel;
   double rmseBound, maxBound;
+  std::function<void(Appearance&)> setup = nullptr;  // iso values, average range
 };
 
 std::vector<AccuracyCase> cases() {
@@ -43,6 +44,14 @@ std::vector<AccuracyCase> cases() {
     tf.opacity = {{-1024, 0.9}, {500, 0.1}};
     return tf;
   };
+  auto isoTF = [] {
+    transfer::TransferFunction tf;
+    tf.color = {{-1024, {0.9, 0.7, 0.6}}, {0, {0.9, 0.7, 0.6}}, {300, {1, 1, 0.9}}, {3071, {1, 1, 1}}};
+    tf.opacity = {{-1024, 0.3}, {3071, 1.0}};
+    return tf;
+  };
+  auto iso = [](Appearance& a) { a.isoValues = {400, -500, 1200}; };
+  auto softRange = [](Appearance& a) { a.averageRange = {-200, 3000}; };
   const BlendMode C = BlendMode::Composite;
   return {
       // Measured (96x96, dt = half the smallest spacing): head cases rmse ~1e-6..3e-6, max <= 3e-4;
@@ -55,6 +64,13 @@ std::vector<AccuracyCase> cases() {
       {"head_mip", testing::ctHead, testing::boneTF, false, BlendMode::Maximum, true, 3e-5, 3e-3},
       {"head_minip", testing::ctHead, airTF, false, BlendMode::Minimum, false, 3e-5, 3e-3},
       {"head_average", testing::ctHead, xray, false, BlendMode::Average, true, 3e-5, 3e-3},
+      {"head_average_range", testing::ctHead, xray, false, BlendMode::Average, false, 3e-5, 3e-3, softRange},
+      {"head_additive", testing::ctHead, xray, false, BlendMode::Additive, false, 3e-5, 3e-3},
+      {"head_weighted_average", testing::ctHead, xray, false, BlendMode::OpacityWeightedAverage, true, 3e-5, 3e-3},
+      {"head_weighted_average_range", testing::ctHead, xray, false, BlendMode::OpacityWeightedAverage, false, 3e-5,
+       3e-3, softRange},
+      {"head_isosurface_shaded", testing::ctHead, isoTF, true, BlendMode::Isosurface, false, 3e-5, 3e-3, iso},
+      {"head_isosurface_unshaded", testing::ctHead, isoTF, false, BlendMode::Isosurface, true, 3e-5, 3e-3, iso},
       {"ml_band_shaded", ml, mlBand, true, C, false, 1e-3, 0.03},
       {"ml_band_unshaded", ml, mlBand, false, C, true, 1e-3, 0.03},
   };
@@ -68,6 +84,7 @@ TEST_P(Accuracy, EngineMatchesReference) {
   const double dt = 0.5 * std::min({vol->geometry().spacing.x, vol->geometry().spacing.y, vol->geometry().spacing.z});
   Appearance a = appearance(c.shaded, dt);
   a.blend = c.blend;
+  if (c.setup) c.setup(a);
   const View view = orbitView(vol->geometry(), 35.0, 15.0, c.parallel, 96);
   Raycaster rc;
   rc.setVolume(vol);

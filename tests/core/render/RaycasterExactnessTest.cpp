@@ -154,6 +154,104 @@ TEST(Exactness, ExtremeBlendModesSkipExactly) {
     }
 }
 
+// The blend modes of VTK's GPU mapper: additive skips what is transparent (bricks, octree nodes, cells),
+// isosurface skips bricks holding no iso value between the ray's last scalar and the brick's range;
+// both must leave the image bit for bit as it is, on every ISA (they run the scalar kernel) and thread
+// count. The skips must actually happen here, or the test proves nothing.
+TEST(Exactness, VtkBlendModesSkipExactly) {
+  const auto vol = testing::ctHead();
+  transfer::TransferFunction isoTF;
+  isoTF.color = {{-1024, {0.9, 0.7, 0.6}}, {300, {1, 1, 0.9}}, {3071, {1, 1, 1}}};
+  isoTF.opacity = {{-1024, 0.4}, {3071, 1.0}};
+  struct Mode {
+    BlendMode blend;
+    bool shaded;
+    transfer::TransferFunction tf;
+  };
+  const Mode modes[] = {{BlendMode::Additive, false, testing::boneTF()},
+                        {BlendMode::OpacityWeightedAverage, false, testing::xrayRampTF(-1000, 3000)},
+                        {BlendMode::Isosurface, true, isoTF},
+                        {BlendMode::Isosurface, false, isoTF}};
+  for (const Mode& m : modes)
+    for (bool parallel : {true, false}) {
+      const View view = orbitView(vol->geometry(), 25.0, 10.0, parallel, 72);
+      Appearance a = appearance(m.shaded, 0.7);
+      a.blend = m.blend;
+      a.isoValues = {400, 1200};
+      auto render = [&](EngineOptions o, std::uint64_t* skipped = nullptr) {
+        Raycaster rc(o);
+        rc.setVolume(vol);
+        rc.setTransferFunction(m.tf);
+        Image image = rc.render(a, view);
+        if (skipped) *skipped = rc.lastStats().counters.bricksSkipped;
+        return image;
+      };
+      EngineOptions on;
+      on.threads = 2;
+      on.brickSize = 16;
+      std::uint64_t skipped = 0;
+      const Image ref = render(on, &skipped);
+      if (m.blend != BlendMode::OpacityWeightedAverage) EXPECT_GT(skipped, 0u) << int(m.blend);
+      const std::string what = "blend " + std::to_string(int(m.blend)) + (parallel ? " parallel" : " perspective");
+      EngineOptions off = on;
+      off.brickSkipping = off.entryPoints = off.cellCache = off.gradientCache = false;
+      expectIdentical(ref, render(off), what + ", skipping off");
+      EngineOptions one = on;
+      one.threads = 1;
+      expectIdentical(ref, render(one), what + ", one thread");
+      for (Isa isa : paths()) {
+        EngineOptions path = on;
+        path.isa = isa;
+        expectIdentical(ref, render(path), what + ", " + isaName(isa));
+      }
+    }
+}
+
+// An isosurface crossing at the very first sample of a brick whose own values hold no iso value: a
+// slab of 200 ending exactly at a brick face (voxels x < 16; 0 beyond), looked at along +x, so each
+// ray's only crossing (200 -> 0 through 100) lies between the last sample of the first brick and the
+// first of the next. Skipping the next brick because its range [0, 0] holds no iso value, without
+// the ray's last scalar, would lose the whole surface.
+TEST(Exactness, AnIsoCrossingAtABrickFaceIsKept) {
+  volume::Geometry g;
+  g.dims = {48, 20, 20};
+  auto vol = std::make_shared<volume::Volume>(volume::VoxelType::UInt8, g);
+  for (int z = 0; z < 20; ++z)
+    for (int y = 0; y < 20; ++y)
+      for (int x = 0; x < 16; ++x) vol->setValue(x, y, z, 200);
+  vol->updateRange();
+  transfer::TransferFunction tf;
+  tf.color = {{0, {1, 1, 1}}};
+  tf.opacity = {{0, 0.8}, {255, 0.8}};
+  Appearance a = appearance(false, 1.0);
+  a.blend = BlendMode::Isosurface;
+  a.isoValues = {100};
+  View view;
+  view.width = view.height = 16;
+  view.camera.parallel = true;
+  view.camera.parallelScale = 6.0;
+  view.camera.position = {-100.0, 9.5, 9.5};
+  view.camera.focalPoint = {0.0, 9.5, 9.5};
+  view.camera.viewUp = {0.0, 0.0, 1.0};
+  for (double offset : {0.3, 0.6, 0.9}) {  // where the samples fall in the face's cell
+    view.camera.position.x = -100.0 + offset;
+    EngineOptions on;
+    on.brickSize = 16;
+    on.threads = 1;
+    EngineOptions off = on;
+    off.brickSkipping = false;
+    Raycaster rc(on), plain(off);
+    rc.setVolume(vol);
+    plain.setVolume(vol);
+    rc.setTransferFunction(tf);
+    plain.setTransferFunction(tf);
+    const Image im = rc.render(a, view);
+    EXPECT_GT(rc.lastStats().counters.bricksSkipped, 0u);
+    EXPECT_NEAR(im.pixel(8, 8)[3], 0.8f, 1e-6f) << "offset " << offset << ": the surface at the brick face is drawn";
+    expectIdentical(im, plain.render(a, view), "offset " + std::to_string(offset));
+  }
+}
+
 // A camera inside the volume (perspective) and cropping keep exactness too.
 TEST(Exactness, CameraInsideAndCropped) {
   const Scene s = scenes()[1];

@@ -11,6 +11,7 @@
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
 #include "vtkPiecewiseFunction.h"
@@ -21,6 +22,7 @@
 #include "vtkVolume.h"
 #include "vtkVolumeMapper.h"
 #include "vtkVolumeProperty.h"
+#include "vtkTesseraVolumeMapper.h"
 
 namespace tessera::testing {
 
@@ -94,6 +96,7 @@ vtkSmartPointer<vtkVolumeProperty> toVtkProperty(const transfer::TransferFunctio
   p->SetInterpolationType(ap.interpolation == render::Interpolation::Linear ? VTK_LINEAR_INTERPOLATION
                                                                             : VTK_NEAREST_INTERPOLATION);
   p->SetScalarOpacityUnitDistance(ap.opacityUnitDistance);
+  for (std::size_t i = 0; i < ap.isoValues.size(); ++i) p->GetIsoSurfaceValues()->SetValue(int(i), ap.isoValues[i]);
   return p;
 }
 
@@ -112,7 +115,10 @@ int toVtkBlend(render::BlendMode b) {
     case render::BlendMode::Composite: return vtkVolumeMapper::COMPOSITE_BLEND;
     case render::BlendMode::Maximum: return vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND;
     case render::BlendMode::Minimum: return vtkVolumeMapper::MINIMUM_INTENSITY_BLEND;
-    case render::BlendMode::Average: return vtkVolumeMapper::AVERAGE_INTENSITY_BLEND;
+    case render::BlendMode::Average:
+    case render::BlendMode::OpacityWeightedAverage: return vtkVolumeMapper::AVERAGE_INTENSITY_BLEND;
+    case render::BlendMode::Additive: return vtkVolumeMapper::ADDITIVE_BLEND;
+    case render::BlendMode::Isosurface: return vtkVolumeMapper::ISOSURFACE_BLEND;
   }
   return vtkVolumeMapper::COMPOSITE_BLEND;
 }
@@ -126,6 +132,13 @@ VtkScene::VtkScene(vtkVolumeMapper* m, const std::shared_ptr<const volume::Volum
   renderer->SetBackground(0.0, 0.0, 0.0);
   mapper->SetInputData(toVtkImage(*v));
   mapper->SetBlendMode(toVtkBlend(ap.blend));
+  // VTK's range is finite: an open end becomes the largest double.
+  const double big = std::numeric_limits<double>::max();
+  mapper->SetAverageIPScalarRange(std::clamp(ap.averageRange[0], -big, big), std::clamp(ap.averageRange[1], -big, big));
+  if (auto* tessera = vtkTesseraVolumeMapper::SafeDownCast(m)) {
+    if (ap.blend == render::BlendMode::Average) tessera->SetAverageIntensityModeToClassifiedMean();
+    else tessera->SetAverageIntensityModeToOpacityWeighted();
+  }
   if (view.crop.enabled) {
     const volume::Geometry& g = v->geometry();
     double planes[6];
