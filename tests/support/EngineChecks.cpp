@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "core/render/Raycaster.h"
 #include "tests/reference/ImageMetrics.h"
@@ -68,11 +69,15 @@ render::Image checkAgainstReference(const EngineCase& c, const std::string& what
 
 std::vector<render::Image> checkEveryBlendMode(EngineCase c, const std::string& what, double rmseBound,
                                                double maxBound) {
-  const char* names[] = {"composite", "maximum", "minimum", "average"};
   std::vector<render::Image> images;
-  for (int m = 0; m < 4; ++m) {
+  // Isosurface without values of its own: three through the volume's range.
+  if (c.appearance.isoValues.empty()) {
+    const double lo = c.volume->minValue(), hi = c.volume->maxValue();
+    c.appearance.isoValues = {lo + 0.25 * (hi - lo), lo + 0.5 * (hi - lo), lo + 0.75 * (hi - lo)};
+  }
+  for (int m = 0; m < int(std::size(render::kBlendModeNames)); ++m) {
     c.appearance.blend = render::BlendMode(m);
-    images.push_back(checkAgainstReference(c, what + " (" + names[m] + ")", rmseBound, maxBound));
+    images.push_back(checkAgainstReference(c, what + " (" + std::string(render::kBlendModeNames[m]) + ")", rmseBound, maxBound));
   }
   return images;
 }

@@ -35,8 +35,9 @@ render::EngineOptions checkOptions(bool accelerations = true);
 render::Image checkAgainstReference(const EngineCase& c, const std::string& what, double rmseBound = 2e-3,
                                     double maxBound = 0.05);
 
-// checkAgainstReference in each blend mode (composite, maximum, minimum, average: the case's transfer
-// function unchanged). Returns the four engine images, indexed by int(BlendMode).
+// checkAgainstReference in each blend mode (BlendMode's order, the case's transfer function unchanged;
+// isosurface at the case's iso values, or three through the volume's range). Returns the engine
+// images, indexed by int(BlendMode).
 std::vector<render::Image> checkEveryBlendMode(EngineCase c, const std::string& what, double rmseBound = 2e-3,
                                                double maxBound = 0.05);
 
