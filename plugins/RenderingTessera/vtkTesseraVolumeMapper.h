@@ -18,7 +18,9 @@
  *   linear in RGB, resampled finely otherwise), gradient opacity (over the world-space gradient
  *   magnitude, data units per world unit), shade, ambient / diffuse / specular / specular power,
  *   nearest or linear interpolation, scalar opacity unit distance.
- * - Blend modes composite, maximum, minimum and average intensity; cropping (sub-volume mode) and
+ * - Blend modes composite, maximum, minimum, average intensity (AverageIntensityMode, with the
+ *   AverageIPScalarRange), additive and isosurface (the property's iso-surface values) as
+ *   vtkGPUVolumeRayCastMapper defines them; slice is refused. Cropping (sub-volume mode) and
  *   clipping planes (world space, keeping the side the normal points to).
  * - Opaque geometry: the depth buffer is read before the volume is drawn and every ray stops at it.
  * - Interactive frames: with AutoAdjustImageSubsampling on, the image-subsampling factor is chosen so
