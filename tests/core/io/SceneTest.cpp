@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -96,6 +97,8 @@ void expectSameScene(const Scene& a, const Scene& b) {
   EXPECT_EQ(pa.shading.specularPower, pb.shading.specularPower);
   EXPECT_EQ(pa.interpolation, pb.interpolation);
   EXPECT_EQ(pa.blend, pb.blend);
+  EXPECT_EQ(pa.isoValues, pb.isoValues);
+  EXPECT_EQ(pa.averageRange, pb.averageRange);
   EXPECT_EQ(pa.sampleDistance, pb.sampleDistance);
   EXPECT_EQ(pa.opacityUnitDistance, pb.opacityUnitDistance);
   EXPECT_EQ(pa.terminationThreshold, pb.terminationThreshold);
@@ -255,6 +258,30 @@ TEST_F(SceneFile, ClipPlanesVolumeTransformAndWindowCentre) {
   expectSameScene(s, back);
   // The defaults are not written.
   EXPECT_EQ(writeScene(parse(withFixture("\"image\": {\"width\": 8}"))).find("clipPlanes"), std::string::npos);
+}
+
+// The blend modes of VTK's GPU mapper with their settings: iso values and the average's range.
+TEST_F(SceneFile, BlendModesIsoValuesAndAverageRange) {
+  const Scene s = parse(withFixture(R"("blend": "isosurface", "isoValues": [300, -500.5], "averageRange": [-100, 2000])"));
+  EXPECT_EQ(s.appearance.blend, render::BlendMode::Isosurface);
+  EXPECT_EQ(s.appearance.isoValues, (std::vector<double>{300, -500.5}));
+  EXPECT_EQ(s.appearance.averageRange, glm::dvec2(-100, 2000));
+  expectSameScene(s, parseScene(writeScene(s), "w.json", dir_));
+  EXPECT_EQ(parseScene(writeScene(s), "w.json", dir_).appearance.isoValues, s.appearance.isoValues);
+  for (const char* name : {"additive", "weightedAverage"}) {
+    const Scene m = parse(withFixture(std::string("\"blend\": \"") + name + "\""));
+    EXPECT_EQ(render::kBlendModeNames[int(m.appearance.blend)], name);
+    EXPECT_EQ(parseScene(writeScene(m), "w.json", dir_).appearance.blend, m.appearance.blend);
+  }
+  // Defaults are not written; an open end of the range is.
+  EXPECT_EQ(writeScene(parse(withFixture("\"blend\": \"average\""))).find("averageRange"), std::string::npos);
+  Scene open = s;
+  open.appearance.averageRange = {-std::numeric_limits<double>::infinity(), 5.0};
+  EXPECT_EQ(parseScene(writeScene(open), "w.json", dir_).appearance.averageRange[1], 5.0);
+  expectError(withFixture(R"("isoValues": 300)"), {"isoValues", "array"});
+  expectError(withFixture(R"("isoValues": [300, "x"])"), {"isoValues[1]"});
+  expectError(withFixture(R"("averageRange": [5, 1])"), {"averageRange", "min must not exceed max"});
+  expectError(withFixture(R"("averageRange": [5])"), {"averageRange", "2 numbers"});
 }
 
 TEST_F(SceneFile, ClipPlanesVolumeTransformAndWindowCentre_badValues) {
