@@ -535,10 +535,13 @@ Scene parseScene(std::string_view text, const std::string& sourceName, const fs:
     optional(x, p, "height", [&](const Json& y, const std::string& q) { s.view.height = r.intValue(y, q); });
   });
   optional(root, "", "crop", [&](const Json& x, const std::string& p) {
-    r.checkKeys(x, p, {"min", "max"});
+    r.checkKeys(x, p, {"min", "max", "regions"});
     s.view.crop.enabled = true;
     s.view.crop.min = r.vec3(required(r, x, p, "min"), join(p, "min"));
     s.view.crop.max = r.vec3(required(r, x, p, "max"), join(p, "max"));
+    optional(x, p, "regions", [&](const Json& y, const std::string& q) {
+      s.view.crop.regions = std::uint32_t(r.integer(y, q, 0, render::kCropAllRegions));
+    });
   });
   optional(root, "", "clipPlanes", [&](const Json& x, const std::string& p) {
     if (!x.isArray()) r.fail(p, "expected an array of {\"point\": [x, y, z], \"normal\": [x, y, z]}");
@@ -701,6 +704,7 @@ std::string writeScene(const Scene& s) {
     Json crop = Json::object();
     crop.set("min", vec3Json(s.view.crop.min));
     crop.set("max", vec3Json(s.view.crop.max));
+    if (s.view.crop.regions != render::kCropSubVolume) crop.set("regions", double(s.view.crop.regions));
     root.set("crop", std::move(crop));
   }
   if (!s.view.clipPlanes.empty()) {

@@ -96,6 +96,9 @@ struct KernelParams {
   float averageLow = -std::numeric_limits<float>::infinity(), averageHigh = std::numeric_limits<float>::infinity();
   const float* isoValues = nullptr;  // isosurface: the values with non-zero opacity, ascending
   int isoCount = 0;
+  bool cropRegions = false;  // cropping by regions other than the sub-volume: a test per sample
+  std::uint32_t cropFlags = 0;
+  glm::vec3 cropMin{0.0f}, cropMax{0.0f};
 
   const std::uint8_t* brickClass = nullptr;  // composite: per brick, kBrickTransparent / Mixed / Visible
   const float* brickMin = nullptr;                 // per brick value range (MIP / MinIP skipping)
@@ -516,8 +519,9 @@ void marchBrick(const KernelParams& P, WorkerState& W, const BrickVisit& visit, 
       const std::int64_t end = exitBrick(P, r, n, b);
       TESSERA_DCHECK(end > n);
       for (; n < end; ++n) {
-        // Position and cell.
+        // Position and cell; a sample in a cropped-away region is not taken.
         const glm::vec3 p = samplePosition(P, r, n);
+        if (P.cropRegions && !cropKeeps(P.cropFlags, p, P.cropMin, P.cropMax)) continue;
         const glm::ivec3 base = cellBase(P, p);
         TESSERA_DCHECK((base >> P.shift) == bc);
         const glm::ivec3 local = base & P.mask;

@@ -249,7 +249,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   Image low(rw, rh);
 
   glm::dvec3 boxLo, boxHi;
-  const bool anyBox = samplingBox(geo.dims, view.crop.enabled, view.crop.min, view.crop.max, boxLo, boxHi);
+  const bool anyBox = samplingBox(geo.dims, view.crop, boxLo, boxHi);
   const bool composite = ap.blend == BlendMode::Composite;
   const bool isosurface = ap.blend == BlendMode::Isosurface;
   const bool allTransparent = composite && table->fullyTransparent();
@@ -307,6 +307,10 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   if (std::isinf(ap.averageRange[1])) P.averageHigh = std::numeric_limits<float>::infinity();
   P.isoValues = isoValues.data();
   P.isoCount = int(isoValues.size());
+  P.cropRegions = cropByRegions(view.crop);
+  P.cropFlags = view.crop.regions;
+  P.cropMin = glm::vec3(glm::clamp(view.crop.min, -1e30, 1e30));
+  P.cropMax = glm::vec3(glm::clamp(view.crop.max, -1e30, 1e30));
   P.brickClass = brickClass.data();
   P.brickMin = bricked->brickMin().data();
   P.brickMax = bricked->brickMax().data();
@@ -321,7 +325,10 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   P.brickCount = layout.brickCount();
   const bool gradient = (composite && (P.shading || P.gradientOpacity)) || (isosurface && P.shading);
   const bool linear = ap.interpolation == Interpolation::Linear;
-  const MarchFn packet = isa == Isa::Scalar ? nullptr : packetKernel(isa, bricked->type(), linear, ap.blend, gradient, layout);
+  // Cropping by regions runs the scalar kernel (its per-sample test has no packet form).
+  const MarchFn packet = isa == Isa::Scalar || P.cropRegions
+                             ? nullptr
+                             : packetKernel(isa, bricked->type(), linear, ap.blend, gradient, layout);
   const MarchFn march = packet ? packet : selectKernel(bricked->type(), linear, ap.blend, gradient);
   stats.isa = packet ? isaName(isa) : isaName(Isa::Scalar);
   for (auto& w : workers) {

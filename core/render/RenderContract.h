@@ -5,7 +5,8 @@
 // Every renderer - the engine's kernels in float, the reference renderer in double - calls these, so
 // that they differ only by precision and by the engine's table lookups. Summary:
 //  * The volume's world placement is its geometry followed by View::volumeToWorld (placedGeometry).
-//  * The rendered box spans voxel centres: index space [0, dims-1] (intersected with the crop box);
+//  * The rendered box spans voxel centres: index space [0, dims-1] (intersected with the crop box; a
+//    crop by other region sets than the sub-volume takes only the samples in kept regions, cropKeeps);
 //    the ray is further clipped by View::clipPlanes in world space (clipToPlanes) and ends at the
 //    opaque-geometry depth View::depthLimit of its pixel (depthLimitAt): t_n <= limit.
 //  * Sample n of a ray sits at t_n = n * dt from the ray origin; a ray takes the samples with
@@ -128,6 +129,42 @@ inline bool samplingBox(const glm::ivec3& dims, bool crop, const glm::dvec3& cro
   if (crop) {
     lo = glm::max(lo, cropMin);
     hi = glm::min(hi, cropMax);
+  }
+  return lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z;
+}
+
+// Cropping by regions (CropBox): the region of index-space point p, x + 3y + 9z with each part 0 below
+// min, 1 in [min, max], 2 above max; whether the crop keeps it.
+template <typename Vec>
+inline int cropRegion(const Vec& p, const Vec& min, const Vec& max) {
+  int region = 0, scale = 1;
+  for (int a = 0; a < 3; ++a, scale *= 3) region += scale * (p[a] < min[a] ? 0 : p[a] <= max[a] ? 1 : 2);
+  return region;
+}
+template <typename Vec>
+inline bool cropKeeps(std::uint32_t regions, const Vec& p, const Vec& min, const Vec& max) {
+  return (regions >> cropRegion(p, min, max)) & 1u;
+}
+// Whether a crop needs the per-sample region test: any crop but the sub-volume (which is the sampling box).
+inline bool cropByRegions(const CropBox& crop) { return crop.enabled && crop.regions != kCropSubVolume; }
+
+// The box a frame samples: the sub-volume crop's box (samplingBox), or for other region sets the
+// bounding box of the kept regions (closed: its faces may lie in dropped regions, which the per-sample
+// test removes); false when nothing is sampled.
+inline bool samplingBox(const glm::ivec3& dims, const CropBox& crop, glm::dvec3& lo, glm::dvec3& hi) {
+  if (!cropByRegions(crop)) return samplingBox(dims, crop.enabled, crop.min, crop.max, lo, hi);
+  if (crop.regions == 0) return false;
+  const glm::dvec3 end(dims - 1);
+  for (int a = 0; a < 3; ++a) {
+    // Which parts of axis a any kept region uses.
+    bool part[3] = {false, false, false};
+    for (int r = 0; r < 27; ++r)
+      if ((crop.regions >> r) & 1u) part[(a == 0 ? r : a == 1 ? r / 3 : r / 9) % 3] = true;
+    const double from[3] = {0.0, crop.min[a], crop.max[a]}, to[3] = {crop.min[a], crop.max[a], end[a]};
+    lo[a] = part[0] ? from[0] : part[1] ? from[1] : from[2];
+    hi[a] = part[2] ? to[2] : part[1] ? to[1] : to[0];
+    lo[a] = std::max(lo[a], 0.0);
+    hi[a] = std::min(hi[a], end[a]);
   }
   return lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z;
 }

@@ -41,6 +41,8 @@ void View::validate() const {
     for (int a = 0; a < 3; ++a)
       require(finite(crop.min[a]) && finite(crop.max[a]) && crop.min[a] <= crop.max[a], "crop",
               "min must not exceed max on any axis");
+  require((crop.regions & ~kCropAllRegions) == 0, "crop.regions",
+          "holds bits beyond the 27 regions (0x7ffffff), got " + std::to_string(crop.regions));
   const glm::dmat4& m = volumeToWorld;
   bool affine = m[0][3] == 0.0 && m[1][3] == 0.0 && m[2][3] == 0.0 && m[3][3] == 1.0;
   for (int c = 0; c < 4; ++c)

@@ -7,6 +7,7 @@
 // the scene file and the benchmarks.
 #include <glm/glm.hpp>
 
+#include <cstdint>
 #include <limits>
 #include <string_view>
 #include <vector>
@@ -35,11 +36,18 @@ struct Shading {
   double specularPower = 10.0;
 };
 
-// Cropping in voxel index coordinates (a sub-box of [0, dims-1]); samples outside are not taken.
+// Cropping in voxel index coordinates. The planes min and max split each axis into three parts (below
+// min, [min, max], above max) and the volume into 27 regions, numbered x + 3y + 9z by part; `regions`
+// holds one bit per region kept (vtkVolumeMapper's cropping region flags: kCropSubVolume keeps the
+// middle box, kCropFence, kCropCross and their inversions the others). Samples in the other regions
+// are not taken (RenderContract.h: cropKeeps).
+inline constexpr std::uint32_t kCropSubVolume = 0x0002000, kCropFence = 0x2ebfeba, kCropInvertedFence = 0x5140145,
+                               kCropCross = 0x0417410, kCropInvertedCross = 0x7be8bef, kCropAllRegions = 0x7ffffff;
 struct CropBox {
   bool enabled = false;
   glm::dvec3 min{0.0};
   glm::dvec3 max{0.0};
+  std::uint32_t regions = kCropSubVolume;
 };
 
 struct Appearance {

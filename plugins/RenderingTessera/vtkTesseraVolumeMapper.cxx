@@ -372,8 +372,8 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
     view.height = h;
     view.volumeToWorld = plugin::toGlm(vol->GetMatrix());
     if (this->Cropping) {
-      if (this->CroppingRegionFlags != VTK_CROP_SUBVOLUME)
-        warn("only the sub-volume cropping mode is supported; using the sub-volume");
+      // Every region set: the sub-volume, fence, cross, their inversions, any of the 27 bits.
+      view.crop.regions = std::uint32_t(this->CroppingRegionFlags) & render::kCropAllRegions;
       int ext[6];
       input->GetExtent(ext);
       const double* sp = input->GetSpacing();

@@ -20,7 +20,8 @@
  *   nearest or linear interpolation, scalar opacity unit distance.
  * - Blend modes composite, maximum, minimum, average intensity (AverageIntensityMode, with the
  *   AverageIPScalarRange), additive and isosurface (the property's iso-surface values) as
- *   vtkGPUVolumeRayCastMapper defines them; slice is refused. Cropping (sub-volume mode) and
+ *   vtkGPUVolumeRayCastMapper defines them; slice is refused. Cropping (every region set: sub-volume,
+ *   fence, cross, their inversions, any CroppingRegionFlags) and
  *   clipping planes (world space, keeping the side the normal points to).
  * - Opaque geometry: the depth buffer is read before the volume is drawn and every ray stops at it.
  * - Interactive frames: with AutoAdjustImageSubsampling on, the image-subsampling factor is chosen so

@@ -56,28 +56,29 @@ TEST(vtkTesseraVolumeMapperState, ARenderWithNothingChangedDrawsTheLastImageAgai
 }
 
 // A warning is given once per cause, not on every frame, and again when the cause comes back.
-TEST(vtkTesseraVolumeMapperState, AWarningIsGivenOncePerCause) {
+// Each error or warning once per cause (an unsupported blend mode here: cropping, which gave the
+// warning before, is supported in every region set now).
+TEST(vtkTesseraVolumeMapperState, AMessageIsGivenOncePerCause) {
   Scene s = headScene(true, false, 64);
   VtkScene vs(exactMapper(), s.volume, s.tf, s.ap, s.view);
-  int warnings = 0;
+  int messages = 0;
   vtkNew<vtkCallbackCommand> count;
-  count->SetClientData(&warnings);
+  count->SetClientData(&messages);
   count->SetCallback([](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
+  vs.mapper->AddObserver(vtkCommand::ErrorEvent, count);
   vs.mapper->AddObserver(vtkCommand::WarningEvent, count);
-  vs.mapper->CroppingOn();
-  vs.mapper->SetCroppingRegionPlanes(vs.mapper->GetInput()->GetBounds());
-  vs.mapper->SetCroppingRegionFlagsToCross();
+  vs.mapper->SetBlendModeToSlice();
   for (int i = 0; i < 4; ++i) {
     vs.renderer->GetActiveCamera()->Azimuth(5.0);
     vs.renderAndCapture();
   }
-  EXPECT_EQ(warnings, 1);
-  vs.mapper->SetCroppingRegionFlagsToSubVolume();
+  EXPECT_EQ(messages, 1);
+  vs.mapper->SetBlendModeToComposite();
   vs.renderAndCapture();
-  vs.mapper->SetCroppingRegionFlagsToFence();
+  vs.mapper->SetBlendModeToSlice();
   vs.renderAndCapture();
   vs.renderAndCapture();
-  EXPECT_EQ(warnings, 2) << "the cause came back after a frame without it";
+  EXPECT_EQ(messages, 2) << "the cause came back after a frame without it";
 }
 
 TEST(vtkTesseraVolumeMapperState, TransferFunctionEditReclassifiesAndKeepsTheBricks) {

@@ -3,6 +3,7 @@
 // the same scene: appearance (shading, interpolation, blend modes, cropping, clipping, placement) and
 // the measured difference to vtkFixedPointVolumeRayCastMapper. Bounds: support/MapperChecks.h.
 #include <cmath>
+#include <cstdio>
 
 #include "core/render/RenderContract.h"
 #include "tests/plugins/support/MapperChecks.h"
@@ -154,6 +155,43 @@ TEST(vtkTesseraVolumeMapper, CroppingSubVolumeMatches) {
   Scene whole = s;
   whole.view.crop.enabled = false;
   EXPECT_LT(compareColor(img, overBlack(reference(whole))).psnr, 30.0) << "cropping must remove part of the head";
+}
+
+// Every cropping region set (VTK's fence, cross, their inversions, an arbitrary set of the 27 bits):
+// Tessera matches the reference, and agrees with vtkFixedPointVolumeRayCastMapper, which crops by the
+// same regions, as closely as on the uncropped head (FP's own differences: fixed-point compositing,
+// quantised normals), so both remove the same parts.
+TEST(vtkTesseraVolumeMapper, CroppingRegionSetsMatch) {
+  Scene s = headScene(true, false);
+  s.volume = withIdentityDirection(*s.volume);
+  const glm::dvec3 d(s.volume->dims());
+  auto fpAgreement = [&](const Scene& scene) {
+    auto fp = vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New();
+    fp->SetSampleDistance(1.0f);
+    fp->SetAutoAdjustSampleDistances(0);
+    fp->SetImageSampleDistance(1.0f);
+    VtkScene theirs(fp, scene.volume, scene.tf, scene.ap, scene.view);
+    VtkScene ours(exactMapper(), scene.volume, scene.tf, scene.ap, scene.view);
+    return compareColor(ours.renderAndCapture(), theirs.renderAndCapture()).psnr;
+  };
+  const double uncropped = fpAgreement(s);
+  for (const int flags : {VTK_CROP_FENCE, VTK_CROP_INVERTED_FENCE, VTK_CROP_CROSS, VTK_CROP_INVERTED_CROSS, 0x5a5a5a5}) {
+    Scene c = s;
+    c.view.crop.enabled = true;
+    c.view.crop.min = 0.3 * d;
+    c.view.crop.max = 0.7 * d;
+    c.view.crop.regions = std::uint32_t(flags);
+    VtkScene vs(exactMapper(), c.volume, c.tf, c.ap, c.view);
+    char what[32];
+    std::snprintf(what, sizeof what, "regions 0x%07x", flags);
+    expectClose(vs.renderAndCapture(), reference(c), what);
+    EXPECT_STREQ(vs.mapper->GetClassName(), "vtkTesseraVolumeMapper");
+    EXPECT_STREQ(vtkTesseraVolumeMapper::SafeDownCast(vs.mapper)->GetLastError(), "") << what;
+    const double agreement = fpAgreement(c);
+    std::cout << "[ measured ] " << what << ": PSNR against the fixed-point mapper " << agreement
+              << " dB (uncropped " << uncropped << " dB)\n";
+    EXPECT_GT(agreement, uncropped - 3.0) << what;
+  }
 }
 
 TEST(vtkTesseraVolumeMapper, ClippingPlanesMatch) {

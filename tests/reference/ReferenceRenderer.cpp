@@ -150,6 +150,11 @@ struct Frame {
   double stepOverUnit = 1.0;        // dt / opacity unit distance
   double rangeLo = 0.0, rangeHi = 0.0;  // the volume's value range (normalisedScalar)
   std::vector<double> isoValues;    // isosurface: the values with non-zero opacity, ascending
+
+  // Whether the crop keeps index-space point p (cropping by regions; the sub-volume is the box).
+  bool kept(const dvec3& p) const {
+    return !render::cropByRegions(view->crop) || render::cropKeeps(view->crop.regions, p, view->crop.min, view->crop.max);
+  }
 };
 
 struct Pixel {
@@ -167,6 +172,7 @@ void composite(const Frame& f, const Sampler<T>& sampler, const render::Ray& ray
   for (std::int64_t n = first; n <= last; ++n) {
     const double t = double(n) * dt;
     const dvec3 p = o + t * d;
+    if (!f.kept(p)) continue;
     const double s = sampler.scalar(p);
     dvec3 g(0.0);
     double gLength = 0.0;
@@ -205,22 +211,26 @@ void projection(const Frame& f, const Sampler<T>& sampler, const dvec3& o, const
                 std::int64_t last, Pixel& px) {
   const render::BlendMode blend = f.appearance->blend;
   const double dt = f.appearance->sampleDistance;
-  double best = sampler.scalar(o + double(first) * dt * d), sum = 0.0;
-  double tBest = double(first) * dt, tFirstCounted = kInfinity;
+  double best = 0.0, sum = 0.0;
+  double tBest = kInfinity, tFirstCounted = kInfinity;
   std::int64_t counted = 0;
+  bool any = false;
   for (std::int64_t n = first; n <= last; ++n) {
     const double t = double(n) * dt;
-    const double s = sampler.scalar(o + t * d);
+    const dvec3 p = o + t * d;
+    if (!f.kept(p)) continue;
+    const double s = sampler.scalar(p);
     if (blend == render::BlendMode::Average && inAverageRange(*f.appearance, s)) {
       sum += s;
       if (counted++ == 0) tFirstCounted = t;
     }
-    if ((blend == render::BlendMode::Maximum && s > best) ||
-        (blend == render::BlendMode::Minimum && s < best)) {
+    if (!any || (blend == render::BlendMode::Maximum && s > best) || (blend == render::BlendMode::Minimum && s < best)) {
       best = s;
       tBest = t;
     }
+    any = true;
   }
+  if (!any) return;  // every sample cropped away
   if (blend == render::BlendMode::Average) {
     if (counted == 0) return;  // no sample in the average's range: the pixel stays empty
     best = sum / double(counted);
@@ -246,7 +256,9 @@ void weightedSum(const Frame& f, const Sampler<T>& sampler, const dvec3& o, cons
   std::int64_t counted = 0;
   for (std::int64_t n = first; n <= last; ++n) {
     const double t = double(n) * ap.sampleDistance;
-    const double s = sampler.scalar(o + t * d);
+    const dvec3 p = o + t * d;
+    if (!f.kept(p)) continue;
+    const double s = sampler.scalar(p);
     if (!additive && !inAverageRange(ap, s)) continue;
     const double w = f.tf->evalOpacity(s) * render::normalisedScalar(s, f.rangeLo, f.rangeHi);
     if (additive) {
@@ -272,17 +284,20 @@ void isosurfaces(const Frame& f, const Sampler<T>& sampler, const render::Ray& r
   const render::Appearance& ap = *f.appearance;
   const render::Shading& sh = ap.shading;
   double color[3] = {0.0, 0.0, 0.0}, alpha = 0.0, prev = 0.0;
+  bool any = false;  // a previous sample was taken
   std::vector<double> crossed;
   for (std::int64_t n = first; n <= last && alpha < ap.terminationThreshold; ++n) {
     const double t = double(n) * ap.sampleDistance;
     const dvec3 p = o + t * d;
+    if (!f.kept(p)) continue;
     const double s = sampler.scalar(p);
     crossed.clear();
-    if (n > first)
+    if (any)
       for (double v : f.isoValues)
         if (render::isoCrossed(prev, s, v)) crossed.push_back(v);
     if (s < prev) std::reverse(crossed.begin(), crossed.end());
     prev = s;
+    any = true;
     dvec3 g(0.0);
     if (sh.enabled && !crossed.empty()) g = f.gradientToWorld * sampler.gradient(p);
     const double gLength = glm::length(g);
@@ -367,7 +382,7 @@ render::Image renderReference(const volume::Volume& volume, const transfer::Tran
   Frame f(geometry, tf, appearance, view);
   f.worldToIndex = glm::inverse(indexToWorld);
   f.gradientToWorld = glm::transpose(f.worldToIndex);
-  f.box = render::samplingBox(volume.dims(), view.crop.enabled, view.crop.min, view.crop.max, f.lo, f.hi);
+  f.box = render::samplingBox(volume.dims(), view.crop, f.lo, f.hi);
   f.gradients = appearance.shading.enabled || tf.usesGradientOpacity();
   const dvec3& sp = geometry.spacing;
   f.unshaded = render::unshadedGradient(volume.maxValue() - volume.minValue(), std::min({sp.x, sp.y, sp.z}));

@@ -282,6 +282,12 @@ TEST_F(SceneFile, BlendModesIsoValuesAndAverageRange) {
   expectError(withFixture(R"("isoValues": [300, "x"])"), {"isoValues[1]"});
   expectError(withFixture(R"("averageRange": [5, 1])"), {"averageRange", "min must not exceed max"});
   expectError(withFixture(R"("averageRange": [5])"), {"averageRange", "2 numbers"});
+  // Cropping by any of VTK's region sets.
+  const Scene cross = parse(withFixture(R"("crop": {"min": [1, 1, 1], "max": [3, 3, 3], "regions": 4289552})"));
+  EXPECT_EQ(cross.view.crop.regions, render::kCropCross);
+  EXPECT_EQ(parseScene(writeScene(cross), "w.json", dir_).view.crop.regions, render::kCropCross);
+  EXPECT_EQ(parse(withFixture(R"("crop": {"min": [1, 1, 1], "max": [3, 3, 3]})")).view.crop.regions, render::kCropSubVolume);
+  expectError(withFixture(R"("crop": {"min": [1, 1, 1], "max": [3, 3, 3], "regions": 134217728})"), {"crop.regions"});
 }
 
 TEST_F(SceneFile, ClipPlanesVolumeTransformAndWindowCentre_badValues) {

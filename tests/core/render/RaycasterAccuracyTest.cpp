@@ -5,11 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 
 #include "core/render/Raycaster.h"
 #include "tests/reference/ImageMetrics.h"
 #include "tests/reference/ReferenceRenderer.h"
+#include "tests/support/EngineChecks.h"
 #include "tests/support/TestScenes.h"
 
 namespace tessera::render {
@@ -104,6 +106,43 @@ TEST_P(Accuracy, EngineMatchesReference) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, Accuracy, ::testing::Range(0, int(cases().size())),
                          [](const auto& info) { return cases()[info.param].name; });
+
+// Cropping by regions (VTK's fence, cross, their inversions and an arbitrary bit set): the engine
+// takes exactly the samples the reference takes, in composite (shaded) and MIP, and each set removes
+// part of the head that the sub-volume keeps and keeps part it removes.
+TEST(Accuracy, CroppingRegionsMatchTheReference) {
+  const auto vol = testing::ctHead();
+  const glm::dvec3 d(vol->dims());
+  const View base = orbitView(vol->geometry(), 35.0, 15.0, false, 96);
+  for (const std::uint32_t regions : {kCropFence, kCropInvertedFence, kCropCross, kCropInvertedCross, 0x5a5a5a5u}) {
+    for (const BlendMode blend : {BlendMode::Composite, BlendMode::Maximum}) {
+      View view = base;
+      view.crop.enabled = true;
+      view.crop.min = 0.3 * d;
+      view.crop.max = 0.7 * d;
+      view.crop.regions = regions;
+      Appearance a = appearance(blend == BlendMode::Composite, 0.5);
+      a.blend = blend;
+      const transfer::TransferFunction tf = blend == BlendMode::Composite ? testing::boneTF() : testing::xrayRampTF(-1000, 3000);
+      Raycaster rc;
+      rc.setVolume(vol);
+      rc.setTransferFunction(tf);
+      const Image engine = rc.render(a, view);
+      const Image ref = reference::renderReference(*vol, tf, a, view);
+      const reference::ImageError e = reference::compare(engine, ref);
+      char what[64];
+      std::snprintf(what, sizeof what, "regions 0x%07x %s", regions, blend == BlendMode::Composite ? "composite" : "mip");
+      std::printf("[ accuracy ] %-32s %s\n", what, reference::toString(e).c_str());
+      EXPECT_EQ(rc.lastStats().isa, "scalar") << what << ": cropping by regions runs the scalar kernel";
+      EXPECT_LT(e.rmse, 3e-5) << what;
+      EXPECT_LT(e.maxAbs, 3e-3) << what;
+      View sub = view;
+      sub.crop.regions = kCropSubVolume;
+      EXPECT_GT(reference::rmse(engine, rc.render(a, sub)), 1e-3) << what << " differs from the sub-volume";
+      ASSERT_GT(testing::totalAlpha(engine), 10.0) << what;
+    }
+  }
+}
 
 // Against the continuous Marschner-Lobb field: the reference at a very fine step stands in for the
 // integral; the engine's error must shrink as its step shrinks.

@@ -252,6 +252,37 @@ TEST(Exactness, AnIsoCrossingAtABrickFaceIsKept) {
   }
 }
 
+// Cropping by regions (the scalar kernel's per-sample test) keeps every skip exact: cropped samples
+// are simply not taken, and skips only pass samples that are transparent anyway.
+TEST(Exactness, CroppingRegionsSkipExactly) {
+  const Scene s = scenes()[0];
+  const auto vol = s.volume();
+  for (const std::uint32_t regions : {kCropCross, kCropInvertedFence, 0x5a5a5a5u})
+    for (BlendMode m : {BlendMode::Composite, BlendMode::Maximum}) {
+      View view = orbitView(vol->geometry(), 20.0, 30.0, false, 64);
+      view.crop.enabled = true;
+      view.crop.min = 0.3 * glm::dvec3(vol->dims());
+      view.crop.max = 0.6 * glm::dvec3(vol->dims());
+      view.crop.regions = regions;
+      EngineOptions on;
+      on.threads = 2;
+      on.brickSize = 16;
+      EngineOptions off = on;
+      off.brickSkipping = off.entryPoints = off.cellCache = off.gradientCache = false;
+      EngineOptions one = on;
+      one.threads = 1;
+      const Image ref = renderWith(s, view, on, m);
+      const std::string what = "regions " + std::to_string(regions) + " blend " + std::to_string(int(m));
+      expectIdentical(ref, renderWith(s, view, off, m), what + ", skipping off");
+      expectIdentical(ref, renderWith(s, view, one, m), what + ", one thread");
+      for (Isa isa : paths()) {
+        EngineOptions path = on;
+        path.isa = isa;
+        expectIdentical(ref, renderWith(s, view, path, m), what + ", " + isaName(isa));
+      }
+    }
+}
+
 // A camera inside the volume (perspective) and cropping keep exactness too.
 TEST(Exactness, CameraInsideAndCropped) {
   const Scene s = scenes()[1];

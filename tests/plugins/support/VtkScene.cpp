@@ -148,7 +148,7 @@ VtkScene::VtkScene(vtkVolumeMapper* m, const std::shared_ptr<const volume::Volum
     }
     mapper->SetCropping(1);
     mapper->SetCroppingRegionPlanes(planes);
-    mapper->SetCroppingRegionFlagsToSubVolume();
+    mapper->SetCroppingRegionFlags(int(view.crop.regions));
   }
   volume->SetMapper(mapper);
   volume->SetProperty(toVtkProperty(tf, ap));
