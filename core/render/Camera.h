@@ -9,7 +9,16 @@
 // parameter t is a distance in world units. The reference renderer and the engine both call ray().
 // windowCenter shifts the image window as VTK's vtkCamera::SetWindowCenter does: in units of the half
 // image extents, (1, 0) moves the window right by half its width (tiled rendering, off-centre views).
+//
+// worldToClip, when set, is the whole projection instead (VTK's composite projection matrix: view
+// shear, stereo eyes, off-axis screens, user and model transforms; OpenGL clip space, NDC y up): pixel
+// (px, py) is NDC (2 px / width - 1, 1 - 2 py / height); a perspective ray starts at the centre of
+// projection (the world point whose clip x, y and w are 0) and goes through the pixel's far-plane
+// point; parallel rays share the direction from the near to the far plane and start on the plane
+// through `position` perpendicular to it. windowCenter is then already inside the matrix.
 #include <glm/glm.hpp>
+
+#include <optional>
 
 namespace tessera::render {
 
@@ -26,6 +35,7 @@ struct Camera {
   double parallelScale = 1.0;
   bool parallel = false;
   glm::dvec2 windowCenter{0.0, 0.0};
+  std::optional<glm::dmat4> worldToClip;
 
   // Throws util::Error when the camera cannot define rays (position == focal point, view-up parallel
   // to the view direction, angle outside (0, 180), non-positive scale).
@@ -45,6 +55,7 @@ class RayGenerator {
  public:
   RayGenerator(const Camera& camera, int width, int height);
   Ray ray(double px, double py) const {
+    if (matrix_) return matrixRay(px, py);
     const double u = (2.0 * px / width_ - 1.0 + centre_.x) * halfW_;
     const double v = (1.0 - 2.0 * py / height_ + centre_.y) * halfH_;
     if (parallel_) return {eye_ + right_ * u + up_ * v, fwd_};
@@ -60,6 +71,11 @@ class RayGenerator {
   glm::dvec3 project(const glm::dvec3& world) const;
 
  private:
+  Ray matrixRay(double px, double py) const;
+  glm::dvec3 unproject(double x, double y, double z) const;  // NDC to world (worldToClip only)
+
+  bool matrix_ = false;
+  glm::dmat4 clip_{1.0}, clipInverse_{1.0};
   glm::dvec3 eye_, right_, up_, fwd_;
   glm::dvec2 centre_;     // the camera's window centre
   double halfW_, halfH_;  // half extents of the screen at distance 1 (perspective) or in world units

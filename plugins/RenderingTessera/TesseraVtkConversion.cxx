@@ -267,6 +267,14 @@ render::Camera cameraFrom(vtkCamera* c, double aspect) {
   return cam;
 }
 
+bool needsWholeProjection(vtkCamera* c, bool stereo) {
+  auto identity = [](vtkMatrix4x4* m) { return !m || m->IsIdentity(); };
+  const double* shear = c->GetViewShear();
+  return shear[0] != 0.0 || shear[1] != 0.0 || c->GetUseOffAxisProjection() || stereo || c->GetStereo() ||
+         c->GetUserViewTransform() || c->GetUserTransform() || !identity(c->GetModelTransformMatrix()) ||
+         !identity(c->GetEyeTransformMatrix());
+}
+
 glm::dmat4 toGlm(vtkMatrix4x4* m) {
   glm::dmat4 out(1.0);
   if (!m) return out;

@@ -50,6 +50,11 @@ struct BlendSettings {
 // iso values, and the sample distance.
 render::Appearance appearanceFrom(vtkVolumeProperty* property, const BlendSettings& blend, double sampleDistance);
 
+// Whether the camera's projection goes beyond what render::Camera's own fields say (view shear,
+// stereo - the render window's stereo rendering on -, off-axis, user / model / eye transforms): then
+// the mapper passes VTK's whole matrix.
+bool needsWholeProjection(vtkCamera* camera, bool stereo);
+
 // The camera as the engine's: aspect is the viewport's (width / height), used to turn a horizontal
 // view angle into the vertical one. Window centre (tiled rendering) is kept.
 render::Camera cameraFrom(vtkCamera* camera, double aspect);

@@ -129,8 +129,7 @@ struct vtkTesseraVolumeMapper::Internals {
     if (!win->GetZbufferData(x0, y0, x0 + w - 1, y0 + h - 1, zbuffer.data())) return {};
     if (std::all_of(zbuffer.begin(), zbuffer.end(), [](float z) { return z >= 1.0f; })) return {};
     std::vector<float> limits(zbuffer.size(), std::numeric_limits<float>::infinity());
-    glm::dvec3 right, up, fwd;
-    cam.basis(right, up, fwd);
+    const render::RayGenerator rays(cam, w, h);  // the rays' origin and direction, whole projections included
     for (int j = 0; j < h; ++j) {
       const float* row = zbuffer.data() + std::size_t(j) * w;  // GL rows count from the bottom
       float* out = limits.data() + std::size_t(h - 1 - j) * w;
@@ -139,7 +138,7 @@ struct vtkTesseraVolumeMapper::Internals {
         const glm::dvec4 ndc(2.0 * (i + 0.5) / w - 1.0, 2.0 * (j + 0.5) / h - 1.0, 2.0 * row[i] - 1.0, 1.0);
         const glm::dvec4 p = ndcToWorld * ndc;
         const glm::dvec3 world = glm::dvec3(p) / p.w;
-        out[i] = float(cam.parallel ? glm::dot(world - cam.position, fwd) : glm::length(world - cam.position));
+        out[i] = float(cam.parallel ? glm::dot(world - rays.eye(), rays.forward()) : glm::length(world - rays.eye()));
       }
     }
     return limits;
@@ -368,6 +367,12 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
   render::Appearance ap;
   try {
     view.camera = plugin::cameraFrom(vcam, aspect);
+    // What position, focal point, view-up, angle and window centre do not say - view shear, a stereo
+    // eye, an off-axis screen, user, model and eye transforms - comes with VTK's whole projection.
+    if (plugin::needsWholeProjection(vcam, ren->GetRenderWindow() && ren->GetRenderWindow()->GetStereoRender())) {
+      view.camera.worldToClip = plugin::toGlm(vcam->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0));
+      view.camera.validate();
+    }
     view.width = w;
     view.height = h;
     view.volumeToWorld = plugin::toGlm(vol->GetMatrix());

@@ -7,10 +7,13 @@
 
 #include "core/render/RenderContract.h"
 #include "tests/plugins/support/MapperChecks.h"
+#include "vtkCamera.h"
 #include "vtkFixedPointVolumeRayCastMapper.h"
 #include "vtkGPUVolumeRayCastMapper.h"
 #include "vtkMatrix4x4.h"
 #include "vtkPlane.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
 #include "vtkVolume.h"
 
 namespace tessera::testing {
@@ -141,6 +144,43 @@ TEST(vtkTesseraVolumeMapper, VtkBlendModesAgreeWithTheGpuMapper) {
     EXPECT_GT(brightest, 2.5f / 255.0f) << what << ": the GPU mapper draws the scene";
     EXPECT_GE(e.psnr, c.psnr) << what;
   }
+}
+
+// The camera's whole projection (issue 17 item 11): a view shear (vtkCamera::SetViewShear) follows
+// vtkFixedPointVolumeRayCastMapper as closely as the plain view does, and changes the picture.
+// Measured: sheared, Tessera vs FP 29.4 dB, while vtkGPUVolumeRayCastMapper (VTK 9.1, llvmpipe) vs FP
+// is 12.0 dB - the GPU mapper does not follow the shear, so FP is the one to match here.
+TEST(vtkTesseraVolumeMapper, AViewShearFollowsTheFixedPointMapper) {
+  Scene s = headScene(false, false, 128);
+  s.volume = withIdentityDirection(*s.volume);  // VTK 9.1's FP ignores direction matrices
+  s.ap.sampleDistance = 0.5;
+  auto render = [&](vtkVolumeMapper* mapper, bool shear) {
+    VtkScene vs(mapper, s.volume, s.tf, s.ap, s.view);
+    if (shear) vs.renderer->GetActiveCamera()->SetViewShear(0.25, -0.1, 1.0);
+    return vs.renderAndCapture();
+  };
+  auto fp = [&] {
+    auto m = vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New();
+    m->SetSampleDistance(float(s.ap.sampleDistance));
+    m->SetAutoAdjustSampleDistances(0);
+    m->SetImageSampleDistance(1.0f);
+    return m;
+  };
+  auto ours = [&] {
+    auto m = exactMapper();
+    m->SetSampleDistance(float(s.ap.sampleDistance));
+    return m;
+  };
+  const render::Image plain = render(ours(), false), sheared = render(ours(), true);
+  const render::Image fpPlain = render(fp(), false), fpSheared = render(fp(), true);
+  saveForInspection(sheared, testName() + "-tessera");
+  saveForInspection(fpSheared, testName() + "-fixedpoint");
+  const double plainAgreement = compareColor(plain, fpPlain).psnr, agreement = compareColor(sheared, fpSheared).psnr;
+  std::cout << "[ measured ] view shear: PSNR against the fixed-point mapper " << agreement << " dB (plain view "
+            << plainAgreement << " dB)\n";
+  EXPECT_GT(agreement, plainAgreement - 3.0);
+  EXPECT_LT(compareColor(sheared, plain).psnr, 30.0) << "the shear changes the picture";
+  EXPECT_LT(compareColor(fpSheared, fpPlain).psnr, 30.0) << "the shear changes FP's picture too";
 }
 
 TEST(vtkTesseraVolumeMapper, CroppingSubVolumeMatches) {
