@@ -69,4 +69,21 @@ hits = sum(1 for z in near if 0.0 < z < 1.0)
 print(f"render to image: {colour.GetDimensions()}, {hits} pixels with a depth, "
       f"estimated {mapper.GetEstimatedRenderTime(renderer, volume):.4f} s")
 ok = ok and colour.GetDimensions()[:2] == (96, 96) and hits > 96 * 96 // 20 and mapper.IsRenderSupported(window, prop) == 1
+
+# The blend modes of VTK's GPU mapper and the cropping region sets, from Python: each draws something
+# and none gives an error.
+mapper.RenderToImageOff()
+prop.GetIsoSurfaceValues().SetValue(0, 150.0)  # opacity 0.4 there (100 has none: it would draw nothing)
+for setup in (lambda: mapper.SetBlendModeToAdditive(), lambda: mapper.SetBlendModeToIsoSurface(),
+              lambda: (mapper.SetBlendModeToAverageIntensity(), mapper.SetAverageIntensityModeToClassifiedMean()),
+              lambda: (mapper.SetBlendModeToComposite(), mapper.CroppingOn(),
+                       mapper.SetCroppingRegionPlanes(10, 40, 10, 40, 10, 40), mapper.SetCroppingRegionFlagsToCross())):
+    setup()
+    renderer.GetActiveCamera().Azimuth(5.0)
+    window.Render()
+    window.GetRGBACharPixelData(0, 0, 95, 95, 0, pixels)
+    drawn = sum(1 for p in range(96 * 96) if pixels.GetValue(4 * p) > 2)
+    print(f"blend {mapper.GetBlendMode()} cropping {mapper.GetCropping()}: {drawn} pixels drawn, "
+          f"error '{mapper.GetLastError()}'")
+    ok = ok and drawn > 96 * 96 // 20 and mapper.GetLastError() == ""
 sys.exit(0 if ok else 1)
