@@ -38,6 +38,9 @@ View3D::View3D(VolumeDocument* doc, QWidget* parent) : QVTKOpenGLNativeWidget(pa
   volume_->SetProperty(property_);
   mapper_->SetBlendModeToComposite();
   mapper_->SetAverageIntensityModeToClassifiedMean();  // the application's X-ray: the mean through the colour map
+  renderRequest_.setSingleShot(true);
+  renderRequest_.setInterval(0);
+  connect(&renderRequest_, &QTimer::timeout, this, &View3D::renderNow);
 
   vtkRenderWindowInteractor* interactor = window_->GetInteractor();
   vtkNew<vtkInteractorStyleTrackballCamera> style;
@@ -133,7 +136,7 @@ void View3D::onTransferChanged() {
     default: mapper_->SetBlendModeToComposite();
   }
   mapper_->SetSampleDistance(doc_->appearance().sampleDistance);
-  renderNow();
+  requestRender();
 }
 
 void View3D::onCropChanged() {
@@ -154,7 +157,7 @@ void View3D::onCropChanged() {
     double b[6] = {c[0], c[1], c[2], c[3], c[4], c[5]};
     box_->GetRepresentation()->PlaceWidget(b);
   }
-  renderNow();
+  requestRender();
 }
 
 void View3D::cropFromWidget() {
@@ -183,7 +186,7 @@ void View3D::setParallel(bool parallel) {
   }
   cam->SetParallelProjection(parallel ? 1 : 0);
   renderer_->ResetCameraClippingRange();
-  renderNow();
+  requestRender();
 }
 
 bool View3D::parallel() const { return renderer_->GetActiveCamera()->GetParallelProjection() != 0; }
@@ -195,7 +198,7 @@ void View3D::setCropBoxVisible(bool visible) {
     box_->GetRepresentation()->PlaceWidget(b);
   }
   box_->SetEnabled(visible ? 1 : 0);
-  renderNow();
+  requestRender();
 }
 
 bool View3D::cropBoxVisible() const { return box_->GetEnabled() != 0; }
@@ -208,7 +211,7 @@ render::Camera View3D::camera() const {
 void View3D::setCamera(const render::Camera& c) {
   applyCamera(renderer_->GetActiveCamera(), c);
   renderer_->ResetCameraClippingRange();
-  renderNow();
+  requestRender();
 }
 
 void View3D::setAnnotationVisible(bool visible) {
@@ -220,11 +223,19 @@ void View3D::renderInteractiveFrame() {
   vtkRenderWindowInteractor* interactor = window_->GetInteractor();
   window_->SetDesiredUpdateRate(interactor->GetDesiredUpdateRate());
   window_->Render();
+  ++frames_;
   window_->SetDesiredUpdateRate(interactor->GetStillUpdateRate());
 }
 
 void View3D::renderNow() {
-  if (isVisible()) window_->Render();
+  renderRequest_.stop();
+  if (!isVisible()) return;
+  window_->Render();
+  ++frames_;
+}
+
+void View3D::requestRender() {
+  if (!renderRequest_.isActive()) renderRequest_.start();
 }
 
 }  // namespace tessera::gui

@@ -5,6 +5,7 @@
 // 15 frames a second and the mapper subsamples the image to keep that rate; when it stops, a full
 // frame follows. Standard patient views, parallel / perspective, an orientation cube (L/R, A/P, S/I),
 // a crop box (six world-space clip planes) and an overlay with the patient line and the frame time.
+#include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
 
 #include <array>
@@ -50,7 +51,14 @@ class View3D : public QVTKOpenGLNativeWidget {
   render::Camera camera() const;
   void setCamera(const render::Camera& c);
   void setAnnotationVisible(bool visible);
+  // Renders now (a pending request included). Changes request a render instead (requestRender):
+  // every request made before control returns to the event loop is served by one frame, so a load
+  // or a preset that changes volume, transfer function, crop and camera renders once, with the new
+  // camera (F3D's RequestRender).
   void renderNow();
+  void requestRender();
+  // Frames rendered, for tests: each load, preset or edit should add one.
+  int framesRendered() const { return frames_; }
   // One frame at the interactive rate (what a mouse drag renders): the mapper subsamples to fit it.
   void renderInteractiveFrame();
 
@@ -67,6 +75,8 @@ class View3D : public QVTKOpenGLNativeWidget {
   void cropFromWidget();
 
   VolumeDocument* doc_;
+  QTimer renderRequest_;  // single shot, 0 ms: the next turn of the event loop
+  int frames_ = 0;
   vtkNew<vtkGenericOpenGLRenderWindow> window_;
   vtkNew<vtkRenderer> renderer_;
   vtkNew<vtkTesseraVolumeMapper> mapper_;

@@ -317,6 +317,28 @@ class MainWindowTest : public QObject {
     grid->setLayoutMode(Layout::Grid);
   }
 
+  void aLoadOrAnEditRendersOnce() {
+    // Renders are requested and coalesced: a load (volume, preset, crop, camera) is one frame, with
+    // the new camera; so is a transfer-function edit; nothing renders before control returns.
+    View3D* view = window_->view3D();
+    QTest::qWait(50);
+    const int before = view->framesRendered();
+    loadJ2k();
+    QTest::qWait(100);
+    QCOMPARE(view->framesRendered() - before, 1);
+    VolumeDocument* doc = window_->document();
+    const tessera::transfer::TransferFunction original = doc->transfer();
+    tessera::transfer::TransferFunction edited = original;
+    edited.opacity.push_back({2900.0, 1.0});
+    const int beforeEdit = view->framesRendered();
+    doc->editTransfer(original, edited, "test edit");
+    QCOMPARE(view->framesRendered(), beforeEdit);  // requested, not yet rendered
+    QTest::qWait(100);
+    QCOMPARE(view->framesRendered() - beforeEdit, 1);
+    doc->undoStack()->undo();
+    QTest::qWait(100);
+  }
+
   void presetAndUndo() {
     VolumeDocument* doc = window_->document();
     const tessera::transfer::TransferFunction original = doc->transfer();
