@@ -308,6 +308,9 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   P.isoValues = isoValues.data();
   P.isoCount = int(isoValues.size());
   P.cropRegions = cropByRegions(view.crop);
+  // An isosurface brick skip hands the brick's minimum on as the ray's last scalar, which is only
+  // right when the brick's samples are taken; cropped away by regions, they are not.
+  if (isosurface && P.cropRegions) P.brickSkipping = false;
   P.cropFlags = view.crop.regions;
   P.cropMin = glm::vec3(glm::clamp(view.crop.min, -1e30, 1e30));
   P.cropMax = glm::vec3(glm::clamp(view.crop.max, -1e30, 1e30));

@@ -108,14 +108,14 @@ INSTANTIATE_TEST_SUITE_P(Scenes, Accuracy, ::testing::Range(0, int(cases().size(
                          [](const auto& info) { return cases()[info.param].name; });
 
 // Cropping by regions (VTK's fence, cross, their inversions and an arbitrary bit set): the engine
-// takes exactly the samples the reference takes, in composite (shaded) and MIP, and each set removes
+// takes exactly the samples the reference takes, in composite (shaded), MIP and isosurface, and each set removes
 // part of the head that the sub-volume keeps and keeps part it removes.
 TEST(Accuracy, CroppingRegionsMatchTheReference) {
   const auto vol = testing::ctHead();
   const glm::dvec3 d(vol->dims());
   const View base = orbitView(vol->geometry(), 35.0, 15.0, false, 96);
   for (const std::uint32_t regions : {kCropFence, kCropInvertedFence, kCropCross, kCropInvertedCross, 0x5a5a5a5u}) {
-    for (const BlendMode blend : {BlendMode::Composite, BlendMode::Maximum}) {
+    for (const BlendMode blend : {BlendMode::Composite, BlendMode::Maximum, BlendMode::Isosurface}) {
       View view = base;
       view.crop.enabled = true;
       view.crop.min = 0.3 * d;
@@ -123,7 +123,9 @@ TEST(Accuracy, CroppingRegionsMatchTheReference) {
       view.crop.regions = regions;
       Appearance a = appearance(blend == BlendMode::Composite, 0.5);
       a.blend = blend;
-      const transfer::TransferFunction tf = blend == BlendMode::Composite ? testing::boneTF() : testing::xrayRampTF(-1000, 3000);
+      a.isoValues = {-500, 400};
+      transfer::TransferFunction tf = blend == BlendMode::Composite ? testing::boneTF() : testing::xrayRampTF(-1000, 3000);
+      if (blend == BlendMode::Isosurface) tf.opacity = {{-1024, 0.4}, {3071, 1.0}};
       Raycaster rc;
       rc.setVolume(vol);
       rc.setTransferFunction(tf);
@@ -131,7 +133,7 @@ TEST(Accuracy, CroppingRegionsMatchTheReference) {
       const Image ref = reference::renderReference(*vol, tf, a, view);
       const reference::ImageError e = reference::compare(engine, ref);
       char what[64];
-      std::snprintf(what, sizeof what, "regions 0x%07x %s", regions, blend == BlendMode::Composite ? "composite" : "mip");
+      std::snprintf(what, sizeof what, "regions 0x%07x %s", regions, std::string(kBlendModeNames[int(blend)]).c_str());
       std::printf("[ accuracy ] %-32s %s\n", what, reference::toString(e).c_str());
       EXPECT_EQ(rc.lastStats().isa, "scalar") << what << ": cropping by regions runs the scalar kernel";
       EXPECT_LT(e.rmse, 3e-5) << what;
