@@ -45,6 +45,14 @@ MarchFn selectForBlend(BlendMode mode, bool gradient) {
   return nullptr;
 }
 
+// A double bound as the kernels' float: infinities stay, finite values beyond float's range clamp to it
+// (converting them directly would be undefined).
+float toFloatRange(double v) {
+  if (std::isinf(v)) return v < 0.0 ? -std::numeric_limits<float>::infinity() : std::numeric_limits<float>::infinity();
+  const double big = double(std::numeric_limits<float>::max());
+  return float(std::clamp(v, -big, big));
+}
+
 // The one switch per frame that picks the kernel instantiation.
 MarchFn selectKernel(volume::VoxelType type, bool linear, BlendMode mode, bool gradient) {
   return volume::dispatchVoxelType(type, [&](auto t) {
@@ -301,10 +309,8 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   P.blend = ap.blend;
   P.rangeLow = bricked->minValue();
   P.rangeHigh = bricked->maxValue();
-  P.averageLow = float(std::max(ap.averageRange[0], -double(std::numeric_limits<float>::max())));
-  P.averageHigh = float(std::min(ap.averageRange[1], double(std::numeric_limits<float>::max())));
-  if (std::isinf(ap.averageRange[0])) P.averageLow = -std::numeric_limits<float>::infinity();
-  if (std::isinf(ap.averageRange[1])) P.averageHigh = std::numeric_limits<float>::infinity();
+  P.averageLow = toFloatRange(ap.averageRange[0]);
+  P.averageHigh = toFloatRange(ap.averageRange[1]);
   P.isoValues = isoValues.data();
   P.isoCount = int(isoValues.size());
   P.cropRegions = cropByRegions(view.crop);
@@ -312,8 +318,10 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   // right when the brick's samples are taken; cropped away by regions, they are not.
   if (isosurface && P.cropRegions) P.brickSkipping = false;
   P.cropFlags = view.crop.regions;
-  P.cropMin = glm::vec3(glm::clamp(view.crop.min, -1e30, 1e30));
-  P.cropMax = glm::vec3(glm::clamp(view.crop.max, -1e30, 1e30));
+  for (int a = 0; a < 3; ++a) {
+    P.cropMin[a] = toFloatRange(view.crop.min[a]);
+    P.cropMax[a] = toFloatRange(view.crop.max[a]);
+  }
   P.brickClass = brickClass.data();
   P.brickMin = bricked->brickMin().data();
   P.brickMax = bricked->brickMax().data();

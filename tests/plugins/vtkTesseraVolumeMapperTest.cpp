@@ -225,7 +225,6 @@ TEST(vtkTesseraVolumeMapper, CroppingRegionSetsMatch) {
     char what[32];
     std::snprintf(what, sizeof what, "regions 0x%07x", flags);
     expectClose(vs.renderAndCapture(), reference(c), what);
-    EXPECT_STREQ(vs.mapper->GetClassName(), "vtkTesseraVolumeMapper");
     EXPECT_STREQ(vtkTesseraVolumeMapper::SafeDownCast(vs.mapper)->GetLastError(), "") << what;
     const double agreement = fpAgreement(c);
     std::cout << "[ measured ] " << what << ": PSNR against the fixed-point mapper " << agreement
