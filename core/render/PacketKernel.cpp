@@ -190,7 +190,7 @@ void fillSubBlock(GradientGrid& grid, const volume::BrickLayout& L, const T* dat
 struct alignas(64) LaneState {
   std::int32_t id[kMaxLanes], n[kMaxLanes], end[kMaxLanes], lastCell[kMaxLanes];
   float ox[kMaxLanes], oy[kMaxLanes], oz[kMaxLanes], sx[kMaxLanes], sy[kMaxLanes], sz[kMaxLanes];
-  float lx[kMaxLanes], ly[kMaxLanes], lz[kMaxLanes];
+  float vx[kMaxLanes], vy[kMaxLanes], vz[kMaxLanes], hx[kMaxLanes], hy[kMaxLanes], hz[kMaxLanes];
   float r[kMaxLanes], g[kMaxLanes], b[kMaxLanes], a[kMaxLanes], depth[kMaxLanes], extreme[kMaxLanes];
   std::int32_t count[kMaxLanes];
 };
@@ -245,7 +245,7 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
     S.oy[l] = float(brickOrigin.y);
     S.oz[l] = float(brickOrigin.z);
     S.sx[l] = S.sy[l] = S.sz[l] = 0.0f;
-    S.lx[l] = S.ly[l] = S.lz[l] = 0.0f;
+    S.vx[l] = S.vy[l] = S.vz[l] = S.hx[l] = S.hy[l] = S.hz[l] = 0.0f;
     S.r[l] = S.g[l] = S.b[l] = S.a[l] = 0.0f;
     S.depth[l] = kInf;
     S.extreme[l] = 0.0f;
@@ -265,7 +265,7 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
         // at another brick, often long ago).
         if (queueIndex + 8 < q.size()) {
           __builtin_prefetch(&P.rays[q[queueIndex + 8]]);
-          if (Gradient && P.shading) __builtin_prefetch(&P.lights[q[queueIndex + 8]]);
+          if (Gradient && P.shading) __builtin_prefetch(&P.rayLights[q[queueIndex + 8]]);
         }
         const RayState& r = P.rays[id];
         S.id[l] = std::int32_t(id);
@@ -278,10 +278,13 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
         S.sy[l] = r.step.y;
         S.sz[l] = r.step.z;
         if (Gradient && P.shading) {
-          const glm::vec3& light = P.lights[id];
-          S.lx[l] = light.x;
-          S.ly[l] = light.y;
-          S.lz[l] = light.z;
+          const RayLight& light = P.rayLights[id];
+          S.vx[l] = light.view.x;
+          S.vy[l] = light.view.y;
+          S.vz[l] = light.view.z;
+          S.hx[l] = light.half.x;
+          S.hy[l] = light.half.y;
+          S.hz[l] = light.half.z;
         }
         if constexpr (composite) {
           S.r[l] = r.rgba[0];
@@ -653,12 +656,30 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
             if (P.shading) {
               const MF lit = hn::And(contributing, hn::Ge(g2, hn::Set(df, P.unshadedGradient2)));
               if (!hn::AllFalse(df, lit)) {
-                const VF dot = hn::Add(hn::Add(hn::Mul(gw[0], hn::Load(df, S.lx)), hn::Mul(gw[1], hn::Load(df, S.ly))),
-                                       hn::Mul(gw[2], hn::Load(df, S.lz)));
-                const VF ndl = hn::Min(hn::Div(hn::Abs(dot), hn::Sqrt(g2)), one);
-                const VF diffuse = hn::Add(hn::Set(df, P.ambient), hn::Mul(hn::Set(df, P.diffuse), ndl));
-                const VF spec = hn::Mul(hn::Set(df, P.specular),
-                                        tableLookup(P.specularPow, 1025, hn::Mul(ndl, hn::Set(df, 1024.0f))));
+                // One directional light of one grey colour (packetKernel): kernel::shadeStage's
+                // operations in its order.
+                const KernelLight& light = P.lights[0];
+                auto dot = [&](const glm::vec3& u) {
+                  return hn::Add(hn::Add(hn::Mul(gw[0], hn::Set(df, u.x)), hn::Mul(gw[1], hn::Set(df, u.y))),
+                                 hn::Mul(gw[2], hn::Set(df, u.z)));
+                };
+                auto laneDot = [&](const float* x, const float* y, const float* z) {
+                  return hn::Add(hn::Add(hn::Mul(gw[0], hn::Load(df, x)), hn::Mul(gw[1], hn::Load(df, y))),
+                                 hn::Mul(gw[2], hn::Load(df, z)));
+                };
+                const VF length = hn::Sqrt(g2);
+                const VF minusOne = hn::Set(df, -1.0f);
+                const VF sign = P.twoSided ? hn::IfThenElse(hn::Gt(laneDot(S.vx, S.vy, S.vz), zero), one, minusOne)
+                                           : minusOne;
+                const VF nl = hn::Div(hn::Mul(sign, dot(light.direction)), length);
+                const VF nh = hn::Div(hn::Mul(sign, laneDot(S.hx, S.hy, S.hz)), length);
+                const VF fd = hn::Min(hn::Max(nl, zero), one);
+                const VF fs = hn::IfThenElse(
+                    hn::Gt(nl, zero),
+                    tableLookup(P.specularPow, 1025, hn::Mul(hn::Min(hn::Max(nh, zero), one), hn::Set(df, 1024.0f))),
+                    zero);
+                const VF diffuse = hn::Add(hn::Set(df, P.ambient.x), hn::Mul(hn::Set(df, light.diffuse.x), fd));
+                const VF spec = hn::Mul(hn::Set(df, light.specular.x), fs);
                 auto shade = [&](VF c) {
                   return hn::IfThenElse(lit, hn::Min(hn::Max(hn::Add(hn::Mul(c, diffuse), spec), zero), one), c);
                 };

@@ -47,8 +47,7 @@ namespace tessera::render {
 // One ray's state between brick visits: one cache line, so taking a ray into a brick visit (and
 // writing it back) touches one line. Sample indices n are relative to the ray's first lattice sample
 // nBase (absolute index nBase + n, at t = (nBase + n) * dt); a ray takes at most kMaxSamplesPerRay
-// samples, so they fit 32 bits. The light direction, which only shading reads, is kept apart
-// (KernelParams::lights).
+// samples, so they fit 32 bits. The directions shading reads are kept apart (RayLight).
 struct alignas(64) RayState {
   // The running result of MIP / MinIP (extreme, count), the averages and additive (sum, count).
   struct Extremes {
@@ -69,6 +68,25 @@ struct alignas(64) RayState {
 };
 static_assert(sizeof(RayState) == 64, "a ray's state is one cache line");
 
+// What shading reads of a ray, apart from its state: world-space unit vectors towards the eye (V) and
+// the halfway vector of the first light when it is directional (RenderContract.h: the light model).
+struct RayLight {
+  glm::vec3 view{0.0f};
+  glm::vec3 half{0.0f};
+};
+
+// A light as the kernels read it: world space, colours already scaled by the material's diffuse and
+// specular coefficients (View::lighting, Shading).
+struct KernelLight {
+  glm::vec3 direction{0.0f};  // towards the light (directional) or along the spot's axis (positional)
+  glm::vec3 position{0.0f};
+  glm::vec3 diffuse{0.0f};   // kd * colour
+  glm::vec3 specular{0.0f};  // ks * colour
+  glm::vec3 attenuation{1.0f, 0.0f, 0.0f};
+  float cosCone = -1.0f, exponent = 1.0f;
+  bool positional = false, spot = false;
+};
+
 // Per-frame flat view the kernels read.
 struct KernelParams {
   const void* data = nullptr;
@@ -84,8 +102,13 @@ struct KernelParams {
   double sampleDistance = 1.0;
 
   bool shading = false, gradientOpacity = false;
-  float ambient = 0, diffuse = 0, specular = 0;
-  const float* specularPow = nullptr;  // |n.l|^power at 1024 + 1 points over [0, 1]
+  glm::vec3 ambient{0.0f};               // ka * the ambient light
+  const KernelLight* lights = nullptr;   // View::lighting's lights
+  int lightCount = 0;
+  bool twoSided = true;
+  glm::mat3 indexToWorld{1.0f};  // positional lights: a sample's world position, indexToWorld * p + worldOrigin
+  glm::vec3 worldOrigin{0.0f};
+  const float* specularPow = nullptr;  // x^power at 1024 + 1 points over [0, 1]
   glm::mat3 gradientToWorld{1.0f};     // inverse transpose of the index-to-world matrix
   float unshadedGradient2 = 0.0f;
 
@@ -110,7 +133,7 @@ struct KernelParams {
   int leafSide = 1;                               // leaves per brick axis
 
   RayState* rays = nullptr;
-  const glm::vec3* lights = nullptr;  // per ray: world-space unit vector towards the headlight (-ray direction)
+  const RayLight* rayLights = nullptr;  // per ray, when shading
   CellCache* cells = nullptr;
   // [worker * brickCount + brick]: each worker appends only to its own block of queue headers, so
   // workers never write the same cache line.
@@ -372,15 +395,48 @@ inline void classifyOnce(const KernelParams& P, float s, float out[4]) {
 
 // Gradient opacity and shading of a classified sample from its world-space gradient gw (|gw|^2 = g2);
 // returns false when the sample ends up transparent. The contract's functions (RenderContract.h):
-// correctOpacity after the gradient-opacity factor, shadeColor with the specular table.
-inline void shadeStage(const KernelParams& P, const glm::vec3& light, const glm::vec3& gw, float g2, Classified& c) {
-  if (P.shading && g2 >= P.unshadedGradient2) {
-    const float ndl = std::min(1.0f, std::abs(gw.x * light.x + gw.y * light.y + gw.z * light.z) / std::sqrt(g2));
-    shadeColor(c.rgb, ndl, P.ambient, P.diffuse, P.specular,
-               [&](float x) { return tableLookup(P.specularPow, 1025, x * 1024.0f); });
+// correctOpacity after the gradient-opacity factor; the light model with the specular table.
+// `position` gives the sample's index-space position (positional lights only). With one directional
+// light this is, operation for operation, the packet kernels' shading.
+inline float dot3(const glm::vec3& a, const glm::vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+template <typename Position>
+inline void shadeStage(const KernelParams& P, const RayLight& ray, const glm::vec3& gw, float g2, Classified& c,
+                       Position position) {
+  if (!P.shading || !(g2 >= P.unshadedGradient2)) return;
+  const float length = std::sqrt(g2);
+  const float sign = litNormalSign(dot3(gw, ray.view), P.twoSided);
+  auto pow = [&](float x) { return tableLookup(P.specularPow, 1025, x * 1024.0f); };
+  float diffuse[3] = {P.ambient.x, P.ambient.y, P.ambient.z}, specular[3] = {0.0f, 0.0f, 0.0f};
+  for (int i = 0; i < P.lightCount; ++i) {
+    const KernelLight& light = P.lights[i];
+    float fd, fs;
+    if (!light.positional) {
+      const glm::vec3 h = i == 0 ? ray.half : halfwayVector(light.direction, ray.view);
+      lightFactors(sign * dot3(gw, light.direction) / length, sign * dot3(gw, h) / length, pow, fd, fs);
+      for (int k = 0; k < 3; ++k) {
+        diffuse[k] += light.diffuse[k] * fd;
+        specular[k] += light.specular[k] * fs;
+      }
+      continue;
+    }
+    const glm::vec3 p = position();
+    const glm::vec3 toLight = light.position - (P.indexToWorld * p + P.worldOrigin);
+    const float d = std::sqrt(dot3(toLight, toLight));
+    if (!(d > 0.0f)) continue;
+    const glm::vec3 l = toLight / d;
+    const float a = lightAttenuation(d, -dot3(l, light.direction), light.attenuation, light.spot, light.cosCone,
+                                     light.exponent);
+    lightFactors(sign * dot3(gw, l) / length, sign * dot3(gw, halfwayVector(l, ray.view)) / length, pow, fd, fs);
+    for (int k = 0; k < 3; ++k) {
+      diffuse[k] += light.diffuse[k] * a * fd;
+      specular[k] += light.specular[k] * a * fs;
+    }
   }
+  shadeColor(c.rgb, diffuse, specular);
 }
-inline bool gradientStage(const KernelParams& P, const glm::vec3& light, const glm::vec3& gw, Classified& c) {
+template <typename Position>
+inline bool gradientStage(const KernelParams& P, const RayLight& ray, const glm::vec3& gw, Classified& c,
+                          Position position) {
   const float g2 = gw.x * gw.x + gw.y * gw.y + gw.z * gw.z;
   if (P.gradientOpacity) {
     const float gm = std::sqrt(g2);
@@ -389,7 +445,7 @@ inline bool gradientStage(const KernelParams& P, const glm::vec3& light, const g
     c.a = correctOpacity(c.a, P.stepOverUnit);
     if (!(c.a > 0.0f)) return false;
   }
-  shadeStage(P, light, gw, g2, c);
+  shadeStage(P, ray, gw, g2, c, position);
   return true;
 }
 
@@ -502,7 +558,7 @@ void marchBrick(const KernelParams& P, WorkerState& W, const BrickVisit& visit, 
       const std::uint32_t id = queue[qi];
       RayState& r = P.rays[id];
       ++W.counters.rayPasses;
-      const glm::vec3 light = P.lights ? P.lights[id] : glm::vec3(0.0f);  // only when shading
+      const RayLight light = P.rayLights ? P.rayLights[id] : RayLight{};  // only when shading
       int lastCell = -1;  // cell whose invisibility was last decided
       bool lastInvisible = false;
       int lastLeaf = -1;  // octree leaf last entered, and its class
@@ -522,6 +578,7 @@ void marchBrick(const KernelParams& P, WorkerState& W, const BrickVisit& visit, 
         // Position and cell; a sample in a cropped-away region is not taken.
         const glm::vec3 p = samplePosition(P, r, n);
         if (P.cropRegions && !cropKeeps(P.cropFlags, p, P.cropMin, P.cropMax)) continue;
+        auto position = [&p] { return p; };  // positional lights
         const glm::ivec3 base = cellBase(P, p);
         TESSERA_DCHECK((base >> P.shift) == bc);
         const glm::ivec3 local = base & P.mask;
@@ -630,7 +687,7 @@ void marchBrick(const KernelParams& P, WorkerState& W, const BrickVisit& visit, 
                 haveGradient = true;
                 ++W.counters.samplesShaded;
               }
-              shadeStage(P, light, gw, gw.x * gw.x + gw.y * gw.y + gw.z * gw.z, c);
+              shadeStage(P, light, gw, gw.x * gw.x + gw.y * gw.y + gw.z * gw.z, c, position);
             }
           });
           if (ended) {
@@ -643,7 +700,7 @@ void marchBrick(const KernelParams& P, WorkerState& W, const BrickVisit& visit, 
           if (!(c.a > 0.0f)) continue;
           if constexpr (Gradient) {
             ++W.counters.samplesShaded;
-            if (!gradientStage(P, light, sampleGradient(), c)) continue;
+            if (!gradientStage(P, light, sampleGradient(), c, position)) continue;
           }
           if (kernel::composite(P, r, n, c)) {
             terminated = true;

@@ -76,7 +76,8 @@ struct Raycaster::Impl {
   CellCache cells;
   std::vector<WorkerState> workers;
   std::vector<RayState, util::HugePageAllocator<RayState>> rays;
-  std::vector<glm::vec3, util::HugePageAllocator<glm::vec3>> lights;  // per ray, when shading
+  std::vector<RayLight, util::HugePageAllocator<RayLight>> rayLights;  // per ray, when shading
+  std::vector<KernelLight> lights;                                      // View::lighting, this frame
   std::vector<std::uint8_t> traced;  // per ray: 1 when it has a state in `rays` this frame
   std::vector<std::vector<std::uint32_t>> queues;
   EntryPointBuffer entry;
@@ -85,6 +86,41 @@ struct Raycaster::Impl {
   double specularPowFor = -1.0;
   FrameStats stats;
   double brickingMs = 0.0, classificationMs = 0.0;
+
+  // The frame's lights in world space, colours scaled by the material (KernelParams); returns whether
+  // they are one directional light of one grey colour (the packet kernels' case).
+  bool setLights(KernelParams& P, const Shading& shading, const View& view) {
+    const Lighting& lighting = view.lighting;
+    P.ambient = glm::vec3(shading.ambient * lighting.ambient);
+    P.twoSided = lighting.twoSided;
+    lights.clear();
+    for (const Light& l : lighting.lights) {
+      KernelLight k;
+      k.diffuse = glm::vec3(shading.diffuse * l.diffuse);
+      k.specular = glm::vec3(shading.specular * l.specular);
+      switch (l.kind) {
+        case LightKind::Headlight:
+          k.direction = glm::vec3(glm::normalize(view.camera.position - view.camera.focalPoint));
+          break;
+        case LightKind::Directional: k.direction = glm::vec3(glm::normalize(l.direction)); break;
+        case LightKind::Positional:
+          k.positional = true;
+          k.direction = glm::vec3(glm::normalize(l.direction));
+          k.position = glm::vec3(l.position);
+          k.attenuation = glm::vec3(l.attenuation);
+          k.spot = l.coneAngle < 90.0;
+          k.cosCone = float(std::cos(glm::radians(l.coneAngle)));
+          k.exponent = float(l.exponent);
+          break;
+      }
+      lights.push_back(k);
+    }
+    P.lights = lights.data();
+    P.lightCount = int(lights.size());
+    auto grey = [](const glm::vec3& c) { return c.x == c.y && c.y == c.z; };
+    return lights.size() == 1 && !lights[0].positional && grey(lights[0].diffuse) && grey(lights[0].specular) &&
+           grey(P.ambient);
+  }
 
   void ensurePool() {
     const int n = options.threads <= 0 ? util::ThreadPool::hardwareThreads() : options.threads;
@@ -227,7 +263,7 @@ MemoryStats Raycaster::memory() const {
   }
   m.cellCacheBytes = I.cells.byteSize();
   for (const auto& w : I.workers) m.gradientCacheBytes += w.gradients.byteSize() + w.grid.byteSize();
-  m.frameBytes = I.rays.capacity() * sizeof(RayState) + I.lights.capacity() * sizeof(glm::vec3) + I.traced.capacity() +
+  m.frameBytes = I.rays.capacity() * sizeof(RayState) + I.rayLights.capacity() * sizeof(RayLight) + I.traced.capacity() +
                  I.entry.byteSize();
   for (const auto& q : I.queues) m.frameBytes += q.capacity() * sizeof(std::uint32_t);
   return m;
@@ -291,12 +327,12 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   P.sampleDistance = dt;
   P.shading = ap.shading.enabled;
   P.gradientOpacity = composite && table->usesGradientOpacity();  // the other modes ignore it (as VTK's GPU mapper)
-  P.ambient = float(ap.shading.ambient);
-  P.diffuse = float(ap.shading.diffuse);
-  P.specular = float(ap.shading.specular);
   P.specularPow = specularTable(ap.shading.specularPower);
   const glm::dmat3 M = geo.indexToWorldMatrix(), Minv = glm::inverse(M);
   P.gradientToWorld = glm::mat3(glm::transpose(Minv));
+  P.indexToWorld = glm::mat3(M);
+  P.worldOrigin = glm::vec3(geo.origin);
+  const bool greyLight = setLights(P, ap.shading, view);
   const double minSpacing = std::min({geo.spacing.x, geo.spacing.y, geo.spacing.z});
   const double g0 = unshadedGradient(bricked->maxValue() - bricked->minValue(), minSpacing);
   // Never 0 in float (a constant volume's range gives ~1e-72): a zero gradient must stay unlit.
@@ -336,8 +372,9 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   P.brickCount = layout.brickCount();
   const bool gradient = (composite && (P.shading || P.gradientOpacity)) || (isosurface && P.shading);
   const bool linear = ap.interpolation == Interpolation::Linear;
-  // Cropping by regions runs the scalar kernel (its per-sample test has no packet form).
-  const MarchFn packet = isa == Isa::Scalar || P.cropRegions
+  // Cropping by regions runs the scalar kernel (its per-sample test has no packet form), as does
+  // shading by other lights than one directional light of a grey colour.
+  const MarchFn packet = isa == Isa::Scalar || P.cropRegions || (gradient && P.shading && !greyLight)
                              ? nullptr
                              : packetKernel(isa, bricked->type(), linear, ap.blend, gradient, layout);
   const MarchFn march = packet ? packet : selectKernel(bricked->type(), linear, ap.blend, gradient);
@@ -400,8 +437,10 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   traced.resize(pixels);
   P.rays = rays.data();
   const bool lit = gradient && P.shading;  // composite or isosurface
-  if (lit) lights.resize(pixels);
-  P.lights = lit ? lights.data() : nullptr;
+  if (lit) rayLights.resize(pixels);
+  P.rayLights = lit ? rayLights.data() : nullptr;
+  const bool firstDirectional = P.lightCount > 0 && !P.lights[0].positional;
+  const glm::dvec3 firstLight = firstDirectional ? glm::dvec3(P.lights[0].direction) : glm::dvec3(0.0);
   const bool anyRays = anyBox && !allTransparent;
   pool->parallelFor(std::size_t(rh), [&](int w, std::size_t j) {
     WorkerState& W = workers[w];
@@ -440,7 +479,10 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
       r.nLast = std::int32_t(last - first);
       r.origin = glm::vec3(o + (double(first) * dt) * d);
       r.step = glm::vec3(dt * d);
-      if (lit) lights[id] = glm::vec3(-ray.direction);
+      if (lit) {
+        const glm::dvec3 v = -glm::normalize(ray.direction);
+        rayLights[id] = {glm::vec3(v), firstDirectional ? glm::vec3(halfwayVector(firstLight, v)) : glm::vec3(0.0f)};
+      }
       kernel::route(P, W, id, kernel::brickOf(P, kernel::cellBase(P, kernel::samplePosition(P, r, r.n))), w);
     }
   });

@@ -17,9 +17,16 @@
 //    at a sample: the trilinear blend of its cell's 8 grid-point gradients; to world space through the
 //    inverse transpose of the index-to-world matrix.
 //  * Opacity: a' = 1 - (1 - a)^(dt / unitDistance), a = opacity(s) * gradientOpacity(|g|).
-//  * Shading: Blinn-Phong, headlight along the ray (light and viewer at the eye, so H = L = -dir),
-//    two-sided: c = rgb * (ka + kd |n.l|) + ks |n.l|^p, clamped to [0, 1]. Samples whose world gradient
-//    magnitude is below unshadedGradient() keep rgb unlit.
+//  * Shading: Blinn-Phong under View::lighting, VTK's light model (vtkLight's lights as VTK's FP and GPU
+//    mappers apply them). With g the world gradient and V the unit vector towards the eye (-ray
+//    direction): the lit normal N = -g / |g| (outward from bright matter), turned towards the viewer
+//    (N.V < 0: -N) when lighting is two-sided (litNormalSign). Per light i: L_i the unit vector towards
+//    it (Headlight: from the focal point to the camera position; Directional: its direction;
+//    Positional: from the sample to its position), H_i = normalize(L_i + V) (halfwayVector), a_i its
+//    attenuation (1 for directional lights; lightAttenuation). Then, per channel,
+//      c = clamp(rgb * (ka A + kd sum a_i D_i max(N.L_i, 0)) + ks sum a_i S_i [N.L_i > 0] max(N.H_i, 0)^p, 0, 1)
+//    with A the ambient light and D_i, S_i the light's diffuse and specular colours (lightFactors,
+//    shadeColor). Samples whose world gradient magnitude is below unshadedGradient() keep rgb unlit.
 //  * Compositing front to back in premultiplied colour; stop once alpha >= terminationThreshold.
 //  * Non-finite voxels (NaN, +-Inf in float data) are read as the volume's finite minimum / maximum:
 //    NaN and -Inf as the minimum, +Inf as the maximum (sanitizeScalar), once, when bricking.
@@ -80,13 +87,45 @@ inline bool isoCrossed(Real a, Real b, Real v) {
   return (a < v) != (b < v);
 }
 
-// Blinn-Phong with a headlight, two-sided. n_dot_l is |n . l| of the unit normal; pow via a caller
+// The sign that turns the world gradient g into the lit normal N = sign * g / |g|: the outward normal
+// -g, turned towards the viewer (g.V > 0, V towards the eye) when lighting is two-sided.
+template <typename Real>
+inline Real litNormalSign(Real gDotView, bool twoSided) {
+  return twoSided && gDotView > Real(0) ? Real(1) : Real(-1);
+}
+
+// Blinn-Phong's halfway vector of the unit vectors l (towards the light) and v (towards the eye); zero
+// where they are opposite (no highlight can be seen).
+template <typename Vec>
+inline Vec halfwayVector(const Vec& l, const Vec& v) {
+  const Vec h = l + v;
+  const auto length = std::sqrt(h.x * h.x + h.y * h.y + h.z * h.z);
+  return length > 0 ? h / length : Vec(0);
+}
+
+// One light's diffuse and specular factors at a unit normal with n.l = nl and n.h = nh: max(nl, 0) (at
+// most 1), and max(nh, 0)^p only where the light reaches the lit side (nl > 0); pow via a caller
 // callback so the engine can use its table and the reference std::pow.
 template <typename Real, typename Pow>
-inline void shadeColor(Real rgb[3], Real nDotL, Real ka, Real kd, Real ks, Pow powFn) {
-  const Real diffuse = ka + kd * nDotL;
-  const Real spec = ks * powFn(nDotL);
-  for (int c = 0; c < 3; ++c) rgb[c] = std::clamp(rgb[c] * diffuse + spec, Real(0), Real(1));
+inline void lightFactors(Real nl, Real nh, Pow powFn, Real& diffuse, Real& specular) {
+  diffuse = std::clamp(nl, Real(0), Real(1));
+  specular = nl > Real(0) ? powFn(std::clamp(nh, Real(0), Real(1))) : Real(0);
+}
+
+// A positional light's attenuation at distance d from it, where cosAxis is the cosine between its spot
+// axis and the direction from the light to the sample: 1 / (c + l d + q d^2), and for a spot (cone angle
+// below 90 degrees) times cosAxis^exponent inside the cone (cosAxis >= cosCone), 0 outside.
+template <typename Real, typename Vec>
+inline Real lightAttenuation(Real d, Real cosAxis, const Vec& coefficients, bool spot, Real cosCone, Real exponent) {
+  const Real a = Real(1) / (coefficients.x + coefficients.y * d + coefficients.z * d * d);
+  if (!spot) return a;
+  return cosAxis >= cosCone ? a * Real(std::pow(cosAxis, exponent)) : Real(0);
+}
+
+// The lit colour from the summed diffuse (ambient included) and specular terms of each channel.
+template <typename Real>
+inline void shadeColor(Real rgb[3], const Real diffuse[3], const Real specular[3]) {
+  for (int c = 0; c < 3; ++c) rgb[c] = std::clamp(rgb[c] * diffuse[c] + specular[c], Real(0), Real(1));
 }
 
 // Slab intersection of a ray (index space) with the box [lo, hi]; returns false if it misses.

@@ -75,6 +75,33 @@ struct ClipPlane {
   glm::dvec3 normal{0.0, 0.0, 1.0};
 };
 
+// The lights, as VTK's vtkLight describes them, in world space (RenderContract.h: the light model).
+// Headlight: a directional light from the camera's position towards its focal point (VTK's headlight),
+// followed with the camera. Directional: a light infinitely far away in `direction`. Positional: a
+// light at `position`, attenuated by 1 / (c + l d + q d^2) with distance d; a spot when coneAngle < 90
+// degrees (about the axis `direction` points along, sharpened by cos^exponent), a point light otherwise.
+// The colours include the light's intensity.
+enum class LightKind { Headlight, Directional, Positional };
+inline constexpr std::string_view kLightKindNames[] = {"headlight", "directional", "positional"};
+struct Light {
+  LightKind kind = LightKind::Headlight;
+  glm::dvec3 direction{0.0, 0.0, 1.0};  // Directional: towards the light; Positional: the spot's axis
+  glm::dvec3 position{0.0};             // Positional
+  glm::dvec3 diffuse{1.0};
+  glm::dvec3 specular{1.0};
+  glm::dvec3 attenuation{1.0, 0.0, 0.0};  // constant, linear, quadratic (Positional)
+  double coneAngle = 90.0;                // degrees (Positional: below 90 a spot)
+  double exponent = 1.0;                  // spot fall-off
+};
+struct Lighting {
+  static constexpr std::size_t kMaxLights = 16;
+  std::vector<Light> lights{Light{}};  // default: the headlight; empty: the ambient term only
+  glm::dvec3 ambient{1.0};             // the ambient light's colour, which Shading::ambient scales
+  bool twoSided = true;                // normals turned towards the viewer (VTK's two-sided lighting)
+
+  void validate() const;
+};
+
 struct View {
   Camera camera;
   int width = 512;
@@ -84,6 +111,7 @@ struct View {
   // orientation, scale): world = volumeToWorld * geometry's world. Affine and invertible.
   glm::dmat4 volumeToWorld{1.0};
   std::vector<ClipPlane> clipPlanes;
+  Lighting lighting;  // what shading (Appearance::shading) lights with
   // Opaque geometry: empty, or width * height ray parameters (rows from the top) beyond which a pixel's
   // ray takes no samples (t_n <= limit); +infinity where nothing is in the way. See RenderContract.h.
   std::vector<float> depthLimit;

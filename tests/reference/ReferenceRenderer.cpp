@@ -157,6 +157,41 @@ struct Frame {
   }
 };
 
+// The light model (RenderContract.h) in double: the lit colour of a sample at world position x with
+// world gradient g (|g| = gLength, at least Frame::unshaded) seen along the unit ray direction.
+void shade(const Frame& f, double rgb[3], const dvec3& g, double gLength, const dvec3& x, const dvec3& direction) {
+  const render::Shading& sh = f.appearance->shading;
+  const render::Lighting& lighting = f.view->lighting;
+  const render::Camera& camera = f.view->camera;
+  const dvec3 v = -direction;
+  const dvec3 normal = render::litNormalSign(glm::dot(g, v), lighting.twoSided) * g / gLength;
+  const double power = sh.specularPower;
+  auto pow = [power](double t) { return std::pow(t, power); };
+  double diffuse[3], specular[3] = {0.0, 0.0, 0.0};
+  for (int c = 0; c < 3; ++c) diffuse[c] = sh.ambient * lighting.ambient[c];
+  for (const render::Light& light : lighting.lights) {
+    dvec3 l = light.kind == render::LightKind::Headlight ? glm::normalize(camera.position - camera.focalPoint)
+                                                          : glm::normalize(light.direction);
+    double attenuation = 1.0;
+    if (light.kind == render::LightKind::Positional) {
+      const dvec3 toLight = light.position - x;
+      const double d = glm::length(toLight);
+      if (!(d > 0.0)) continue;
+      const dvec3 axis = l;
+      l = toLight / d;
+      attenuation = render::lightAttenuation(d, glm::dot(-l, axis), light.attenuation, light.coneAngle < 90.0,
+                                             std::cos(glm::radians(light.coneAngle)), light.exponent);
+    }
+    double fd, fs;
+    render::lightFactors(glm::dot(normal, l), glm::dot(normal, render::halfwayVector(l, v)), pow, fd, fs);
+    for (int c = 0; c < 3; ++c) {
+      diffuse[c] += sh.diffuse * light.diffuse[c] * attenuation * fd;
+      specular[c] += sh.specular * light.specular[c] * attenuation * fs;
+    }
+  }
+  render::shadeColor(rgb, diffuse, specular);
+}
+
 struct Pixel {
   double rgba[4] = {0.0, 0.0, 0.0, 0.0};
   double depth = kInfinity;
@@ -185,13 +220,7 @@ void composite(const Frame& f, const Sampler<T>& sampler, const render::Ray& ray
     const double ac = render::correctOpacity(a, f.stepOverUnit);
     const std::array<double, 3> c = f.tf->evalColor(s);
     double rgb[3] = {c[0], c[1], c[2]};
-    if (sh.enabled && gLength >= f.unshaded) {
-      const dvec3 normal = g / gLength;
-      const double nDotL = std::abs(glm::dot(normal, -ray.direction));
-      const double power = sh.specularPower;
-      render::shadeColor(rgb, nDotL, sh.ambient, sh.diffuse, sh.specular,
-                         [power](double x) { return std::pow(x, power); });
-    }
+    if (sh.enabled && gLength >= f.unshaded) shade(f, rgb, g, gLength, ray.origin + t * ray.direction, ray.direction);
     if (ac > 0.0 && px.depth == kInfinity) px.depth = t;
     for (int k = 0; k < 3; ++k) color[k] += (1.0 - alpha) * ac * rgb[k];
     alpha += (1.0 - alpha) * ac;
@@ -305,11 +334,7 @@ void isosurfaces(const Frame& f, const Sampler<T>& sampler, const render::Ray& r
       const double a = f.tf->evalOpacity(v);
       const std::array<double, 3> c = f.tf->evalColor(v);
       double rgb[3] = {c[0], c[1], c[2]};
-      if (sh.enabled && gLength >= f.unshaded) {
-        const double power = sh.specularPower;
-        render::shadeColor(rgb, std::abs(glm::dot(g / gLength, -ray.direction)), sh.ambient, sh.diffuse, sh.specular,
-                           [power](double x) { return std::pow(x, power); });
-      }
+      if (sh.enabled && gLength >= f.unshaded) shade(f, rgb, g, gLength, ray.origin + t * ray.direction, ray.direction);
       if (px.depth == kInfinity) px.depth = t;
       for (int k = 0; k < 3; ++k) color[k] += (1.0 - alpha) * a * rgb[k];
       alpha += (1.0 - alpha) * a;

@@ -314,7 +314,9 @@ TEST(ReferenceRenderer, CropBoxHalvesThePath) {
 
 TEST(ReferenceRenderer, ShadingOfATiltedRampPlane) {
   // A ramp along k has the world gradient along the volume's k axis everywhere (zero across it), so every
-  // sample of a ray has the same normal and the same n.l: colour / alpha is the shaded colour exactly.
+  // sample of a ray has the same normal: colour / alpha is the shaded colour exactly. The headlight is
+  // directional (from the focal point to the camera), the viewer along each ray (its halfway vector
+  // differs per pixel), and two-sided lighting turns the normal towards the viewer.
   volume::FixtureSpec spec;
   spec.name = "ramp";
   spec.dims = {12, 10, 14};
@@ -343,11 +345,70 @@ TEST(ReferenceRenderer, ShadingOfATiltedRampPlane) {
       const float* p = img.pixel(x, y);
       if (p[3] < 1e-3f) continue;
       ++lit;
-      const double nDotL = std::abs(glm::dot(kAxis, rays.ray(x + 0.5, y + 0.5).direction));
+      const dvec3 v = -rays.ray(x + 0.5, y + 0.5).direction;
+      const dvec3 l = glm::normalize(view.camera.position - view.camera.focalPoint);
+      const dvec3 n = glm::dot(kAxis, v) > 0.0 ? kAxis : -kAxis;
+      const double nDotL = glm::dot(n, l), nDotH = glm::dot(n, glm::normalize(l + v));
+      ASSERT_GT(nDotL, 0.0);
       const double rgb[3] = {0.5, 0.4, 0.3};
       for (int c = 0; c < 3; ++c) {
-        const double expected = rgb[c] * (0.1 + 0.6 * nDotL) + 0.3 * std::pow(nDotL, 8.0);
+        const double expected = rgb[c] * (0.1 + 0.6 * nDotL) + 0.3 * std::pow(nDotH, 8.0);
         EXPECT_NEAR(p[c] / p[3], expected, 2e-5) << x << "," << y;
+      }
+    }
+  EXPECT_GT(lit, 100);
+}
+
+TEST(ReferenceRenderer, ColouredLightsOneSidedOnATiltedRampPlane) {
+  // The ramp plane of the test above under a tinted ambient light and two coloured directional lights,
+  // lit from one side: the normal is the outward one (-k, against the gradient) whichever way the
+  // viewer looks, a light behind it adds nothing, and each channel takes its own colours.
+  volume::FixtureSpec spec;
+  spec.name = "ramp";
+  spec.dims = {12, 10, 14};
+  spec.type = volume::VoxelType::Float32;
+  spec.spacing = {0.8, 1.1, 1.7};
+  spec.params = {{"axis", 2}};
+  volume::Volume vol = volume::makeFixture(spec);
+  const double angle = 0.5;
+  vol.geometry().direction = glm::dmat3(dvec3(std::cos(angle), 0, -std::sin(angle)), dvec3(0, 1, 0),
+                                        dvec3(std::sin(angle), 0, std::cos(angle)));
+  const dvec3 outward = -vol.geometry().direction[2];
+  const TransferFunction tf = constantTf(0.2, {0.5, 0.4, 0.3});
+  Appearance ap = exactAppearance(0.7, 1.0);
+  ap.shading = {true, 0.2, 0.6, 0.3, 8.0};
+  View view;
+  view.width = view.height = 24;
+  view.camera.focalPoint = vol.geometry().centre();
+  view.camera.position = view.camera.focalPoint + dvec3(3.0, -4.0, -40.0);
+  view.camera.parallel = true;
+  view.camera.parallelScale = 12.0;
+  render::Light front, behind;
+  front.kind = behind.kind = render::LightKind::Directional;
+  front.direction = glm::normalize(outward + dvec3(0.2, 0.3, 0.0));
+  front.diffuse = {0.2, 0.5, 1.0};
+  front.specular = {1.0, 0.0, 0.5};
+  behind.direction = -outward;
+  behind.diffuse = behind.specular = dvec3(1.0);
+  view.lighting.lights = {front, behind};
+  view.lighting.ambient = {0.5, 1.0, 0.25};
+  view.lighting.twoSided = false;
+  const Image img = renderReference(vol, tf, ap, view);
+  const dvec3 v = -view.camera.forward();
+  const double nDotL = glm::dot(outward, front.direction);
+  const double nDotH = glm::dot(outward, glm::normalize(front.direction + v));
+  ASSERT_GT(nDotL, 0.0);
+  int lit = 0;
+  for (int y = 0; y < 24; ++y)
+    for (int x = 0; x < 24; ++x) {
+      const float* p = img.pixel(x, y);
+      if (p[3] < 1e-3f) continue;
+      ++lit;
+      const double rgb[3] = {0.5, 0.4, 0.3};
+      for (int c = 0; c < 3; ++c) {
+        const double expected = rgb[c] * (0.2 * view.lighting.ambient[c] + 0.6 * front.diffuse[c] * nDotL) +
+                                0.3 * front.specular[c] * std::pow(nDotH, 8.0);
+        EXPECT_NEAR(p[c] / p[3], expected, 2e-5) << x << "," << y << " channel " << c;
       }
     }
   EXPECT_GT(lit, 100);

@@ -157,6 +157,59 @@ TEST(PacketKernel, TerminationThresholdsAndCameraInside) {
   }
 }
 
+// Lights (RenderContract.h: the light model): one directional light of a grey colour - off the view
+// axis, dimmed, lighting one side only - runs the packet kernels and gives the scalar image bit for bit;
+// coloured, several or positional lights run the scalar kernel on every path.
+TEST(PacketKernel, LightsOnEveryPath) {
+  const Case c = cases()[0];
+  const auto vol = c.volume();
+  Light side;
+  side.kind = LightKind::Directional;
+  side.direction = {0.3, -1.0, 0.4};
+  side.diffuse = side.specular = glm::dvec3(0.7);
+  Light blue = side;
+  blue.specular = {0.2, 0.2, 1.0};
+  Light point;
+  point.kind = LightKind::Positional;
+  point.position = vol->geometry().centre() + glm::dvec3(0.0, 200.0, 0.0);
+  struct LightCase {
+    std::string name;
+    Lighting lighting;
+    bool packet;
+  };
+  Lighting oneSided;
+  oneSided.twoSided = false;
+  std::vector<LightCase> lightCases = {{"side", {{side}, glm::dvec3(0.5), true}, true},
+                                       {"headlight_one_sided", oneSided, true},
+                                       {"blue_specular", {{blue}, glm::dvec3(1.0), true}, false},
+                                       {"two_lights", {{side, Light()}, glm::dvec3(1.0), true}, false},
+                                       {"point", {{point}, glm::dvec3(1.0), true}, false},
+                                       {"tinted_ambient", {{side}, glm::dvec3(1.0, 0.5, 0.5), true}, false}};
+  for (bool parallel : {false, true})
+    for (const LightCase& lc : lightCases) {
+      View view = orbitView(vol->geometry(), 35.0, 25.0, parallel, 64);
+      view.lighting = lc.lighting;
+      EngineOptions scalar;
+      scalar.threads = 2;
+      scalar.isa = Isa::Scalar;
+      Raycaster rs(scalar);
+      rs.setVolume(vol);
+      rs.setTransferFunction(c.tf());
+      const Appearance a = appearance(true, c.dt);
+      const Image ref = rs.render(a, view);
+      for (Isa isa : vectorIsas()) {
+        EngineOptions o = scalar;
+        o.isa = isa;
+        Raycaster rv(o);
+        rv.setVolume(vol);
+        rv.setTransferFunction(c.tf());
+        const std::string what = lc.name + (parallel ? " parallel " : " perspective ") + isaName(isa);
+        expectIdentical(ref, rv.render(a, view), what);
+        EXPECT_EQ(rv.lastStats().isa, lc.packet ? isaName(isa) : "scalar") << what;
+      }
+    }
+}
+
 // The packet path uses the cell invisibility cache as the scalar one does: cells are marked in the
 // first frame and the second frame of the same transfer function marks none.
 TEST(PacketKernel, CellCacheIsFilledAndPersists) {

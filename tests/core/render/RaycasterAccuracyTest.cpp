@@ -29,7 +29,49 @@ struct AccuracyCase {
   bool parallel;
   double rmseBound, maxBound;
   std::function<void(Appearance&)> setup = nullptr;  // iso values, average range
+  std::function<void(View&)> lights = nullptr;       // View::lighting (default: the headlight)
 };
+
+// Light sets of VTK programs (RenderContract.h: the light model): coloured directional lights with a
+// grey headlight; a positional spot and a point light with attenuation; lighting from one side only.
+void colouredLights(View& v) {
+  Light head;
+  head.diffuse = glm::dvec3(0.6);
+  head.specular = glm::dvec3(0.6);
+  Light blue;
+  blue.kind = LightKind::Directional;
+  blue.direction = {1.0, -0.5, 0.3};
+  blue.diffuse = {0.5, 0.5, 0.5};
+  blue.specular = {0.1, 0.2, 1.0};
+  Light red = blue;
+  red.direction = {-0.4, 0.8, 0.5};
+  red.diffuse = {0.9, 0.1, 0.1};
+  v.lighting.lights = {head, blue, red};
+  v.lighting.ambient = {0.6, 0.8, 1.0};
+}
+void positionalLights(View& v) {
+  const glm::dvec3 eye = v.camera.position, centre = v.camera.focalPoint;
+  Light spot;
+  spot.kind = LightKind::Positional;
+  spot.position = eye + 0.3 * (centre - eye) + glm::dvec3(20.0, 10.0, 0.0);
+  spot.direction = centre - spot.position;
+  spot.coneAngle = 12.0;
+  spot.exponent = 2.0;
+  spot.attenuation = {0.5, 0.002, 1e-5};
+  spot.specular = {0.3, 0.3, 1.0};
+  Light point = spot;
+  point.position = centre + glm::dvec3(0.0, 300.0, 100.0);
+  point.coneAngle = 90.0;
+  point.diffuse = {1.0, 0.8, 0.5};
+  v.lighting.lights = {spot, point};
+}
+void oneSided(View& v) {
+  v.lighting.twoSided = false;
+  Light side;
+  side.kind = LightKind::Directional;
+  side.direction = {0.2, 1.0, -0.4};
+  v.lighting.lights.push_back(side);
+}
 
 std::vector<AccuracyCase> cases() {
   auto ml = [] { return testing::fixture("marschner-lobb", {41, 41, 41}, volume::VoxelType::Float32); };
@@ -73,6 +115,14 @@ std::vector<AccuracyCase> cases() {
        3e-3, softRange},
       {"head_isosurface_shaded", testing::ctHead, isoTF, true, BlendMode::Isosurface, false, 3e-5, 3e-3, iso},
       {"head_isosurface_unshaded", testing::ctHead, isoTF, false, BlendMode::Isosurface, true, 3e-5, 3e-3, iso},
+      {"head_bone_coloured_lights", testing::ctHead, testing::boneTF, true, C, false, 3e-5, 3e-3, nullptr, colouredLights},
+      {"head_soft_positional_lights", testing::ctHead, testing::softTissueTF, true, C, false, 3e-5, 3e-3, nullptr,
+       positionalLights},
+      {"head_bone_one_sided", testing::ctHead, testing::boneTF, true, C, true, 3e-5, 3e-3, nullptr, oneSided},
+      {"head_bone_no_lights", testing::ctHead, testing::boneTF, true, C, false, 3e-5, 3e-3, nullptr,
+       [](View& v) { v.lighting.lights.clear(); }},
+      {"head_isosurface_positional", testing::ctHead, isoTF, true, BlendMode::Isosurface, false, 3e-5, 3e-3, iso,
+       positionalLights},
       {"ml_band_shaded", ml, mlBand, true, C, false, 1e-3, 0.03},
       {"ml_band_unshaded", ml, mlBand, false, C, true, 1e-3, 0.03},
   };
@@ -87,11 +137,18 @@ TEST_P(Accuracy, EngineMatchesReference) {
   Appearance a = appearance(c.shaded, dt);
   a.blend = c.blend;
   if (c.setup) c.setup(a);
-  const View view = orbitView(vol->geometry(), 35.0, 15.0, c.parallel, 96);
+  View view = orbitView(vol->geometry(), 35.0, 15.0, c.parallel, 96);
+  if (c.lights) c.lights(view);
   Raycaster rc;
   rc.setVolume(vol);
   rc.setTransferFunction(c.tf());
   const Image engine = rc.render(a, view);
+  if (c.lights) {
+    // The lights must matter: the same scene under the headlight differs.
+    View headlight = view;
+    headlight.lighting = Lighting();
+    EXPECT_GT(reference::rmse(engine, rc.render(a, headlight)), 1e-3) << c.name << ": the lights change nothing";
+  }
   const Image ref = reference::renderReference(*vol, c.tf(), a, view);
   const reference::ImageError e = reference::compare(engine, ref);
   RecordProperty("rmse", std::to_string(e.rmse));
