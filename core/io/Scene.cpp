@@ -390,6 +390,60 @@ void parseShading(const Reader& r, const Json& v, render::Shading& s) {
   optional(v, path, "power", [&](const Json& x, const std::string& p) { s.specularPower = r.number(x, p); });
 }
 
+// "lighting": {"lights": [...], "ambient": [r, g, b], "twoSided": bool} (render::Lighting).
+void parseLighting(const Reader& r, const Json& v, render::Lighting& lighting) {
+  const std::string path = "lighting";
+  r.checkKeys(v, path, {"lights", "ambient", "twoSided"});
+  optional(v, path, "ambient", [&](const Json& x, const std::string& p) { lighting.ambient = r.vec3(x, p); });
+  optional(v, path, "twoSided", [&](const Json& x, const std::string& p) { lighting.twoSided = r.boolean(x, p); });
+  optional(v, path, "lights", [&](const Json& x, const std::string& p) {
+    if (!x.isArray()) r.fail(p, "expected an array of lights (objects with a \"type\")");
+    lighting.lights.clear();
+    for (std::size_t i = 0; i < x.asArray().size(); ++i) {
+      const Json& entry = x.asArray()[i];
+      const std::string q = p + "[" + std::to_string(i) + "]";
+      if (!entry.isObject()) r.fail(q, "expected an object with a \"type\", found " + describeValue(entry));
+      render::Light light;
+      const std::string& type = r.word(required(r, entry, q, "type"), join(q, "type"),
+                                       {render::kLightKindNames[0], render::kLightKindNames[1], render::kLightKindNames[2]});
+      light.kind = render::LightKind(std::find(std::begin(render::kLightKindNames), std::end(render::kLightKindNames), type) -
+                                     std::begin(render::kLightKindNames));
+      switch (light.kind) {
+        case render::LightKind::Headlight:
+          r.checkKeys(entry, q, {"type", "color", "diffuseColor", "specularColor", "intensity"});
+          break;
+        case render::LightKind::Directional:
+          r.checkKeys(entry, q, {"type", "direction", "color", "diffuseColor", "specularColor", "intensity"});
+          light.direction = r.vec3(required(r, entry, q, "direction"), join(q, "direction"));
+          break;
+        case render::LightKind::Positional:
+          r.checkKeys(entry, q,
+                      {"type", "position", "direction", "coneAngle", "exponent", "attenuation", "color", "diffuseColor",
+                       "specularColor", "intensity"});
+          light.position = r.vec3(required(r, entry, q, "position"), join(q, "position"));
+          optional(entry, q, "coneAngle", [&](const Json& y, const std::string& t) { light.coneAngle = r.number(y, t); });
+          optional(entry, q, "exponent", [&](const Json& y, const std::string& t) { light.exponent = r.number(y, t); });
+          optional(entry, q, "attenuation",
+                   [&](const Json& y, const std::string& t) { light.attenuation = r.vec3(y, t); });
+          if (light.coneAngle < 90.0 && !entry.find("direction"))
+            r.fail(join(q, "direction"), "a spot light (coneAngle below 90) needs the direction it points in");
+          optional(entry, q, "direction", [&](const Json& y, const std::string& t) { light.direction = r.vec3(y, t); });
+          break;
+      }
+      optional(entry, q, "color", [&](const Json& y, const std::string& t) { light.diffuse = light.specular = r.vec3(y, t); });
+      optional(entry, q, "diffuseColor", [&](const Json& y, const std::string& t) { light.diffuse = r.vec3(y, t); });
+      optional(entry, q, "specularColor", [&](const Json& y, const std::string& t) { light.specular = r.vec3(y, t); });
+      optional(entry, q, "intensity", [&](const Json& y, const std::string& t) {
+        const double intensity = r.number(y, t);
+        if (!(intensity >= 0.0)) r.fail(t, "must not be negative");
+        light.diffuse *= intensity;
+        light.specular *= intensity;
+      });
+      lighting.lights.push_back(light);
+    }
+  });
+}
+
 void parseCamera(const Reader& r, const Json& v, Scene& scene) {
   const std::string path = "camera";
   r.checkKeys(v, path,
@@ -487,7 +541,7 @@ Scene parseScene(std::string_view text, const std::string& sourceName, const fs:
   r.checkKeys(root, "",
               {"version", "volume", "transfer", "shading", "interpolation", "blend", "isoValues", "averageRange",
                "sampleDistance", "opacityUnitDistance", "terminationThreshold", "camera", "image", "crop",
-               "clipPlanes", "volumeTransform", "engine"});
+               "clipPlanes", "lighting", "volumeTransform", "engine"});
 
   Scene s;
   optional(root, "", "version", [&](const Json& x, const std::string& p) {
@@ -554,6 +608,7 @@ Scene parseScene(std::string_view text, const std::string& sourceName, const fs:
           {r.vec3(required(r, plane, q, "point"), join(q, "point")), r.vec3(required(r, plane, q, "normal"), join(q, "normal"))});
     }
   });
+  optional(root, "", "lighting", [&](const Json& x, const std::string&) { parseLighting(r, x, s.view.lighting); });
   optional(root, "", "volumeTransform", [&](const Json& x, const std::string& p) {
     const auto n = r.numbers(x, p, 16, "(a 4x4 matrix, row by row)");
     for (int row = 0; row < 4; ++row)
@@ -716,6 +771,29 @@ std::string writeScene(const Scene& s) {
       planes.push(std::move(plane));
     }
     root.set("clipPlanes", std::move(planes));
+  }
+  if (!(s.view.lighting == render::Lighting())) {
+    const render::Lighting& l = s.view.lighting;
+    Json lighting = Json::object();
+    Json lights = Json(Json::Array{});
+    for (const render::Light& light : l.lights) {
+      Json entry = Json::object();
+      entry.set("type", std::string(render::kLightKindNames[int(light.kind)]));
+      if (light.kind != render::LightKind::Headlight) entry.set("direction", vec3Json(light.direction));
+      if (light.kind == render::LightKind::Positional) {
+        entry.set("position", vec3Json(light.position));
+        entry.set("coneAngle", light.coneAngle);
+        entry.set("exponent", light.exponent);
+        entry.set("attenuation", vec3Json(light.attenuation));
+      }
+      entry.set("diffuseColor", vec3Json(light.diffuse));
+      entry.set("specularColor", vec3Json(light.specular));
+      lights.push(std::move(entry));
+    }
+    lighting.set("lights", std::move(lights));
+    lighting.set("ambient", vec3Json(l.ambient));
+    lighting.set("twoSided", l.twoSided);
+    root.set("lighting", std::move(lighting));
   }
   if (s.view.volumeToWorld != glm::dmat4(1.0)) {
     Json m = Json(Json::Array{});

@@ -59,20 +59,20 @@ void View::validate() const {
 
 void Lighting::validate() const {
   auto colour = [](const glm::dvec3& c) { return finite(c.x + c.y + c.z) && c.x >= 0.0 && c.y >= 0.0 && c.z >= 0.0; };
-  require(lights.size() <= kMaxLights, "lights", "at most " + std::to_string(kMaxLights) + " lights");
-  require(colour(ambient), "ambientLight", "must be finite and not negative");
+  require(lights.size() <= kMaxLights, "lighting.lights", "at most " + std::to_string(kMaxLights) + " lights");
+  require(colour(ambient), "lighting.ambient", "must be finite and not negative");
   for (const Light& l : lights) {
-    require(colour(l.diffuse) && colour(l.specular), "lights", "colours must be finite and not negative");
+    require(colour(l.diffuse) && colour(l.specular), "lighting.lights", "colours must be finite and not negative");
     if (l.kind == LightKind::Headlight) continue;
     const double length = glm::length(l.direction);
-    require(finite(length) && length > 0.0, "lights", "a light's direction must be finite and non-zero");
+    require(finite(length) && length > 0.0, "lighting.lights", "a light's direction must be finite and non-zero");
     if (l.kind != LightKind::Positional) continue;
-    require(finite(glm::length(l.position)), "lights", "a light's position must be finite");
-    require(colour(l.attenuation) && l.attenuation.x + l.attenuation.y + l.attenuation.z > 0.0, "lights",
+    require(finite(glm::length(l.position)), "lighting.lights", "a light's position must be finite");
+    require(colour(l.attenuation) && l.attenuation.x + l.attenuation.y + l.attenuation.z > 0.0, "lighting.lights",
             "attenuation must be finite, not negative and not all zero");
-    require(finite(l.coneAngle) && l.coneAngle > 0.0 && l.coneAngle <= 180.0, "lights",
+    require(finite(l.coneAngle) && l.coneAngle > 0.0 && l.coneAngle <= 180.0, "lighting.lights",
             "coneAngle must lie in (0, 180] degrees");
-    require(finite(l.exponent) && l.exponent >= 0.0 && l.exponent <= 128.0, "lights", "exponent must lie in [0, 128]");
+    require(finite(l.exponent) && l.exponent >= 0.0 && l.exponent <= 128.0, "lighting.lights", "exponent must lie in [0, 128]");
   }
 }
 

@@ -92,6 +92,8 @@ struct Light {
   glm::dvec3 attenuation{1.0, 0.0, 0.0};  // constant, linear, quadratic (Positional)
   double coneAngle = 90.0;                // degrees (Positional: below 90 a spot)
   double exponent = 1.0;                  // spot fall-off
+
+  bool operator==(const Light&) const = default;
 };
 struct Lighting {
   static constexpr std::size_t kMaxLights = 16;
@@ -100,6 +102,7 @@ struct Lighting {
   bool twoSided = true;                // normals turned towards the viewer (VTK's two-sided lighting)
 
   void validate() const;
+  bool operator==(const Lighting&) const = default;
 };
 
 struct View {

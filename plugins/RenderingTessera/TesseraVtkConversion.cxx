@@ -13,9 +13,12 @@
 #include "vtkContourValues.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkVolumeMapper.h"
 #include "vtkVolumeProperty.h"
@@ -249,6 +252,53 @@ render::Appearance appearanceFrom(vtkVolumeProperty* p, const BlendSettings& ble
   }
   ap.validate();
   return ap;
+}
+
+render::Lighting lightingFrom(vtkRenderer* renderer) {
+  render::Lighting out;
+  out.lights.clear();
+  out.ambient = glm::dvec3(0.0);
+  out.twoSided = renderer->GetTwoSidedLighting() != 0;
+  vtkLightCollection* lights = renderer->GetLights();
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  int headlights = 0;
+  while (vtkLight* l = lights->GetNextLight(it)) {
+    if (!l->GetSwitch() || out.lights.size() == render::Lighting::kMaxLights) continue;
+    const double intensity = l->GetIntensity();
+    glm::dvec3 colour;
+    render::Light light;
+    l->GetDiffuseColor(&colour[0]);
+    light.diffuse = glm::max(intensity * colour, 0.0);
+    l->GetSpecularColor(&colour[0]);
+    light.specular = glm::max(intensity * colour, 0.0);
+    l->GetAmbientColor(&colour[0]);
+    out.ambient += glm::max(intensity * colour, 0.0);
+    glm::dvec3 position, focal;
+    l->GetTransformedPosition(&position[0]);
+    l->GetTransformedFocalPoint(&focal[0]);
+    if (l->LightTypeIsHeadlight()) {
+      light.kind = render::LightKind::Headlight;
+      ++headlights;
+    } else if (l->GetPositional()) {
+      light.kind = render::LightKind::Positional;
+      light.position = position;
+      light.direction = focal - position;
+      if (!(glm::length(light.direction) > 0.0)) light.direction = {0.0, 0.0, -1.0};
+      l->GetAttenuationValues(&light.attenuation[0]);
+      light.attenuation = glm::max(light.attenuation, 0.0);
+      if (!(light.attenuation.x + light.attenuation.y + light.attenuation.z > 0.0)) light.attenuation = {1.0, 0.0, 0.0};
+      light.coneAngle = std::clamp(l->GetConeAngle(), 1e-3, 180.0);
+      light.exponent = std::clamp(l->GetExponent(), 0.0, 128.0);
+    } else {
+      light.kind = render::LightKind::Directional;
+      light.direction = position - focal;
+      if (!(glm::length(light.direction) > 0.0)) continue;  // no direction: VTK lights nothing with it either
+    }
+    out.lights.push_back(light);
+  }
+  if (out.lights.size() == 1 && headlights == 1) out.ambient = glm::dvec3(1.0);
+  return out;
 }
 
 render::Camera cameraFrom(vtkCamera* c, double aspect) {

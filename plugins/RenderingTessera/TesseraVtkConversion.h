@@ -17,6 +17,7 @@ class vtkCamera;
 class vtkDataArray;
 class vtkImageData;
 class vtkMatrix4x4;
+class vtkRenderer;
 class vtkVolumeProperty;
 
 namespace tessera::plugin {
@@ -60,5 +61,13 @@ bool needsWholeProjection(vtkCamera* camera, bool stereo);
 render::Camera cameraFrom(vtkCamera* camera, double aspect);
 
 glm::dmat4 toGlm(vtkMatrix4x4* m);
+
+// The renderer's lights that are switched on, in world space (vtkLight: headlights follow the camera,
+// camera lights through their transform; positional lights with attenuation, a spot below a 90-degree
+// cone), colours times intensity, and the renderer's two-sided lighting. The ambient light is the sum of
+// the lights' ambient colours - except under a headlight alone (VTK's default lighting), where it is
+// white, as vtkGPUVolumeRayCastMapper lights it (the fixed-point mapper takes the headlight's black
+// ambient colour and so drops the property's ambient term).
+render::Lighting lightingFrom(vtkRenderer* renderer);
 
 }  // namespace tessera::plugin

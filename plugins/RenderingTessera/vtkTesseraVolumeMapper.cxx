@@ -100,6 +100,7 @@ struct vtkTesseraVolumeMapper::Internals {
     int builds = 0, classifications = 0;          // (property and matrix included), the data's and the TF's
     int w = 0, h = 0, x0 = 0, y0 = 0, subsampling = 0;
     glm::dmat4 worldToNdc{0.0};
+    render::Lighting lighting;  // lights are not part of any time above
     bool operator==(const FrameKey&) const = default;
   };
   std::optional<FrameKey> lastFrame;
@@ -375,6 +376,7 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
     }
     view.width = w;
     view.height = h;
+    view.lighting = plugin::lightingFrom(ren);
     view.volumeToWorld = plugin::toGlm(vol->GetMatrix());
     if (this->Cropping) {
       // Every region set: the sub-volume, fence, cross, their inversions, any of the 27 bits.
@@ -440,7 +442,7 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
   if (vol->GetProperty() && vol->GetProperty()->GetIsoSurfaceValues())
     volumeTime = std::max(volumeTime, vol->GetProperty()->GetIsoSurfaceValues()->GetMTime());
   Internals::FrameKey key{ren, this->GetMTime(), volumeTime, this->BrickBuildCount + this->AdoptedVolumeCount,
-                          this->ClassificationCount, w, h, x0, y0, k, worldToNdc};
+                          this->ClassificationCount, w, h, x0, y0, k, worldToNdc, view.lighting};
   if (I.lastFrame && *I.lastFrame == key && I.lastDepth == view.depthLimit) {
     if (!this->RenderToImage)
       I.display.draw(ren, w, h, I.pixels.data(), I.drawnWidth, I.drawnHeight, I.drawnSubsampling, I.drawnDepth);

@@ -23,6 +23,10 @@
  *   vtkGPUVolumeRayCastMapper defines them; slice is refused. Cropping (every region set: sub-volume,
  *   fence, cross, their inversions, any CroppingRegionFlags) and
  *   clipping planes (world space, keeping the side the normal points to).
+ * - The renderer's lights that are switched on: headlight, camera and scene lights (vtkLightKit's too),
+ *   directional or positional with attenuation and spot cone, their colours times intensity, and
+ *   the renderer's TwoSidedLighting (the light model of core/render/RenderContract.h; a lone headlight
+ *   lights the ambient term white, as vtkGPUVolumeRayCastMapper). Light edits render anew.
  * - Opaque geometry: the depth buffer is read before the volume is drawn and every ray stops at it.
  * - Interactive frames: with AutoAdjustImageSubsampling on, the image-subsampling factor is chosen so
  *   that the frame fits the time the renderer allots to the volume, learnt from the frames actually

@@ -274,6 +274,11 @@ void sceneSeeds(const fs::path& dir) {
       {"stack", R"({"volume": {"path": "series", "format": "stack", "spacing": [0.5, 0.5, 1]}})"},
       {"raw-float64",
        R"({"volume": {"path": "volume.raw", "dims": [2, 2, 2], "type": "float64", "endian": "big"}})"},
+      {"lighting", R"({"volume": {"fixture": "sphere"}, "shading": {"enabled": true},
+ "lighting": {"ambient": [0.2, 0.3, 0.4], "twoSided": false, "lights": [{"type": "headlight", "color": [0.5, 0.5, 0.5]},
+   {"type": "directional", "direction": [1, 2, 3], "diffuseColor": [1, 0, 0], "specularColor": [0, 0, 1], "intensity": 2},
+   {"type": "positional", "position": [10, 20, 30], "direction": [0, 0, -1], "coneAngle": 15, "exponent": 3,
+    "attenuation": [1, 0.01, 0.001]}]}})"},
       {"fixture-params", R"({"volume": {"fixture": "marschner-lobb", "dims": [16, 16, 16], "type": "float32",
  "spacing": [1, 1, 2], "origin": [0, 0, 0], "params": {"fm": 6, "alpha": 0.25}}, "blend": "minimum"})"},
   };

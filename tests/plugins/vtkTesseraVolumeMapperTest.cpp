@@ -4,12 +4,18 @@
 // the measured difference to vtkFixedPointVolumeRayCastMapper. Bounds: support/MapperChecks.h.
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <string>
+#include <vector>
 
+#include "TesseraVtkConversion.h"
 #include "core/render/RenderContract.h"
 #include "tests/plugins/support/MapperChecks.h"
 #include "vtkCamera.h"
 #include "vtkFixedPointVolumeRayCastMapper.h"
 #include "vtkGPUVolumeRayCastMapper.h"
+#include "vtkLight.h"
+#include "vtkLightKit.h"
 #include "vtkMatrix4x4.h"
 #include "vtkPlane.h"
 #include "vtkRenderWindow.h"
@@ -143,6 +149,96 @@ TEST(vtkTesseraVolumeMapper, VtkBlendModesAgreeWithTheGpuMapper) {
       if (i % 4 != 3) brightest = std::max(brightest, theirs.rgba[i]);
     EXPECT_GT(brightest, 2.5f / 255.0f) << what << ": the GPU mapper draws the scene";
     EXPECT_GE(e.psnr, c.psnr) << what;
+  }
+}
+
+// VTK's lights (issue 17 item 3). The renderer's lights reach the engine as VTK describes them: the
+// mapper's picture is the reference renderer's under the same lights (plugin::lightingFrom), exactly as
+// under the headlight. And the pictures follow VTK's own mappers: a grey-diffuse, blue-specular scene
+// light with an ambient colour and vtkLightKit against both (FP and the GPU mapper light directional
+// lights alike), a positional spot light against the GPU mapper (FP treats every light as directional).
+// Measured (128^2, head): scene light Tessera vs GPU 28.7 dB, vs FP 39.4, FP vs GPU 28.5; light kit 28.8,
+// 35.5, 28.6; spot light vs GPU 29.5 (the same cone edge) - Tessera is within the two mappers' spread.
+TEST(vtkTesseraVolumeMapper, VtkLightsAgreeWithTheVtkMappers) {
+  struct Case {
+    std::string name;
+    std::function<void(vtkRenderer*)> lights;
+    bool fixedPoint;  // FP supports the case
+  };
+  const std::vector<Case> cases = {
+      {"scene light",
+       [](vtkRenderer* r) {
+         auto l = vtkSmartPointer<vtkLight>::New();
+         l->SetLightTypeToSceneLight();
+         l->SetPosition(400.0, 300.0, 600.0);
+         l->SetFocalPoint(0.0, 0.0, 0.0);
+         l->SetDiffuseColor(0.5, 0.5, 0.5);
+         l->SetSpecularColor(0.2, 0.3, 1.0);
+         l->SetAmbientColor(0.6, 0.4, 0.2);
+         r->AddLight(l);
+       },
+       true},
+      {"light kit",
+       [](vtkRenderer* r) {
+         auto kit = vtkSmartPointer<vtkLightKit>::New();
+         kit->AddLightsToRenderer(r);
+       },
+       true},
+      {"spot light",
+       [](vtkRenderer* r) {
+         auto l = vtkSmartPointer<vtkLight>::New();
+         l->SetLightTypeToCameraLight();  // follows the camera: the cone stays on the picture
+         l->SetPositional(1);
+         l->SetPosition(0.2, 0.1, 1.0);
+         l->SetFocalPoint(0.0, 0.0, 0.0);
+         l->SetConeAngle(6.0);
+         l->SetExponent(2.0);
+         l->SetColor(1.0, 0.9, 0.7);
+         r->AddLight(l);
+       },
+       false},
+  };
+  for (const Case& c : cases) {
+    Scene s = headScene(true, false, 128);
+    s.volume = withIdentityDirection(*s.volume);  // the GPU mapper and FP need it (see above)
+    s.ap.sampleDistance = 0.5;
+    auto tessera = exactMapper();
+    tessera->SetSampleDistance(float(s.ap.sampleDistance));
+    VtkScene vt(tessera, s.volume, s.tf, s.ap, s.view);
+    c.lights(vt.renderer);
+    const render::Image ours = vt.renderAndCapture();
+    Scene lit = s;
+    lit.view.lighting = plugin::lightingFrom(vt.renderer);
+    ASSERT_FALSE(lit.view.lighting == render::Lighting()) << c.name << ": the lights reach the engine";
+    expectClose(ours, reference(lit), c.name);
+    EXPECT_LT(compareColor(ours, overBlack(reference(s))).psnr, 35.0) << c.name << ": the lights change the picture";
+
+    auto gpu = vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New();
+    gpu->SetAutoAdjustSampleDistances(0);
+    gpu->SetSampleDistance(float(s.ap.sampleDistance));
+    VtkScene vg(gpu, s.volume, s.tf, s.ap, s.view);
+    c.lights(vg.renderer);
+    const render::Image gpuImage = vg.renderAndCapture();
+    saveForInspection(ours, testName() + "-" + c.name + "-tessera");
+    saveForInspection(gpuImage, testName() + "-" + c.name + "-gpu");
+    const double againstGpu = compareColor(ours, gpuImage).psnr;
+    std::cout << "[ measured ] " << c.name << ": Tessera vs GPU " << againstGpu << " dB";
+    EXPECT_GT(againstGpu, 26.0) << c.name;
+    if (c.fixedPoint) {
+      auto fp = vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New();
+      fp->SetSampleDistance(float(s.ap.sampleDistance));
+      fp->SetAutoAdjustSampleDistances(0);
+      fp->SetImageSampleDistance(1.0f);
+      VtkScene vf(fp, s.volume, s.tf, s.ap, s.view);
+      c.lights(vf.renderer);
+      const render::Image fpImage = vf.renderAndCapture();
+      saveForInspection(fpImage, testName() + "-" + c.name + "-fixedpoint");
+      const double againstFp = compareColor(ours, fpImage).psnr, spread = compareColor(fpImage, gpuImage).psnr;
+      std::cout << ", Tessera vs FP " << againstFp << " dB, FP vs GPU " << spread << " dB";
+      EXPECT_GT(againstFp, spread) << c.name << ": closer to FP than GPU is";
+      EXPECT_GT(againstGpu, spread - 1.0) << c.name << ": as close to GPU as FP is";
+    }
+    std::cout << "\n";
   }
 }
 

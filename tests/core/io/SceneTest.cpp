@@ -116,6 +116,7 @@ void expectSameScene(const Scene& a, const Scene& b) {
   EXPECT_EQ(va.crop.max, vb.crop.max);
   EXPECT_EQ(va.camera.windowCenter, vb.camera.windowCenter);
   EXPECT_EQ(va.volumeToWorld, vb.volumeToWorld);
+  EXPECT_TRUE(va.lighting == vb.lighting);
   ASSERT_EQ(va.clipPlanes.size(), vb.clipPlanes.size());
   for (std::size_t i = 0; i < va.clipPlanes.size(); ++i) {
     EXPECT_EQ(va.clipPlanes[i].point, vb.clipPlanes[i].point);
@@ -288,6 +289,57 @@ TEST_F(SceneFile, BlendModesIsoValuesAndAverageRange) {
   EXPECT_EQ(parseScene(writeScene(cross), "w.json", dir_).view.crop.regions, render::kCropCross);
   EXPECT_EQ(parse(withFixture(R"("crop": {"min": [1, 1, 1], "max": [3, 3, 3]})")).view.crop.regions, render::kCropSubVolume);
   expectError(withFixture(R"("crop": {"min": [1, 1, 1], "max": [3, 3, 3], "regions": 134217728})"), {"crop.regions"});
+}
+
+// VTK's lights (render::Lighting): every kind, colours with an intensity, the ambient light, one-sided
+// lighting; written back only when they are not the default headlight; bad lights refused by path.
+TEST_F(SceneFile, Lighting) {
+  const Scene s = parse(withFixture(R"("lighting": {"ambient": [0.2, 0.3, 0.4], "twoSided": false, "lights": [
+      {"type": "headlight", "color": [0.5, 0.5, 0.5]},
+      {"type": "directional", "direction": [1, 2, 3], "diffuseColor": [1, 0, 0], "specularColor": [0, 0, 1], "intensity": 2},
+      {"type": "positional", "position": [10, 20, 30], "direction": [0, 0, -1], "coneAngle": 15, "exponent": 3,
+       "attenuation": [1, 0.01, 0.001]},
+      {"type": "positional", "position": [-5, 0, 0]}]})"));
+  const render::Lighting& l = s.view.lighting;
+  EXPECT_EQ(l.ambient, glm::dvec3(0.2, 0.3, 0.4));
+  EXPECT_FALSE(l.twoSided);
+  ASSERT_EQ(l.lights.size(), 4u);
+  EXPECT_EQ(l.lights[0].kind, render::LightKind::Headlight);
+  EXPECT_EQ(l.lights[0].diffuse, glm::dvec3(0.5));
+  EXPECT_EQ(l.lights[0].specular, glm::dvec3(0.5));
+  EXPECT_EQ(l.lights[1].kind, render::LightKind::Directional);
+  EXPECT_EQ(l.lights[1].direction, glm::dvec3(1, 2, 3));
+  EXPECT_EQ(l.lights[1].diffuse, glm::dvec3(2, 0, 0));
+  EXPECT_EQ(l.lights[1].specular, glm::dvec3(0, 0, 2));
+  EXPECT_EQ(l.lights[2].kind, render::LightKind::Positional);
+  EXPECT_EQ(l.lights[2].position, glm::dvec3(10, 20, 30));
+  EXPECT_EQ(l.lights[2].coneAngle, 15.0);
+  EXPECT_EQ(l.lights[2].exponent, 3.0);
+  EXPECT_EQ(l.lights[2].attenuation, glm::dvec3(1, 0.01, 0.001));
+  EXPECT_EQ(l.lights[3].coneAngle, 90.0);  // a point light
+  const Scene back = parseScene(writeScene(s), "w.json", dir_);
+  expectSameScene(s, back);
+  // No lights at all (the ambient term only) is kept as such.
+  const Scene dark = parse(withFixture(R"("lighting": {"lights": []})"));
+  EXPECT_TRUE(dark.view.lighting.lights.empty());
+  EXPECT_TRUE(parseScene(writeScene(dark), "w.json", dir_).view.lighting.lights.empty());
+  EXPECT_EQ(writeScene(parse(withFixture("\"image\": {\"width\": 8}"))).find("lighting"), std::string::npos);
+  expectError(withFixture(R"("lighting": {"lights": [{"type": "sun"}]})"), {"lighting.lights[0].type", "headlight"});
+  expectError(withFixture(R"("lighting": {"lights": [{"direction": [1, 0, 0]}]})"), {"lighting.lights[0]", "type"});
+  expectError(withFixture(R"("lighting": {"lights": [{"type": "directional"}]})"), {"lighting.lights[0]", "direction"});
+  expectError(withFixture(R"("lighting": {"lights": [{"type": "directional", "direction": [0, 0, 0]}]})"),
+              {"lighting.lights", "non-zero"});
+  expectError(withFixture(R"("lighting": {"lights": [{"type": "headlight", "position": [0, 0, 0]}]})"),
+              {"lighting.lights[0].position", "unknown key"});
+  expectError(withFixture(R"("lighting": {"lights": [{"type": "positional", "position": [0, 0, 0], "coneAngle": 20}]})"),
+              {"lighting.lights[0].direction", "spot"});
+  expectError(withFixture(R"("lighting": {"lights": [{"type": "positional", "position": [0, 0, 0], "attenuation": [0, 0, 0]}]})"),
+              {"lighting.lights", "attenuation"});
+  expectError(withFixture(R"("lighting": {"lights": [{"type": "headlight", "intensity": -1}]})"),
+              {"lighting.lights[0].intensity", "negative"});
+  expectError(withFixture(R"("lighting": {"ambient": [-1, 0, 0]})"), {"lighting.ambient"});
+  expectError(withFixture(R"("lighting": {"lights": {}})"), {"lighting.lights", "array"});
+  expectError(withFixture(R"("lighting": {"light": []})"), {"lighting.light", "lights"});
 }
 
 TEST_F(SceneFile, ClipPlanesVolumeTransformAndWindowCentre_badValues) {
