@@ -35,7 +35,7 @@ TransferPanel::TransferPanel(VolumeDocument* doc, QWidget* parent) : QWidget(par
 
   connect(editor_, &TransferFunctionEditor::previewChanged, this, [this](const transfer::TransferFunction& tf) {
     previewing_ = true;
-    doc_->setTransfer(tf);
+    doc_->previewTransfer(tf);
     previewing_ = false;
   });
   connect(editor_, &TransferFunctionEditor::edited, this,

@@ -40,7 +40,15 @@ View3D::View3D(VolumeDocument* doc, QWidget* parent) : QVTKOpenGLNativeWidget(pa
   mapper_->SetAverageIntensityModeToClassifiedMean();  // the application's X-ray: the mean through the colour map
   renderRequest_.setSingleShot(true);
   renderRequest_.setInterval(0);
-  connect(&renderRequest_, &QTimer::timeout, this, &View3D::renderNow);
+  connect(&renderRequest_, &QTimer::timeout, this, [this] {
+    if (fullRequested_)
+      renderNow();
+    else
+      renderInteractiveFrame();
+  });
+  refine_.setSingleShot(true);
+  refine_.setInterval(kRefineAfterMs);
+  connect(&refine_, &QTimer::timeout, this, &View3D::requestRender);
 
   vtkRenderWindowInteractor* interactor = window_->GetInteractor();
   vtkNew<vtkInteractorStyleTrackballCamera> style;
@@ -136,7 +144,10 @@ void View3D::onTransferChanged() {
     default: mapper_->SetBlendModeToComposite();
   }
   mapper_->SetSampleDistance(doc_->appearance().sampleDistance);
-  requestRender();
+  if (doc_->previewing())
+    requestInteractiveRender();
+  else
+    requestRender();
 }
 
 void View3D::onCropChanged() {
@@ -220,21 +231,33 @@ void View3D::setAnnotationVisible(bool visible) {
 }
 
 void View3D::renderInteractiveFrame() {
+  renderRequest_.stop();
+  fullRequested_ = false;
+  if (!isVisible()) return;
   vtkRenderWindowInteractor* interactor = window_->GetInteractor();
   window_->SetDesiredUpdateRate(interactor->GetDesiredUpdateRate());
   window_->Render();
   ++frames_;
+  ++interactiveFrames_;
   window_->SetDesiredUpdateRate(interactor->GetStillUpdateRate());
+  refine_.start();  // (re)started: the full frame comes once the drag pauses
 }
 
 void View3D::renderNow() {
   renderRequest_.stop();
+  refine_.stop();
+  fullRequested_ = false;
   if (!isVisible()) return;
   window_->Render();
   ++frames_;
 }
 
 void View3D::requestRender() {
+  fullRequested_ = true;
+  if (!renderRequest_.isActive()) renderRequest_.start();
+}
+
+void View3D::requestInteractiveRender() {
   if (!renderRequest_.isActive()) renderRequest_.start();
 }
 

@@ -57,8 +57,15 @@ class View3D : public QVTKOpenGLNativeWidget {
   // camera (F3D's RequestRender).
   void renderNow();
   void requestRender();
-  // Frames rendered, for tests: each load, preset or edit should add one.
+  // A frame at the interactive quality (a transfer-function drag: the mapper subsamples to the
+  // interactive rate), requested and coalesced as requestRender; when no further request has come for
+  // kRefineAfterMs, a full-quality frame follows. A full request made beside it wins.
+  void requestInteractiveRender();
+  static constexpr int kRefineAfterMs = 300;
+  // Frames rendered, for tests: each load, preset or edit should add one; of them, at the
+  // interactive quality.
   int framesRendered() const { return frames_; }
+  int interactiveFramesRendered() const { return interactiveFrames_; }
   // One frame at the interactive rate (what a mouse drag renders): the mapper subsamples to fit it.
   void renderInteractiveFrame();
 
@@ -76,7 +83,9 @@ class View3D : public QVTKOpenGLNativeWidget {
 
   VolumeDocument* doc_;
   QTimer renderRequest_;  // single shot, 0 ms: the next turn of the event loop
-  int frames_ = 0;
+  QTimer refine_;         // single shot: the full-quality frame after interactive ones
+  bool fullRequested_ = false;  // with renderRequest_ active: a full-quality frame is asked for
+  int frames_ = 0, interactiveFrames_ = 0;
   vtkNew<vtkGenericOpenGLRenderWindow> window_;
   vtkNew<vtkRenderer> renderer_;
   vtkNew<vtkTesseraVolumeMapper> mapper_;

@@ -102,6 +102,12 @@ void VolumeDocument::setTransfer(const transfer::TransferFunction& tf) {
   emit transferChanged();
 }
 
+void VolumeDocument::previewTransfer(const transfer::TransferFunction& tf) {
+  previewing_ = true;
+  setTransfer(tf);
+  previewing_ = false;
+}
+
 void VolumeDocument::setAppearance(const render::Appearance& a) {
   appearance_ = a;
   emit appearanceChanged();

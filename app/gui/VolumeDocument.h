@@ -48,6 +48,11 @@ class VolumeDocument : public QObject {
   // -- classification
   const transfer::TransferFunction& transfer() const { return transfer_; }
   void setTransfer(const transfer::TransferFunction& tf);
+  // The transfer function of an edit still under way (a drag): set as setTransfer does, but
+  // previewing() is true while its transferChanged is emitted, so views may draw it at interactive
+  // quality. The edit's end commits it (editTransfer), which is not a preview.
+  void previewTransfer(const transfer::TransferFunction& tf);
+  bool previewing() const { return previewing_; }
   const render::Appearance& appearance() const { return appearance_; }
   void setAppearance(const render::Appearance& a);
   const QString& presetName() const { return presetName_; }
@@ -88,6 +93,7 @@ class VolumeDocument : public QObject {
   vtkSmartPointer<vtkImageData> image_;
   vtkSmartPointer<vtkMatrix4x4> patientMatrix_;
   transfer::TransferFunction transfer_;
+  bool previewing_ = false;
   render::Appearance appearance_;
   QString presetName_;
   QUndoStack undo_;

@@ -339,6 +339,31 @@ class MainWindowTest : public QObject {
     QTest::qWait(100);
   }
 
+  void aDragPreviewsAtInteractiveQualityThenRefines() {
+    // A transfer-function drag (previewTransfer, as the editor's curve and shift slider send) renders
+    // interactive frames only; once it pauses for View3D::kRefineAfterMs, one full-quality frame follows.
+    View3D* view = window_->view3D();
+    QTest::qWait(50);
+    VolumeDocument* doc = window_->document();
+    const tessera::transfer::TransferFunction original = doc->transfer();
+    const int interactive = view->interactiveFramesRendered();
+    for (int step = 1; step <= 5; ++step) {
+      tessera::transfer::TransferFunction moved = original;
+      for (auto& p : moved.opacity) p.x += 10.0 * step;
+      doc->previewTransfer(moved);
+      doc->previewTransfer(moved);  // two moves before the event loop: one frame
+      QTest::qWait(20);
+    }
+    QCOMPARE(view->interactiveFramesRendered() - interactive, 5);
+    const int afterDrag = view->framesRendered();
+    QTest::qWait(View3D::kRefineAfterMs + 300);
+    QCOMPARE(view->framesRendered() - afterDrag, 1);
+    QCOMPARE(view->interactiveFramesRendered() - interactive, 5);
+    QCOMPARE(view->mapper()->GetLastImageSubsampling(), 1);
+    doc->setTransfer(original);
+    QTest::qWait(50);
+  }
+
   void presetAndUndo() {
     VolumeDocument* doc = window_->document();
     const tessera::transfer::TransferFunction original = doc->transfer();
