@@ -460,11 +460,18 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
       if (!clipToBox(o, d, boxLo, boxHi, t0, t1) || !clipToPlanes(ray.origin, ray.direction, view.clipPlanes, t0, t1))
         continue;
       t1 = std::min(t1, depthLimitAt(view, px, py));
-      if (!sampleRange(t0, t1, dt, first, last)) continue;
+      double shift = 0.0;  // a grazing ray's lattice, shifted onto its segment's midpoint
+      const bool grazing = !sampleRange(t0, t1, dt, first, last);
+      if (grazing) {
+        double tMid = 0.0;
+        if (!grazingSample(t0, t1, dt, tMid, first)) continue;
+        last = first;
+        shift = tMid - double(first) * dt;
+      }
       // The entry point: samples before the first visible node's depth (one sample earlier still) are
       // skipped; a ray whose every sample lies before it needs no state.
       std::int64_t n0 = 0;
-      if (entryPoints) {
+      if (entryPoints && !grazing) {
         n0 = std::max<std::int64_t>(0, std::int64_t(std::floor(double(entryDepth) / dt)) - 1 - first);
         W.counters.skippedByEntryPoint += std::uint64_t(std::min<std::int64_t>(n0, last - first + 1));
       }
@@ -477,7 +484,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
       r.nBase = first;
       r.n = std::int32_t(n0);
       r.nLast = std::int32_t(last - first);
-      r.origin = glm::vec3(o + (double(first) * dt) * d);
+      r.origin = glm::vec3(o + (double(first) * dt + shift) * d);
       r.step = glm::vec3(dt * d);
       if (lit) {
         const glm::dvec3 v = -glm::normalize(ray.direction);

@@ -10,7 +10,11 @@
 //    the ray is further clipped by View::clipPlanes in world space (clipToPlanes) and ends at the
 //    opaque-geometry depth View::depthLimit of its pixel (depthLimitAt): t_n <= limit.
 //  * Sample n of a ray sits at t_n = n * dt from the ray origin; a ray takes the samples with
-//    t_n in [tEnter, tExit] (sampleRange). Skipping never changes which n are taken.
+//    t_n in [tEnter, tExit] (sampleRange). Skipping never changes which n are taken. A ray whose
+//    segment holds no lattice sample - it grazes the box at the volume's silhouette, inside for less
+//    than dt - takes one, at the segment's midpoint, as sample n = round(midpoint / dt) (its depth n dt;
+//    grazingSample): its lattice is shifted onto the midpoint, so the edges of the box are drawn
+//    where VTK's mappers (which sample the entry face) draw them, instead of dashed gaps.
 //  * Reconstruction: trilinear over the cell whose base is clamp(floor(p), 0, dims-2) (so positions on
 //    the last voxel plane interpolate inside the volume); nearest rounds to the closest voxel.
 //  * Gradient at a grid point: central differences in index space with clamped (replicated) borders;
@@ -157,6 +161,19 @@ inline bool sampleRange(double tEnter, double tExit, double dt, std::int64_t& fi
   if (!(l >= f) || f > 9.0e15) return false;
   first = std::int64_t(f);
   last = std::min(std::int64_t(l), first + kMaxSamplesPerRay - 1);
+  return true;
+}
+
+// A grazing ray (RenderContract: sampleRange found no lattice sample in a segment that is not empty):
+// the midpoint of [max(tEnter, 0), tExit] and the lattice index n it is taken as; false when the
+// segment is empty.
+inline bool grazingSample(double tEnter, double tExit, double dt, double& tMid, std::int64_t& n) {
+  tEnter = std::max(tEnter, 0.0);
+  if (!(tExit >= tEnter)) return false;
+  tMid = 0.5 * (tEnter + tExit);
+  const double k = std::round(tMid / dt);
+  if (!(k <= 9.0e15)) return false;
+  n = std::int64_t(k);
   return true;
 }
 

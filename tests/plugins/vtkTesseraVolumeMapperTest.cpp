@@ -242,6 +242,52 @@ TEST(vtkTesseraVolumeMapper, VtkLightsAgreeWithTheVtkMappers) {
   }
 }
 
+// Silhouette pixels (issue 17 item 7): rays that graze the volume's box near its edges are inside it
+// for less than a sample distance. FP and the GPU mapper sample the entry face and light them; a ray
+// that took only lattice samples missed them, leaving dashed gaps along the box's edges (hundreds of
+// pixels on a 68^3 block at 300x300). A grazing ray takes one sample (RenderContract.h: grazingSample):
+// the pixels that both VTK mappers light are lit here too. Measured: 0 of the 46784 pixels both light
+// are background here; 327 were with lattice samples only.
+TEST(vtkTesseraVolumeMapper, SilhouettePixelsAreLitAsVtkLightsThem) {
+  Scene s;
+  s.volume = fixture("constant", {68, 68, 68}, volume::VoxelType::UInt8);
+  s.tf.color = {{0.0, {1.0, 1.0, 1.0}}};
+  s.tf.opacity = {{0.0, 0.5}};
+  s.ap = appearance(false, 1.0);
+  s.view = orbitView(s.volume->geometry(), 33.0, 21.0, false, 300);
+  auto lit = [](const render::Image& img, std::size_t p) {
+    return std::max({img.rgba[p * 4], img.rgba[p * 4 + 1], img.rgba[p * 4 + 2]}) > 2.5f / 255.0f;
+  };
+  VtkScene vt(exactMapper(), s.volume, s.tf, s.ap, s.view);
+  const render::Image ours = vt.renderAndCapture();
+  auto fp = vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New();
+  fp->SetSampleDistance(1.0f);
+  fp->SetAutoAdjustSampleDistances(0);
+  fp->SetImageSampleDistance(1.0f);
+  VtkScene vf(fp, s.volume, s.tf, s.ap, s.view);
+  const render::Image fpImage = vf.renderAndCapture();
+  auto gpu = vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New();
+  gpu->SetAutoAdjustSampleDistances(0);
+  gpu->SetSampleDistance(1.0f);
+  VtkScene vg(gpu, s.volume, s.tf, s.ap, s.view);
+  const render::Image gpuImage = vg.renderAndCapture();
+  std::size_t missed = 0, extra = 0, both = 0;
+  for (std::size_t p = 0; p < ours.rgba.size() / 4; ++p) {
+    const bool vtk = lit(fpImage, p) && lit(gpuImage, p), vtkAny = lit(fpImage, p) || lit(gpuImage, p);
+    both += vtk;
+    missed += vtk && !lit(ours, p);
+    extra += lit(ours, p) && !vtkAny;
+  }
+  saveForInspection(ours, testName() + "-tessera");
+  saveForInspection(fpImage, testName() + "-fixedpoint");
+  saveForInspection(gpuImage, testName() + "-gpu");
+  std::cout << "[ measured ] silhouette: " << both << " pixels lit by FP and GPU, " << missed
+            << " of them background in Tessera; " << extra << " lit by Tessera only\n";
+  EXPECT_GT(both, 10000u);
+  EXPECT_LE(missed, 10u);
+  EXPECT_LE(extra, 50u);
+}
+
 // The camera's whole projection (issue 17 item 11): a view shear (vtkCamera::SetViewShear) follows
 // vtkFixedPointVolumeRayCastMapper as closely as the plain view does, and changes the picture.
 // Measured: sheared, Tessera vs FP 29.4 dB, while vtkGPUVolumeRayCastMapper (VTK 9.1, llvmpipe) vs FP

@@ -349,17 +349,28 @@ template <typename T>
 Pixel renderPixel(const Frame& f, const Sampler<T>& sampler, int x, int y) {
   Pixel px;
   if (!f.box) return px;
-  const render::Ray ray = f.rays.ray(x + 0.5, y + 0.5);
+  const render::Ray rayLattice = f.rays.ray(x + 0.5, y + 0.5);
   // Index space; the parameter t stays the world distance along the (unit) world direction.
-  const dvec3 o = f.geometry->worldToIndex(ray.origin);
-  const dvec3 d = f.worldToIndex * ray.direction;
+  const dvec3 oLattice = f.geometry->worldToIndex(rayLattice.origin);
+  const dvec3 d = f.worldToIndex * rayLattice.direction;
   double tEnter = 0.0, tExit = 0.0;
-  if (!render::clipToBox(o, d, f.lo, f.hi, tEnter, tExit) ||
-      !render::clipToPlanes(ray.origin, ray.direction, f.view->clipPlanes, tEnter, tExit))
+  if (!render::clipToBox(oLattice, d, f.lo, f.hi, tEnter, tExit) ||
+      !render::clipToPlanes(rayLattice.origin, rayLattice.direction, f.view->clipPlanes, tEnter, tExit))
     return px;
   tExit = std::min(tExit, render::depthLimitAt(*f.view, x + 0.5, y + 0.5));
   std::int64_t first = 0, last = -1;
-  if (!render::sampleRange(tEnter, tExit, f.appearance->sampleDistance, first, last)) return px;
+  const double dt = f.appearance->sampleDistance;
+  dvec3 o = oLattice;
+  render::Ray ray = rayLattice;
+  if (!render::sampleRange(tEnter, tExit, dt, first, last)) {
+    // A grazing ray: one sample at the segment's midpoint, taken as lattice sample n.
+    double tMid = 0.0;
+    if (!render::grazingSample(tEnter, tExit, dt, tMid, first)) return px;
+    last = first;
+    const double shift = tMid - double(first) * dt;
+    o += shift * d;
+    ray.origin += shift * ray.direction;
+  }
   switch (f.appearance->blend) {
     case render::BlendMode::Composite: composite(f, sampler, ray, o, d, first, last, px); break;
     case render::BlendMode::Maximum:

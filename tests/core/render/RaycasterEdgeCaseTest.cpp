@@ -167,8 +167,9 @@ TEST(EdgeCases, SampleBudgetPerRayIsCapped) {
 }
 
 // Large single dimensions. A volume one voxel thick along an axis has a voxel-centre box of zero
-// thickness there, so by the contract no ray takes a sample in it: the image is empty (and must not be
-// garbage); two voxels thick, it shows.
+// thickness there: every ray through it grazes the box (RenderContract.h: grazingSample) and takes one
+// sample on the plane, so the slice shows as one step's opacity (and must not be garbage); one voxel
+// thick along two axes, a line no ray meets, nothing shows; two voxels thick, it shows with its depth.
 TEST(EdgeCases, WideFlatAndLongThinVolumes) {
   for (glm::ivec3 d : {glm::ivec3(2048, 2048, 1), glm::ivec3(1, 1, 4096), glm::ivec3(2048, 2048, 2),
                        glm::ivec3(2, 2, 4096), glm::ivec3(4096, 2, 2)}) {
@@ -183,12 +184,16 @@ TEST(EdgeCases, WideFlatAndLongThinVolumes) {
       c.parallelScale = 4.0;
     }
     const std::string what = "dims " + std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z);
-    const bool flat = d.x == 1 || d.y == 1 || d.z == 1;
-    const double alpha = totalAlpha(checkEveryBlendMode(e, what)[0]);
-    if (flat)
+    const int thin = (d.x == 1) + (d.y == 1) + (d.z == 1);
+    const bool flat = thin == 1;
+    const Image img = checkEveryBlendMode(e, what)[0];
+    const double alpha = totalAlpha(img);
+    if (thin == 2)  // a line of voxel centres: no ray meets it
       EXPECT_EQ(alpha, 0.0) << what;
     else
       EXPECT_GT(alpha, 1.0) << what;
+    if (flat)  // one sample of opacity 0.5 per ray at most
+      for (std::size_t i = 3; i < img.rgba.size(); i += 4) EXPECT_LE(img.rgba[i], 0.5f + 1e-6f) << what;
   }
 }
 

@@ -94,9 +94,13 @@ TEST(RaycasterView, ClipPlanesCutTheVolume) {
   const double half = coverage(check(c, "one plane"));
   EXPECT_LT(half, 0.8 * whole);
   EXPECT_GT(half, 0.2 * whole);
-  // Two opposite planes through the same point leave nothing (only the plane itself).
+  // Two opposite planes through the same point leave only the plane itself: each ray through it grazes
+  // a segment of zero length and takes one sample there (RenderContract.h: grazingSample) - a faint
+  // disc, one step's opacity, far below the whole.
   c.view.clipPlanes.push_back({centre, -c.view.clipPlanes[0].normal});
-  EXPECT_LT(coverage(check(c, "opposite planes")), 0.02 * whole);
+  const double plane = coverage(check(c, "opposite planes"));
+  EXPECT_LT(plane, 0.1 * whole);
+  EXPECT_GT(plane, 0.0);
 }
 
 TEST(RaycasterView, DepthLimitStopsRaysLikeAClipPlane) {
