@@ -32,8 +32,9 @@ if(TESSERA_BUILD_TESTS)
     target_link_libraries(gui_${name} PRIVATE tessera_gui Qt5::Test)
     target_compile_definitions(gui_${name} PRIVATE TESSERA_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
                                TESSERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                               TESSERA_DICOM_FIXTURES="${CMAKE_BINARY_DIR}/test-data/dicom-fixtures")
-    add_dependencies(gui_${name} tessera_dicom_fixtures)  # app/CMakeLists.txt
+                               TESSERA_DICOM_FIXTURES="${CMAKE_BINARY_DIR}/test-data/dicom-fixtures"
+                               TESSERA_GUI_BINARY="$<TARGET_FILE:tessera>")
+    add_dependencies(gui_${name} tessera_dicom_fixtures tessera)  # app/CMakeLists.txt; the program itself
     add_test(NAME Gui.${name} COMMAND ${PROJECT_SOURCE_DIR}/tests/plugins/with-xvfb.sh $<TARGET_FILE:gui_${name}>)
     set_tests_properties(Gui.${name} PROPERTIES LABELS gui TIMEOUT 300
                          ENVIRONMENT "QT_QPA_PLATFORM=xcb;TESSERA_TEST_IMAGES=${CMAKE_BINARY_DIR}/gui-test-images")

@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "QVTKOpenGLNativeWidget.h"
+#include "app/gui/CommandLine.h"
 #include "app/gui/MainWindow.h"
 #include "app/gui/Theme.h"
 #include "app/gui/ViewGrid.h"
@@ -64,6 +65,8 @@ int main(int argc, char** argv) {
     return 0;
   }
 
+  // Before QApplication: Qt's X11 session management would take --session FILE for itself.
+  const std::optional<QString> session = tessera::gui::takeSessionArgument(argc, argv);
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication::setAttribute(Qt::AA_EnableHighDpiScaling);
   QApplication::setAttribute(Qt::AA_UseHighDpiPixmaps);
@@ -77,7 +80,7 @@ int main(int argc, char** argv) {
 
   tessera::gui::MainWindow window;
   window.show();
-  if (parser.isSet(options.session)) window.openSession(parser.value(options.session));
+  if (session) window.openSession(*session);
   for (const QString& f : parser.positionalArguments()) window.openPath(f);
   if (parser.isSet(options.preset)) window.applyPresetByName(parser.value(options.preset));
   if (parser.isSet(options.layout))
