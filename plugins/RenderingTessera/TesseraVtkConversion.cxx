@@ -325,6 +325,10 @@ bool needsWholeProjection(vtkCamera* c, bool stereo) {
          !identity(c->GetEyeTransformMatrix());
 }
 
+glm::dmat4 worldToClip(vtkCamera* c, double aspect) {
+  return toGlm(c->GetProjectionTransformMatrix(aspect, -1.0, 1.0)) * toGlm(c->GetModelViewTransformMatrix());
+}
+
 glm::dmat4 toGlm(vtkMatrix4x4* m) {
   glm::dmat4 out(1.0);
   if (!m) return out;

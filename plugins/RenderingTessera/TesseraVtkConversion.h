@@ -62,6 +62,12 @@ render::Camera cameraFrom(vtkCamera* camera, double aspect);
 
 glm::dmat4 toGlm(vtkMatrix4x4* m);
 
+// The camera's world-to-clip matrix as VTK renders with it (projection for the aspect ratio times the
+// model-view): with the render window's stereo on, the current eye's (VTK shears the projection by
+// half the eye angle each way). vtkCamera::GetCompositeProjectionTransformMatrix switches stereo off
+// (it serves picking), so both eyes would see the centre view.
+glm::dmat4 worldToClip(vtkCamera* camera, double aspect);
+
 // The renderer's lights that are switched on, in world space (vtkLight: headlights follow the camera,
 // camera lights through their transform; positional lights with attenuation, a spot below a 90-degree
 // cone), colours times intensity, and the renderer's two-sided lighting. The ambient light is the sum of

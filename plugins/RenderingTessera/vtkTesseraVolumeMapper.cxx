@@ -371,7 +371,7 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
     // What position, focal point, view-up, angle and window centre do not say - view shear, a stereo
     // eye, an off-axis screen, user, model and eye transforms - comes with VTK's whole projection.
     if (plugin::needsWholeProjection(vcam, ren->GetRenderWindow() && ren->GetRenderWindow()->GetStereoRender())) {
-      view.camera.worldToClip = plugin::toGlm(vcam->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0));
+      view.camera.worldToClip = plugin::worldToClip(vcam, aspect);
       view.camera.validate();
     }
     view.width = w;
@@ -420,7 +420,7 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
   } catch (const util::Error& e) {
     return failed(e.what());
   }
-  const glm::dmat4 worldToNdc = plugin::toGlm(vcam->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0));
+  const glm::dmat4 worldToNdc = plugin::worldToClip(vcam, aspect);  // the eye's, in stereo
   vtkRenderWindow* win = ren->GetRenderWindow();
   if (this->IntermixIntersectingGeometry && hasOpaqueGeometry(ren))
     view.depthLimit = I.depthLimits(win, x0, y0, w, h, glm::inverse(worldToNdc), view.camera);

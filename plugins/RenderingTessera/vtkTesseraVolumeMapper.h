@@ -27,6 +27,9 @@
  *   directional or positional with attenuation and spot cone, their colours times intensity, and
  *   the renderer's TwoSidedLighting (the light model of core/render/RenderContract.h; a lone headlight
  *   lights the ambient term white, as vtkGPUVolumeRayCastMapper). Light edits render anew.
+ * - The active camera: parallel or perspective, window centre, the near and far clipping planes, and
+ *   VTK's whole projection where it says more (view shear, off-axis screens, user / model / eye
+ *   transforms, and each stereo eye's own projection when the render window renders stereo).
  * - Opaque geometry: the depth buffer is read before the volume is drawn and every ray stops at it.
  * - Interactive frames: with AutoAdjustImageSubsampling on, the image-subsampling factor is chosen so
  *   that the frame fits the time the renderer allots to the volume, learnt from the frames actually

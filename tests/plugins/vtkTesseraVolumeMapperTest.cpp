@@ -11,6 +11,7 @@
 #include "TesseraVtkConversion.h"
 #include "core/render/RenderContract.h"
 #include "tests/plugins/support/MapperChecks.h"
+#include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkFixedPointVolumeRayCastMapper.h"
 #include "vtkGPUVolumeRayCastMapper.h"
@@ -18,8 +19,11 @@
 #include "vtkLightKit.h"
 #include "vtkMatrix4x4.h"
 #include "vtkPlane.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkSphereSource.h"
 #include "vtkVolume.h"
 
 namespace tessera::testing {
@@ -240,6 +244,93 @@ TEST(vtkTesseraVolumeMapper, VtkLightsAgreeWithTheVtkMappers) {
     }
     std::cout << "\n";
   }
+}
+
+// Stereo (issue 17 item 11): with the render window's stereo rendering on, each eye is drawn with its own
+// projection (VTK shears it by half the eye angle; vtkCamera::GetCompositeProjectionTransformMatrix
+// switches stereo off, so the mapper composes the eye's matrix itself, plugin::worldToClip). A small
+// opaque ball in front of the focal plane shifts between the eyes as VTK's own geometry does. Measured
+// (split viewport 200 x 100, 10-degree eye angle, centroid x of each half): polygonal sphere 2.2 px,
+// Tessera 2.0, FP 4.8; before, Tessera drew the left eye's image for both (0 px).
+TEST(vtkTesseraVolumeMapper, StereoEyesSeeTheirOwnViews) {
+  Scene s;
+  auto ball = std::make_shared<volume::Volume>(*fixture("sphere", {64, 64, 64}, volume::VoxelType::UInt8));
+  {
+    // A ball of radius 5 at (32, 32, 58), near the camera (which looks down -z at the block's centre).
+    auto* v = ball->data<std::uint8_t>();
+    for (int k = 0; k < 64; ++k)
+      for (int j = 0; j < 64; ++j)
+        for (int i = 0; i < 64; ++i) {
+          const double r2 = (i - 32.0) * (i - 32.0) + (j - 32.0) * (j - 32.0) + (k - 58.0) * (k - 58.0);
+          v[(std::size_t(k) * 64 + j) * 64 + i] = r2 <= 25.0 ? 200 : 0;
+        }
+  }
+  s.volume = ball;
+  s.tf.color = {{0.0, {1.0, 1.0, 1.0}}};
+  s.tf.opacity = {{0.0, 0.0}, {100.0, 0.0}, {101.0, 1.0}};
+  s.ap = appearance(false, 0.5);
+  s.view = orbitView(s.volume->geometry(), 0.0, 0.0, false, 100);
+  // Centroid x of the left eye's half minus the right eye's (split viewport, 200 x 100).
+  auto parallax = [&](vtkProp* prop) {
+    auto ren = vtkSmartPointer<vtkRenderer>::New();
+    ren->AddViewProp(prop);
+    auto win = vtkSmartPointer<vtkRenderWindow>::New();
+    win->SetOffScreenRendering(1);
+    win->SetMultiSamples(0);
+    win->SetSize(200, 100);
+    win->AddRenderer(ren);
+    win->SetStereoTypeToSplitViewportHorizontal();
+    win->StereoRenderOn();
+    ren->ResetCamera(0.0, 63.0, 0.0, 63.0, 0.0, 63.0);
+    ren->GetActiveCamera()->SetEyeAngle(10.0);
+    win->Render();
+    const render::Image img = captureWindow(win, 0, 0, 200, 100);
+    double centre[2] = {0.0, 0.0};
+    for (int half = 0; half < 2; ++half) {
+      double sum = 0.0, weighted = 0.0;
+      for (int y = 0; y < 100; ++y)
+        for (int x = 0; x < 100; ++x) {
+          const float* p = img.pixel(half * 100 + x, y);
+          sum += p[0];
+          weighted += p[0] * x;
+        }
+      centre[half] = sum > 0.0 ? weighted / sum : -1.0;
+    }
+    saveForInspection(img, testName() + "-" + prop->GetClassName());
+    return centre[0] - centre[1];
+  };
+  auto volumeWith = [&](vtkVolumeMapper* mapper) {
+    VtkScene vs(mapper, s.volume, s.tf, s.ap, s.view);  // input and property
+    auto volume = vtkSmartPointer<vtkVolume>::New();
+    volume->SetMapper(mapper);
+    volume->SetProperty(vs.volume->GetProperty());
+    return volume;
+  };
+  auto tessera = exactMapper();
+  tessera->SetSampleDistance(0.5f);
+  const double ours = parallax(volumeWith(tessera));
+  auto sphere = vtkSmartPointer<vtkSphereSource>::New();
+  sphere->SetCenter(32.0, 32.0, 58.0);
+  sphere->SetRadius(5.0);
+  sphere->SetThetaResolution(64);
+  sphere->SetPhiResolution(64);
+  auto sphereMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  sphereMapper->SetInputConnection(sphere->GetOutputPort());
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(sphereMapper);
+  actor->GetProperty()->SetAmbient(1.0);
+  actor->GetProperty()->SetDiffuse(0.0);
+  const double geometry = parallax(actor);
+  auto fp = vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New();
+  fp->SetSampleDistance(0.5f);
+  fp->SetAutoAdjustSampleDistances(0);
+  fp->SetImageSampleDistance(1.0f);
+  const double fixedPoint = parallax(volumeWith(fp));
+  std::cout << "[ measured ] stereo parallax (px): polygonal sphere " << geometry << ", Tessera " << ours
+            << ", fixed point " << fixedPoint << "\n";
+  EXPECT_GT(geometry, 1.0) << "the scene has parallax";
+  EXPECT_NEAR(ours, geometry, 0.6);
+  EXPECT_EQ(tessera->GetReusedFrameCount(), 0) << "the right eye is cast, not the left eye's image drawn again";
 }
 
 // Silhouette pixels (issue 17 item 7): rays that graze the volume's box near its edges are inside it
