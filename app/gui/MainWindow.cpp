@@ -132,7 +132,17 @@ void MainWindow::createMenus() {
     if (!key.isEmpty()) a->setShortcut(key);
     connect(a, &QAction::triggered, this, slot);
     actions_ << a;
-    addAction(a);  // shortcuts work while the menu bar is hidden or a view has focus
+    // Shortcuts work while the menu bar is hidden. A bare letter (P, C, M, T) acts only while a view
+    // has focus, so typing elsewhere - a number into the transfer-function panel, a slider - does not
+    // toggle a tool by accident.
+    const bool bareKey = key.count() == 1 && (key[0] & Qt::KeyboardModifierMask) == 0 && (key[0] & ~Qt::KeyboardModifierMask) >= Qt::Key_A &&
+                         (key[0] & ~Qt::KeyboardModifierMask) <= Qt::Key_Z;
+    if (bareKey) {
+      a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+      grid_->addAction(a);
+    } else {
+      addAction(a);
+    }
     return a;
   };
 
@@ -194,7 +204,7 @@ void MainWindow::createMenus() {
   action(view, tr("Remove crop"), QKeySequence("Shift+C"), [this] {
     double b[6];
     doc_->worldBounds(b);
-    doc_->setCropBounds({b[0], b[1], b[2], b[3], b[4], b[5]}, false);
+    doc_->editCrop({b[0], b[1], b[2], b[3], b[4], b[5]}, false, tr("Remove crop"));
   });
   rulerAction_ = action(view, tr("Distance ruler"), QKeySequence("M"), [this] {
     for (SliceView* s : slices_) s->setRulerEnabled(rulerAction_->isChecked());
@@ -241,7 +251,8 @@ void MainWindow::rebuildWindowMenu() {
     for (const WindowPresetDef& w : kCtWindows) {
       auto* a = new QAction(tr("%1 (W %2, L %3)").arg(w.name).arg(w.width).arg(w.centre), this);
       if (*w.shortcut) a->setShortcut(QKeySequence(w.shortcut));
-      connect(a, &QAction::triggered, this, [this, w] { doc_->setWindowLevel(w.width, w.centre); });
+      connect(a, &QAction::triggered, this,
+              [this, w] { doc_->editWindowLevel(w.width, w.centre, tr("Window: %1").arg(tr(w.name))); });
       addAction(a);
       ctWindowActions_ << a;
     }
@@ -253,7 +264,7 @@ void MainWindow::rebuildWindowMenu() {
     for (const loaders::WindowPreset& w : doc_->loaded().windows) {
       const QString name = w.name.empty() ? tr("File preset") : QString::fromStdString(w.name);
       QAction* a = windowMenu_->addAction(tr("%1 (W %2, L %3)").arg(name).arg(w.width).arg(w.centre));
-      connect(a, &QAction::triggered, this, [this, w] { doc_->setWindowLevel(w.width, w.centre); });
+      connect(a, &QAction::triggered, this, [this, w, name] { doc_->editWindowLevel(w.width, w.centre, tr("Window: %1").arg(name)); });
     }
   }
 }

@@ -294,13 +294,14 @@ void SliceView::scroll(int slices) {
 void SliceView::beginWindowLevel() {
   dragWindow_ = doc_->window();
   dragLevel_ = doc_->level();
+  dragStep_ = VolumeDocument::beginDrag();  // the whole drag is one undo step
 }
 
 void SliceView::windowLevelDrag(int dx, int dy) {
   // Right widens the window, up raises the level; the rate scales with the window (fine at narrow
   // windows, fast at wide ones).
   const double rate = std::max(1.0, dragWindow_) / 300.0;
-  doc_->setWindowLevel(dragWindow_ * std::exp(dx / 300.0), dragLevel_ + dy * rate);
+  doc_->editWindowLevel(dragWindow_ * std::exp(dx / 300.0), dragLevel_ + dy * rate, tr("Window / level"), dragStep_);
 }
 
 void SliceView::clickAt(int x, int y) {

@@ -87,6 +87,7 @@ class SliceView : public QVTKOpenGLNativeWidget {
   vtkNew<vtkDistanceWidget> ruler_;
   bool hasVolume_ = false;
   double dragWindow_ = 0.0, dragLevel_ = 0.0;
+  int dragStep_ = 0;  // VolumeDocument::beginDrag of the window / level drag under way
 };
 
 }  // namespace tessera::gui

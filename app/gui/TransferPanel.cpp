@@ -21,6 +21,7 @@ TransferPanel::TransferPanel(VolumeDocument* doc, QWidget* parent) : QWidget(par
   layout->addWidget(editor_, 1);
   auto* row = new QHBoxLayout;
   shade_ = new QCheckBox(tr("Shading"), this);
+  shade_->setObjectName(QStringLiteral("shading"));
   shade_->setChecked(doc_->appearance().shading.enabled);
   blend_ = new QComboBox(this);
   blend_->addItem(tr("Composite"), int(render::BlendMode::Composite));
@@ -40,11 +41,22 @@ TransferPanel::TransferPanel(VolumeDocument* doc, QWidget* parent) : QWidget(par
   });
   connect(editor_, &TransferFunctionEditor::edited, this,
           [this](const transfer::TransferFunction& before, const transfer::TransferFunction& after, const QString& what) {
+            if (!presetPending_) {
+              doc_->editTransfer(before, after, what);
+              return;
+            }
+            // A preset: its curve and its shading / blend are one undo step.
+            doc_->undoStack()->beginMacro(what);
             doc_->editTransfer(before, after, what);
+            doc_->editAppearance(*presetPending_, what);
+            doc_->undoStack()->endMacro();
+            presetPending_.reset();
           });
   connect(editor_, &TransferFunctionEditor::presetApplied, this, &TransferPanel::onPreset);
-  connect(shade_, &QCheckBox::toggled, this, &TransferPanel::pushAppearance);
-  connect(blend_, qOverload<int>(&QComboBox::currentIndexChanged), this, &TransferPanel::pushAppearance);
+  connect(shade_, &QCheckBox::toggled, this,
+          [this](bool on) { pushAppearance(on ? tr("Shading on") : tr("Shading off")); });
+  connect(blend_, qOverload<int>(&QComboBox::currentIndexChanged), this,
+          [this] { pushAppearance(tr("Blend: %1").arg(blend_->currentText())); });
   connect(doc_, &VolumeDocument::volumeChanged, this, &TransferPanel::onVolume);
   connect(doc_, &VolumeDocument::transferChanged, this, &TransferPanel::onDocumentTransfer);
   connect(doc_, &VolumeDocument::appearanceChanged, this, &TransferPanel::onDocumentAppearance);
@@ -58,12 +70,22 @@ QStringList TransferPanel::presetIds() const {
   return ids;
 }
 
-void TransferPanel::onPreset(const Preset& preset) {
-  doc_->setPresetName(preset.id());
+render::Appearance TransferPanel::presetAppearance(const Preset& preset) const {
   render::Appearance a = doc_->appearance();
   if (preset.shading) a.shading = *preset.shading;
   if (preset.blend) a.blend = *preset.blend;
-  doc_->setAppearance(a);
+  return a;
+}
+
+void TransferPanel::onPreset(const Preset& preset) {
+  // Announced before the editor commits the preset's curve: the shading and blend join that step
+  // (edited, above), or stand alone when the curve is already the preset's (no step is made for it).
+  doc_->setPresetName(preset.id());
+  if (preset.transfer == doc_->transfer()) {
+    if (!(presetAppearance(preset) == doc_->appearance())) doc_->editAppearance(presetAppearance(preset), preset.name);
+  } else {
+    presetPending_ = presetAppearance(preset);
+  }
 }
 
 void TransferPanel::onVolume() {
@@ -83,11 +105,11 @@ void TransferPanel::onDocumentAppearance() {
   editor_->setAppearance(a);
 }
 
-void TransferPanel::pushAppearance() {
+void TransferPanel::pushAppearance(const QString& what) {
   render::Appearance a = doc_->appearance();
   a.shading.enabled = shade_->isChecked();
   a.blend = render::BlendMode(blend_->currentData().toInt());
-  doc_->setAppearance(a);
+  doc_->editAppearance(a, what);
 }
 
 }  // namespace tessera::gui

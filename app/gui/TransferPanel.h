@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: MIT
 #pragma once
+#include <optional>
 // The transfer-function dock: the editor (histogram, opacity and gradient-opacity curves, colour map,
 // shift, presets) and the rendering controls (shading, blend mode). Each finished edit becomes one undo
 // step on the document; live drags re-classify the views without one.
 #include <QWidget>
+
+#include "core/render/RenderSettings.h"
 
 class QCheckBox;
 class QComboBox;
@@ -28,13 +31,15 @@ class TransferPanel : public QWidget {
   void onVolume();
   void onDocumentTransfer();
   void onDocumentAppearance();
-  void pushAppearance();
+  void pushAppearance(const QString& what);
+  render::Appearance presetAppearance(const Preset& preset) const;
 
   VolumeDocument* doc_;
   TransferFunctionEditor* editor_;
   QCheckBox* shade_;
   QComboBox* blend_;
   bool previewing_ = false;  // the document's change came from our own live preview
+  std::optional<render::Appearance> presetPending_;  // a preset's shading / blend, undone with its curve
 };
 
 }  // namespace tessera::gui

@@ -88,6 +88,12 @@ View3D::View3D(VolumeDocument* doc, QWidget* parent) : QVTKOpenGLNativeWidget(pa
   onBox->SetCallback([](vtkObject*, unsigned long, void* self, void*) { static_cast<View3D*>(self)->cropFromWidget(); });
   box_->AddObserver(vtkCommand::InteractionEvent, onBox);
   box_->AddObserver(vtkCommand::EndInteractionEvent, onBox);
+  vtkNew<vtkCallbackCommand> onBoxStart;
+  onBoxStart->SetClientData(this);
+  onBoxStart->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+    static_cast<View3D*>(self)->cropDrag_ = VolumeDocument::beginDrag();  // one undo step per drag
+  });
+  box_->AddObserver(vtkCommand::StartInteractionEvent, onBoxStart);
 
   vtkNew<vtkCallbackCommand> onRender;
   onRender->SetClientData(this);
@@ -163,8 +169,12 @@ void View3D::onCropChanged() {
       mapper_->AddClippingPlane(plane);
     }
   }
-  if (!planes.empty() && !box_->GetEnabled()) {
-    const auto& c = doc_->cropBounds();
+  // The box follows the document (an undo, a session, removing the crop) unless it is what moved.
+  const auto& c = doc_->cropBounds();
+  const double* shown = vtkBoxRepresentation::SafeDownCast(box_->GetRepresentation())->GetBounds();
+  bool same = true;
+  for (int i = 0; i < 6; ++i) same = same && std::abs(shown[i] - c[i]) <= 1e-9 * (1.0 + std::abs(c[i]));
+  if (!same) {
     double b[6] = {c[0], c[1], c[2], c[3], c[4], c[5]};
     box_->GetRepresentation()->PlaceWidget(b);
   }
@@ -174,7 +184,7 @@ void View3D::onCropChanged() {
 void View3D::cropFromWidget() {
   auto* rep = vtkBoxRepresentation::SafeDownCast(box_->GetRepresentation());
   const double* b = rep->GetBounds();
-  doc_->setCropBounds({b[0], b[1], b[2], b[3], b[4], b[5]}, true);
+  doc_->editCrop({b[0], b[1], b[2], b[3], b[4], b[5]}, true, tr("Crop box"), cropDrag_);
 }
 
 void View3D::resetView() {

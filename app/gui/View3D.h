@@ -95,6 +95,7 @@ class View3D : public QVTKOpenGLNativeWidget {
   vtkNew<vtkOrientationMarkerWidget> marker_;
   vtkNew<vtkCornerAnnotation> annotation_;
   bool hasVolume_ = false;
+  int cropDrag_ = 0;  // VolumeDocument::beginDrag of the crop-box drag under way
 };
 
 }  // namespace tessera::gui

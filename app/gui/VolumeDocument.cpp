@@ -4,6 +4,7 @@
 
 #include <QUndoCommand>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "app/gui/VtkBridge.h"
@@ -26,7 +27,61 @@ class TransferEdit : public QUndoCommand {
   transfer::TransferFunction before_, after_;
 };
 
+// One view setting replaced: apply(before) / apply(after). Consecutive steps of the same kind and the
+// same drag merge (QUndoStack asks mergeWith for equal ids).
+template <typename T>
+class SettingEdit : public QUndoCommand {
+ public:
+  SettingEdit(std::function<void(const T&)> apply, T before, T after, const QString& what, int kind, int drag)
+      : QUndoCommand(what), apply_(std::move(apply)), before_(std::move(before)), after_(std::move(after)),
+        kind_(kind), drag_(drag) {}
+  void undo() override { apply_(before_); }
+  void redo() override { apply_(after_); }
+  int id() const override { return drag_ == 0 ? -1 : kind_; }
+  bool mergeWith(const QUndoCommand* other) override {
+    const auto* o = dynamic_cast<const SettingEdit*>(other);
+    if (!o || o->kind_ != kind_ || o->drag_ != drag_) return false;
+    after_ = o->after_;
+    return true;
+  }
+
+ private:
+  std::function<void(const T&)> apply_;
+  T before_, after_;
+  int kind_, drag_;
+};
+
+enum SettingKind { kAppearanceEdit = 1, kWindowLevelEdit, kCropEdit };
+
+struct WindowLevel {
+  double window, level;
+};
+struct Crop {
+  std::array<double, 6> bounds;
+  bool enabled;
+};
+
 }  // namespace
+
+int VolumeDocument::beginDrag() {
+  static int drags = 0;
+  return ++drags;
+}
+
+void VolumeDocument::editAppearance(const render::Appearance& after, const QString& what) {
+  undo_.push(new SettingEdit<render::Appearance>([this](const render::Appearance& a) { setAppearance(a); },
+                                                  appearance_, after, what, kAppearanceEdit, 0));
+}
+
+void VolumeDocument::editWindowLevel(double window, double level, const QString& what, int drag) {
+  undo_.push(new SettingEdit<WindowLevel>([this](const WindowLevel& w) { setWindowLevel(w.window, w.level); },
+                                          {window_, level_}, {window, level}, what, kWindowLevelEdit, drag));
+}
+
+void VolumeDocument::editCrop(const std::array<double, 6>& bounds, bool enabled, const QString& what, int drag) {
+  undo_.push(new SettingEdit<Crop>([this](const Crop& c) { setCropBounds(c.bounds, c.enabled); },
+                                   {cropBounds_, cropEnabled_}, {bounds, enabled}, what, kCropEdit, drag));
+}
 
 VolumeDocument::VolumeDocument(QObject* parent) : QObject(parent) {
   appearance_.shading.enabled = true;

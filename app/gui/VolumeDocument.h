@@ -60,6 +60,13 @@ class VolumeDocument : public QObject {
   // Replaces the transfer function as one undoable step named `what` (redo applies it now).
   void editTransfer(const transfer::TransferFunction& before, const transfer::TransferFunction& after,
                     const QString& what);
+  // The view settings as undoable steps too (Ctrl+Z undoes the last change, whatever it was): shading
+  // and blend; window / level; the crop box. Steps that share a drag (`drag`: a number that a new drag
+  // changes, beginDrag) merge into one; drag 0 never merges.
+  void editAppearance(const render::Appearance& after, const QString& what);
+  void editWindowLevel(double window, double level, const QString& what, int drag = 0);
+  void editCrop(const std::array<double, 6>& bounds, bool enabled, const QString& what, int drag = 0);
+  static int beginDrag();
   QUndoStack* undoStack() { return &undo_; }
 
   // -- slice views

@@ -34,6 +34,8 @@ struct Shading {
   double diffuse = 0.7;
   double specular = 0.2;
   double specularPower = 10.0;
+
+  bool operator==(const Shading&) const = default;
 };
 
 // Cropping in voxel index coordinates. The planes min and max split each axis into three parts (below
@@ -66,6 +68,7 @@ struct Appearance {
   std::vector<double> isoValues;
 
   void validate() const;
+  bool operator==(const Appearance&) const = default;
 };
 
 // A half-space in world coordinates: samples with dot(normal, x - point) >= 0 are kept (VTK's

@@ -3,6 +3,7 @@
 // --session=FILE) restores the session - Qt's X11 session management used to take the option for
 // itself, so the program opened empty - and takeSessionArgument leaves every other argument alone.
 #include <QApplication>
+#include <QDir>
 #include <QImage>
 #include <QProcess>
 #include <QSurfaceFormat>
@@ -82,7 +83,10 @@ class CommandLineTest : public QObject {
       tessera.start(QStringLiteral(TESSERA_GUI_BINARY), args + QStringList{"--screenshot", png});
       if (!tessera.waitForFinished(120000)) tessera.kill();
       [&] { QCOMPARE(tessera.exitCode(), 0); }();
-      return QImage(png);
+      const QImage image(png);
+      const QString inspect = qEnvironmentVariable("TESSERA_TEST_IMAGES");
+      if (!inspect.isEmpty() && QDir().mkpath(inspect)) image.save(inspect + "/CommandLineTest-" + name);
+      return image;
     };
     const QImage empty = screenshot({}, "empty.png");
     const QImage spaced = screenshot({"--session", session}, "spaced.png");

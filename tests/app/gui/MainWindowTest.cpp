@@ -3,6 +3,8 @@
 // cancelled load, window / level by mouse, the linked crosshair, orientation letters, layouts,
 // presets and undo, and a session saved and restored to the same image.
 #include <QAction>
+#include <QSlider>
+#include <QCheckBox>
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QProgressDialog>
@@ -234,6 +236,29 @@ class MainWindowTest : public QObject {
     QCOMPARE(window_->document()->level(), -600.0);
   }
 
+  void bareLetterShortcutsActOnlyInTheViews() {
+    // P, C, M, T (issue 18 item 11): typed while the transfer-function panel has focus they do nothing;
+    // with a view focused they toggle their tool.
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+    QAction* crop = nullptr;
+    for (QAction* a : window_->findChildren<QAction*>())
+      if (a->shortcut() == QKeySequence("C")) crop = a;
+    QVERIFY(crop);
+    const bool before = crop->isChecked();
+    auto* slider = window_->transferPanel()->findChild<QSlider*>(QStringLiteral("shift"));
+    QVERIFY(slider);
+    slider->setFocus();
+    QTest::keyClick(slider, Qt::Key_C);
+    QCOMPARE(crop->isChecked(), before);
+    SliceView* axial = window_->sliceView(0);
+    axial->setFocus();
+    QTest::keyClick(axial, Qt::Key_C);
+    QCOMPARE(crop->isChecked(), !before);
+    QTest::keyClick(axial, Qt::Key_C);
+    QCOMPARE(crop->isChecked(), before);
+  }
+
   void windowLevelFollowsTheMouse() {
     SliceView* axial = window_->sliceView(0);
     const double w0 = window_->document()->window(), l0 = window_->document()->level();
@@ -361,6 +386,59 @@ class MainWindowTest : public QObject {
     QCOMPARE(view->interactiveFramesRendered() - interactive, 5);
     QCOMPARE(view->mapper()->GetLastImageSubsampling(), 1);
     doc->setTransfer(original);
+    QTest::qWait(50);
+  }
+
+  void viewSettingsAreUndoneInOrder() {
+    // Ctrl+Z undoes the last change whatever it was (issue 18 item 11): shading, blend, window / level
+    // and the crop box are steps of their own; a drag is one step; a preset's curve and its blend are one.
+    VolumeDocument* doc = window_->document();
+    QUndoStack* undo = doc->undoStack();
+    const tessera::transfer::TransferFunction original = doc->transfer();
+    const tessera::render::Appearance look = doc->appearance();
+    tessera::transfer::TransferFunction edited = original;
+    edited.opacity.push_back({2950.0, 1.0});
+    doc->editTransfer(original, edited, "curve");
+    auto* shading = window_->transferPanel()->findChild<QCheckBox*>(QStringLiteral("shading"));
+    QVERIFY(shading);
+    shading->setChecked(!look.shading.enabled);
+    QCOMPARE(doc->appearance().shading.enabled, !look.shading.enabled);
+    undo->undo();  // the shading, not the older curve edit
+    QCOMPARE(doc->appearance().shading.enabled, look.shading.enabled);
+    QVERIFY(doc->transfer() == edited);
+    undo->undo();
+    QVERIFY(doc->transfer() == original);
+
+    const double w0 = doc->window(), l0 = doc->level();
+    const int drag = VolumeDocument::beginDrag();
+    for (int i = 1; i <= 5; ++i) doc->editWindowLevel(w0 + 10 * i, l0 - i, "W/L", drag);
+    QCOMPARE(doc->window(), w0 + 50);
+    doc->editWindowLevel(400, 40, "Soft tissue");  // a preset: a step of its own
+    undo->undo();
+    QCOMPARE(doc->window(), w0 + 50);
+    undo->undo();  // the whole drag at once
+    QCOMPARE(doc->window(), w0);
+    QCOMPARE(doc->level(), l0);
+
+    const std::array<double, 6> whole = doc->cropBounds();
+    std::array<double, 6> box = whole;
+    box[1] = 0.5 * (whole[0] + whole[1]);
+    doc->editCrop(box, true, "crop");
+    QVERIFY(doc->cropEnabled());
+    undo->undo();
+    QVERIFY(!doc->cropEnabled());
+    QVERIFY(doc->cropBounds() == whole);
+
+    QVERIFY(window_->transferPanel()->applyPreset("ct-mip"));
+    QCOMPARE(doc->appearance().blend, tessera::render::BlendMode::Maximum);
+    const tessera::transfer::TransferFunction mip = doc->transfer();
+    undo->undo();  // the preset's curve and blend together
+    QVERIFY(doc->transfer() == original);
+    QCOMPARE(doc->appearance().blend, look.blend);
+    undo->redo();
+    QVERIFY(doc->transfer() == mip);
+    QCOMPARE(doc->appearance().blend, tessera::render::BlendMode::Maximum);
+    undo->undo();
     QTest::qWait(50);
   }
 
