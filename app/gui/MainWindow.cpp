@@ -511,6 +511,7 @@ bool MainWindow::saveSessionTo(const QString& path) {
   if (!doc_->hasVolume()) return false;
   try {
     saveSession(path, currentState());
+    doc_->undoStack()->setClean();  // nothing unsaved to ask about on quit
     statusBar()->showMessage(tr("Session saved to %1").arg(path), 8000);
     return true;
   } catch (const util::Error& e) {
@@ -552,12 +553,16 @@ void MainWindow::openScene(const QString& path) {
   }
 }
 
-void MainWindow::saveSessionDialog() {
+QString MainWindow::askSessionPath() {
   QString path = QFileDialog::getSaveFileName(this, tr("Save session"), QSettings().value("lastFolder").toString(),
                                               tr("Tessera sessions (*.tessera-session)"));
-  if (path.isEmpty()) return;
-  if (!path.endsWith(".tessera-session")) path += ".tessera-session";
-  saveSessionTo(path);
+  if (!path.isEmpty() && !path.endsWith(".tessera-session")) path += ".tessera-session";
+  return path;
+}
+
+bool MainWindow::saveSessionDialog() {
+  const QString path = askSessionPath();
+  return !path.isEmpty() && saveSessionTo(path);
 }
 
 void MainWindow::openSessionDialog() {
@@ -578,6 +583,26 @@ void MainWindow::autosaveNow() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+  // Unsaved work - an edit since the load, the last session opened or saved (the undo stack is clean
+  // at each) - is offered to be saved first. A test (TESSERA_NO_DIALOGS) has no one to answer.
+  if (doc_->hasVolume() && !doc_->undoStack()->isClean() && !qEnvironmentVariableIsSet("TESSERA_NO_DIALOGS")) {
+    QMessageBox ask(QMessageBox::Question, tr("Save the session?"),
+                    tr("The transfer function, window / level, shading or crop of %1 changed since it was "
+                       "opened or last saved.")
+                        .arg(doc_->title()),
+                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+    ask.setInformativeText(tr("Save them as a session before closing?"));
+    ask.setDefaultButton(QMessageBox::Save);
+    const int answer = ask.exec();
+    if (answer == QMessageBox::Cancel) {
+      event->ignore();
+      return;
+    }
+    if (answer == QMessageBox::Save && !saveSessionDialog()) {  // not saved: not closed either
+      event->ignore();
+      return;
+    }
+  }
   // A normal exit: nothing to restore next time.
   QFile::remove(autosavePath_);
   event->accept();

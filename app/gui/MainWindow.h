@@ -90,7 +90,8 @@ class MainWindow : public QMainWindow {
   void openFolderDialog();
   void openRawDialog();
   void openStackDialog();
-  void saveSessionDialog();
+  bool saveSessionDialog();  // false: cancelled or failed
+  QString askSessionPath();   // empty: cancelled
   void openSessionDialog();
   void markDirty() { dirty_ = true; }
 

@@ -3,6 +3,7 @@
 // cancelled load, window / level by mouse, the linked crosshair, orientation letters, layouts,
 // presets and undo, and a session saved and restored to the same image.
 #include <QAction>
+#include <QMessageBox>
 #include <QSlider>
 #include <QCheckBox>
 #include <QApplication>
@@ -440,6 +441,35 @@ class MainWindowTest : public QObject {
     QCOMPARE(doc->appearance().blend, tessera::render::BlendMode::Maximum);
     undo->undo();
     QTest::qWait(50);
+  }
+
+  void closingAsksToSaveUnsavedWork() {
+    // Quit asked nothing (issue 18 item 11): now a change since the load or the last save is offered to be
+    // saved - Cancel keeps the window, Discard closes; with nothing changed, or just saved, it closes at once.
+    MainWindow w(false);
+    w.setAutosavePath(dir_.filePath("closing-autosave.tessera-session"));
+    w.show();
+    w.openPath(kData + "/ct-lung-nrrd/lung1_image.nrrd");
+    QVERIFY(w.document()->hasVolume());
+    qunsetenv("TESSERA_NO_DIALOGS");  // this test answers the question itself
+    auto answer = [](QMessageBox::StandardButton button) {
+      QTimer::singleShot(300, [button] {
+        if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) box->button(button)->click();
+      });
+    };
+    QVERIFY(w.close());  // nothing changed since the load
+    w.show();
+    w.document()->editWindowLevel(400, 40, "W/L");
+    answer(QMessageBox::Cancel);
+    QVERIFY(!w.close());
+    QVERIFY(w.isVisible());
+    QVERIFY(w.saveSessionTo(dir_.filePath("closing.tessera-session")));
+    QVERIFY(w.close());  // just saved
+    w.show();
+    w.document()->editWindowLevel(500, 50, "W/L");
+    answer(QMessageBox::Discard);
+    QVERIFY(w.close());
+    qputenv("TESSERA_NO_DIALOGS", "1");
   }
 
   void presetAndUndo() {
