@@ -456,9 +456,12 @@ void MainWindow::onHover(const glm::dvec3& w, double value) {
                                                .arg(units));
 }
 
-void MainWindow::onFrame(double ms, int subsampling) {
-  frameLabel_->setText(tr("%1 ms (%2 fps)").arg(ms, 0, 'f', 1).arg(ms > 0 ? 1000.0 / ms : 0.0, 0, 'f', 0));
-  qualityLabel_->setText(subsampling > 1 ? tr("interactive 1/%1").arg(subsampling) : tr("full quality"));
+void MainWindow::onFrame(const FrameTiming& t) {
+  // The frame as the screen got it; the raycast is part of it; a rate only while frames keep coming.
+  QString text = tr("frame %1 ms (raycast %2 ms)").arg(t.windowMs, 0, 'f', 0).arg(t.raycastMs, 0, 'f', 0);
+  if (t.framesPerSecond > 0.0) text += tr(", %1 fps shown").arg(t.framesPerSecond, 0, 'f', 1);
+  frameLabel_->setText(text);
+  qualityLabel_->setText(t.subsampling > 1 ? tr("interactive 1/%1").arg(t.subsampling) : tr("full quality"));
 }
 
 // ---- sessions ------------------------------------------------------------------------------------

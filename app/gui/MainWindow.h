@@ -28,6 +28,7 @@ namespace tessera::gui {
 class LoadController;
 class SliceView;
 class View3D;
+struct FrameTiming;
 class ViewGrid;
 class VolumeDocument;
 class TransferPanel;
@@ -79,7 +80,7 @@ class MainWindow : public QMainWindow {
                 std::shared_ptr<const render::PreparedVolume> prepared);
   void onFailed(const QString& message);
   void onHover(const glm::dvec3& world, double value);
-  void onFrame(double ms, int subsampling);
+  void onFrame(const FrameTiming& timing);
   void addRecent(const QString& path);
   void rebuildRecentMenu();
   void rebuildWindowMenu();

@@ -38,6 +38,7 @@ View3D::View3D(VolumeDocument* doc, QWidget* parent) : QVTKOpenGLNativeWidget(pa
   volume_->SetProperty(property_);
   mapper_->SetBlendModeToComposite();
   mapper_->SetAverageIntensityModeToClassifiedMean();  // the application's X-ray: the mean through the colour map
+  sinceStart_.start();
   renderRequest_.setSingleShot(true);
   renderRequest_.setInterval(0);
   connect(&renderRequest_, &QTimer::timeout, this, [this] {
@@ -95,13 +96,30 @@ View3D::View3D(VolumeDocument* doc, QWidget* parent) : QVTKOpenGLNativeWidget(pa
   });
   box_->AddObserver(vtkCommand::StartInteractionEvent, onBoxStart);
 
+  // What reaches the screen (issue 18 item 10): the whole window's render, not only the raycast, and
+  // how many frames the last second showed.
   vtkNew<vtkCallbackCommand> onRender;
   onRender->SetClientData(this);
-  onRender->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+  onRender->SetCallback([](vtkObject*, unsigned long event, void* self, void*) {
     auto* v = static_cast<View3D*>(self);
-    if (v->hasVolume_) emit v->frameRendered(v->mapper_->GetLastFrameMs(), v->mapper_->GetLastImageSubsampling());
+    if (event == vtkCommand::StartEvent) {
+      v->frameClock_.start();
+      return;
+    }
+    if (!v->hasVolume_ || !v->frameClock_.isValid()) return;
+    FrameTiming t;
+    t.raycastMs = v->mapper_->GetLastFrameMs();
+    t.windowMs = double(v->frameClock_.nsecsElapsed()) / 1e6;
+    t.subsampling = v->mapper_->GetLastImageSubsampling();
+    const qint64 now = v->sinceStart_.elapsed();
+    v->shown_.push_back(now);
+    while (!v->shown_.empty() && v->shown_.front() < now - 1000) v->shown_.pop_front();
+    if (v->shown_.size() >= 3 && v->shown_.back() > v->shown_.front())
+      t.framesPerSecond = 1000.0 * double(v->shown_.size() - 1) / double(v->shown_.back() - v->shown_.front());
+    emit v->frameRendered(t);
   });
-  renderer_->AddObserver(vtkCommand::EndEvent, onRender);
+  window_->AddObserver(vtkCommand::StartEvent, onRender);
+  window_->AddObserver(vtkCommand::EndEvent, onRender);
 
   connect(doc_, &VolumeDocument::volumeChanged, this, &View3D::onVolumeChanged);
   connect(doc_, &VolumeDocument::transferChanged, this, &View3D::onTransferChanged);

@@ -5,10 +5,12 @@
 // 15 frames a second and the mapper subsamples the image to keep that rate; when it stops, a full
 // frame follows. Standard patient views, parallel / perspective, an orientation cube (L/R, A/P, S/I),
 // a crop box (six world-space clip planes) and an overlay with the patient line and the frame time.
+#include <QElapsedTimer>
 #include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
 
 #include <array>
+#include <deque>
 #include <string>
 
 #include "core/volume/Geometry.h"
@@ -31,6 +33,13 @@ struct Camera;
 namespace tessera::gui {
 
 class VolumeDocument;
+
+// One frame as it reached the screen: the whole window's render and, of it, the raycast; frames shown
+// per second over the last second (0 when fewer than 3 frames came in it: a still frame has no rate).
+struct FrameTiming {
+  double windowMs = 0.0, raycastMs = 0.0, framesPerSecond = 0.0;
+  int subsampling = 1;
+};
 
 class View3D : public QVTKOpenGLNativeWidget {
   Q_OBJECT
@@ -73,7 +82,7 @@ class View3D : public QVTKOpenGLNativeWidget {
   vtkRenderer* renderer() const { return renderer_; }
 
  signals:
-  void frameRendered(double ms, int subsampling);
+  void frameRendered(const tessera::gui::FrameTiming& timing);
 
  private:
   void onVolumeChanged();
@@ -96,6 +105,8 @@ class View3D : public QVTKOpenGLNativeWidget {
   vtkNew<vtkCornerAnnotation> annotation_;
   bool hasVolume_ = false;
   int cropDrag_ = 0;  // VolumeDocument::beginDrag of the crop-box drag under way
+  QElapsedTimer frameClock_, sinceStart_;
+  std::deque<qint64> shown_;  // when the frames of the last second ended (ms since sinceStart_)
 };
 
 }  // namespace tessera::gui

@@ -209,6 +209,19 @@ class MainWindowTest : public QObject {
     }
     std::sort(ms.begin(), ms.end());
     const double median = ms[ms.size() / 2];
+    // What the status bar says is what reached the screen (issue 18 item 10): the whole window's frame,
+    // at least the raycast, and a rate while frames keep coming.
+    FrameTiming last;
+    const auto link = connect(view, &View3D::frameRendered, this, [&](const FrameTiming& t) { last = t; });
+    for (int i = 0; i < 4; ++i) {
+      view->renderer()->GetActiveCamera()->Azimuth(5.0);
+      view->renderInteractiveFrame();
+    }
+    disconnect(link);
+    QVERIFY(last.windowMs >= last.raycastMs);
+    QVERIFY(last.raycastMs > 0.0);
+    QVERIFY(last.framesPerSecond > 0.0);
+    QVERIFY(last.framesPerSecond < 2000.0 / last.windowMs);  // no faster than the frames allow
     view->renderNow();
     qInfo() << "interactive frames (" << view->width() << "x" << view->height() << "): median" << median << "ms, max"
             << ms.back() << "ms, subsampling up to" << subsampling << "; still frame"
