@@ -86,4 +86,31 @@ for setup in (lambda: mapper.SetBlendModeToAdditive(), lambda: mapper.SetBlendMo
     print(f"blend {mapper.GetBlendMode()} cropping {mapper.GetCropping()}: {drawn} pixels drawn, "
           f"error '{mapper.GetLastError()}'")
     ok = ok and drawn > 96 * 96 // 20 and mapper.GetLastError() == ""
+
+# The renderer's lights, from Python: a red scene light from the side instead of the headlight tints the
+# picture red (the engine lights with VTK's lights, not a white headlight of its own).
+from vtkmodules.vtkRenderingCore import vtkLight
+mapper.CroppingOff()
+mapper.SetBlendModeToComposite()
+
+
+def red_and_green():
+    renderer.GetActiveCamera().Azimuth(5.0)
+    window.Render()
+    window.GetRGBACharPixelData(0, 0, 95, 95, 0, pixels)
+    return (sum(pixels.GetValue(4 * p) for p in range(96 * 96)),
+            sum(pixels.GetValue(4 * p + 1) for p in range(96 * 96)))
+
+
+white_red, white_green = red_and_green()  # the headlight
+light = vtkLight()
+light.SetLightTypeToSceneLight()
+light.SetPosition(400.0, 100.0, 300.0)
+light.SetFocalPoint(32.0, 32.0, 32.0)
+light.SetColor(1.0, 0.1, 0.1)
+renderer.AddLight(light)
+red, green = red_and_green()
+print(f"headlight: red / green {white_red / max(white_green, 1):.2f}; red scene light: {red / max(green, 1):.2f}, "
+      f"error '{mapper.GetLastError()}'")
+ok = ok and red / max(green, 1) > 1.3 * white_red / max(white_green, 1) and mapper.GetLastError() == ""
 sys.exit(0 if ok else 1)
