@@ -54,10 +54,7 @@ TEST(vtkTesseraVolumeMapper, CloserToTheReferenceThanTheFixedPointMapper) {
   s.volume = withIdentityDirection(*s.volume);
   const render::Image ref = reference(s);
   VtkScene ours(exactMapper(), s.volume, s.tf, s.ap, s.view);
-  auto fp = vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New();
-  fp->SetSampleDistance(1.0f);
-  fp->SetAutoAdjustSampleDistances(0);
-  fp->SetImageSampleDistance(1.0f);
+  auto fp = fixedPointMapper(1.0f);
   VtkScene theirs(fp, s.volume, s.tf, s.ap, s.view);
   const render::Image oursImage = ours.renderAndCapture();
   saveForInspection(oursImage, testName() + "-tessera");
@@ -229,10 +226,7 @@ TEST(vtkTesseraVolumeMapper, VtkLightsAgreeWithTheVtkMappers) {
     std::cout << "[ measured ] " << c.name << ": Tessera vs GPU " << againstGpu << " dB";
     EXPECT_GT(againstGpu, 26.0) << c.name;
     if (c.fixedPoint) {
-      auto fp = vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New();
-      fp->SetSampleDistance(float(s.ap.sampleDistance));
-      fp->SetAutoAdjustSampleDistances(0);
-      fp->SetImageSampleDistance(1.0f);
+      auto fp = fixedPointMapper(float(s.ap.sampleDistance));
       VtkScene vf(fp, s.volume, s.tf, s.ap, s.view);
       c.lights(vf.renderer);
       const render::Image fpImage = vf.renderAndCapture();
@@ -321,10 +315,7 @@ TEST(vtkTesseraVolumeMapper, StereoEyesSeeTheirOwnViews) {
   actor->GetProperty()->SetAmbient(1.0);
   actor->GetProperty()->SetDiffuse(0.0);
   const double geometry = parallax(actor);
-  auto fp = vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New();
-  fp->SetSampleDistance(0.5f);
-  fp->SetAutoAdjustSampleDistances(0);
-  fp->SetImageSampleDistance(1.0f);
+  auto fp = fixedPointMapper(0.5f);
   const double fixedPoint = parallax(volumeWith(fp));
   std::cout << "[ measured ] stereo parallax (px): polygonal sphere " << geometry << ", Tessera " << ours
             << ", fixed point " << fixedPoint << "\n";
@@ -351,10 +342,7 @@ TEST(vtkTesseraVolumeMapper, SilhouettePixelsAreLitAsVtkLightsThem) {
   };
   VtkScene vt(exactMapper(), s.volume, s.tf, s.ap, s.view);
   const render::Image ours = vt.renderAndCapture();
-  auto fp = vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New();
-  fp->SetSampleDistance(1.0f);
-  fp->SetAutoAdjustSampleDistances(0);
-  fp->SetImageSampleDistance(1.0f);
+  auto fp = fixedPointMapper(1.0f);
   VtkScene vf(fp, s.volume, s.tf, s.ap, s.view);
   const render::Image fpImage = vf.renderAndCapture();
   auto gpu = vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New();
@@ -392,13 +380,7 @@ TEST(vtkTesseraVolumeMapper, AViewShearFollowsTheFixedPointMapper) {
     if (shear) vs.renderer->GetActiveCamera()->SetViewShear(0.25, -0.1, 1.0);
     return vs.renderAndCapture();
   };
-  auto fp = [&] {
-    auto m = vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New();
-    m->SetSampleDistance(float(s.ap.sampleDistance));
-    m->SetAutoAdjustSampleDistances(0);
-    m->SetImageSampleDistance(1.0f);
-    return m;
-  };
+  auto fp = [&] { return fixedPointMapper(float(s.ap.sampleDistance)); };
   auto ours = [&] {
     auto m = exactMapper();
     m->SetSampleDistance(float(s.ap.sampleDistance));
@@ -439,10 +421,7 @@ TEST(vtkTesseraVolumeMapper, CroppingRegionSetsMatch) {
   s.volume = withIdentityDirection(*s.volume);
   const glm::dvec3 d(s.volume->dims());
   auto fpAgreement = [&](const Scene& scene) {
-    auto fp = vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New();
-    fp->SetSampleDistance(1.0f);
-    fp->SetAutoAdjustSampleDistances(0);
-    fp->SetImageSampleDistance(1.0f);
+    auto fp = fixedPointMapper(1.0f);
     VtkScene theirs(fp, scene.volume, scene.tf, scene.ap, scene.view);
     VtkScene ours(exactMapper(), scene.volume, scene.tf, scene.ap, scene.view);
     return compareColor(ours.renderAndCapture(), theirs.renderAndCapture()).psnr;

@@ -312,11 +312,9 @@ TEST(ReferenceRenderer, CropBoxHalvesThePath) {
   }
 }
 
-TEST(ReferenceRenderer, ShadingOfATiltedRampPlane) {
-  // A ramp along k has the world gradient along the volume's k axis everywhere (zero across it), so every
-  // sample of a ray has the same normal: colour / alpha is the shaded colour exactly. The headlight is
-  // directional (from the focal point to the camera), the viewer along each ray (its halfway vector
-  // differs per pixel), and two-sided lighting turns the normal towards the viewer.
+// A ramp along k in a volume rotated about y: its world gradient lies along the volume's k axis
+// everywhere (zero across it), so every sample of a ray has the same normal.
+volume::Volume tiltedRampPlane() {
   volume::FixtureSpec spec;
   spec.name = "ramp";
   spec.dims = {12, 10, 14};
@@ -324,9 +322,18 @@ TEST(ReferenceRenderer, ShadingOfATiltedRampPlane) {
   spec.spacing = {0.8, 1.1, 1.7};
   spec.params = {{"axis", 2}};
   volume::Volume vol = volume::makeFixture(spec);
-  const double angle = 0.5;  // the volume rotated about y
+  const double angle = 0.5;
   vol.geometry().direction = glm::dmat3(dvec3(std::cos(angle), 0, -std::sin(angle)), dvec3(0, 1, 0),
                                         dvec3(std::sin(angle), 0, std::cos(angle)));
+  return vol;
+}
+
+TEST(ReferenceRenderer, ShadingOfATiltedRampPlane) {
+  // A ramp along k has the world gradient along the volume's k axis everywhere (zero across it), so every
+  // sample of a ray has the same normal: colour / alpha is the shaded colour exactly. The headlight is
+  // directional (from the focal point to the camera), the viewer along each ray (its halfway vector
+  // differs per pixel), and two-sided lighting turns the normal towards the viewer.
+  volume::Volume vol = tiltedRampPlane();
   const dvec3 kAxis = vol.geometry().direction[2];
 
   const TransferFunction tf = constantTf(0.2, {0.5, 0.4, 0.3});
@@ -363,16 +370,7 @@ TEST(ReferenceRenderer, ColouredLightsOneSidedOnATiltedRampPlane) {
   // The ramp plane of the test above under a tinted ambient light and two coloured directional lights,
   // lit from one side: the normal is the outward one (-k, against the gradient) whichever way the
   // viewer looks, a light behind it adds nothing, and each channel takes its own colours.
-  volume::FixtureSpec spec;
-  spec.name = "ramp";
-  spec.dims = {12, 10, 14};
-  spec.type = volume::VoxelType::Float32;
-  spec.spacing = {0.8, 1.1, 1.7};
-  spec.params = {{"axis", 2}};
-  volume::Volume vol = volume::makeFixture(spec);
-  const double angle = 0.5;
-  vol.geometry().direction = glm::dmat3(dvec3(std::cos(angle), 0, -std::sin(angle)), dvec3(0, 1, 0),
-                                        dvec3(std::sin(angle), 0, std::cos(angle)));
+  volume::Volume vol = tiltedRampPlane();
   const dvec3 outward = -vol.geometry().direction[2];
   const TransferFunction tf = constantTf(0.2, {0.5, 0.4, 0.3});
   Appearance ap = exactAppearance(0.7, 1.0);

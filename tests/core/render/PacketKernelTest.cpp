@@ -73,6 +73,20 @@ Image render(const Case& c, const View& view, EngineOptions o, BlendMode blend =
 
 using testing::expectIdentical;
 
+// One frame of the case's volume and transfer function on `isa` (2 threads); `ran` gets the path used.
+Image renderOn(Isa isa, const Case& c, const std::shared_ptr<const volume::Volume>& vol, const Appearance& a,
+               const View& view, std::string* ran = nullptr) {
+  EngineOptions o;
+  o.threads = 2;
+  o.isa = isa;
+  Raycaster rc(o);
+  rc.setVolume(vol);
+  rc.setTransferFunction(c.tf());
+  Image img = rc.render(a, view);
+  if (ran) *ran = rc.lastStats().isa;
+  return img;
+}
+
 class PacketKernel : public ::testing::TestWithParam<std::tuple<int, bool>> {};
 
 TEST_P(PacketKernel, EveryPathGivesTheScalarImage) {
@@ -137,23 +151,11 @@ TEST(PacketKernel, TerminationThresholdsAndCameraInside) {
   view.camera.position = vol->geometry().centre() + glm::dvec3(0, -30, 10);
   view.camera.viewAngle = 90.0;
   for (double threshold : {0.5, 0.99, 1.0}) {
-    EngineOptions scalar;
-    scalar.threads = 2;
-    scalar.isa = Isa::Scalar;
-    Raycaster rs(scalar);
-    rs.setVolume(vol);
-    rs.setTransferFunction(c.tf());
     Appearance a = appearance(true, 0.8);
     a.terminationThreshold = threshold;
-    const Image ref = rs.render(a, view);
-    for (Isa isa : vectorIsas()) {
-      EngineOptions o = scalar;
-      o.isa = isa;
-      Raycaster rv(o);
-      rv.setVolume(vol);
-      rv.setTransferFunction(c.tf());
-      expectIdentical(ref, rv.render(a, view), std::string(isaName(isa)) + " threshold " + std::to_string(threshold));
-    }
+    const Image ref = renderOn(Isa::Scalar, c, vol, a, view);
+    for (Isa isa : vectorIsas())
+      expectIdentical(ref, renderOn(isa, c, vol, a, view), std::string(isaName(isa)) + " threshold " + std::to_string(threshold));
   }
 }
 
@@ -189,23 +191,13 @@ TEST(PacketKernel, LightsOnEveryPath) {
     for (const LightCase& lc : lightCases) {
       View view = orbitView(vol->geometry(), 35.0, 25.0, parallel, 64);
       view.lighting = lc.lighting;
-      EngineOptions scalar;
-      scalar.threads = 2;
-      scalar.isa = Isa::Scalar;
-      Raycaster rs(scalar);
-      rs.setVolume(vol);
-      rs.setTransferFunction(c.tf());
       const Appearance a = appearance(true, c.dt);
-      const Image ref = rs.render(a, view);
+      const Image ref = renderOn(Isa::Scalar, c, vol, a, view);
       for (Isa isa : vectorIsas()) {
-        EngineOptions o = scalar;
-        o.isa = isa;
-        Raycaster rv(o);
-        rv.setVolume(vol);
-        rv.setTransferFunction(c.tf());
         const std::string what = lc.name + (parallel ? " parallel " : " perspective ") + isaName(isa);
-        expectIdentical(ref, rv.render(a, view), what);
-        EXPECT_EQ(rv.lastStats().isa, lc.packet ? isaName(isa) : "scalar") << what;
+        std::string ran;
+        expectIdentical(ref, renderOn(isa, c, vol, a, view, &ran), what);
+        EXPECT_EQ(ran, lc.packet ? isaName(isa) : "scalar") << what;
       }
     }
 }

@@ -16,6 +16,7 @@
 #include "tests/plugins/support/VtkScene.h"
 #include "tests/reference/ReferenceRenderer.h"
 #include "tests/support/TestScenes.h"
+#include "vtkFixedPointVolumeRayCastMapper.h"
 #include "vtkSmartPointer.h"
 #include "vtkTesseraVolumeMapper.h"
 
@@ -38,6 +39,16 @@ inline Scene headScene(bool shaded, bool parallel, int size = 160) {
   s.ap = appearance(shaded, 1.0);
   s.view = orbitView(s.volume->geometry(), 30.0, 15.0, parallel, size);
   return s;
+}
+
+// vtkFixedPointVolumeRayCastMapper at a fixed sample distance and full image resolution (no automatic
+// adjustment of either), as the comparisons need it.
+inline vtkSmartPointer<vtkFixedPointVolumeRayCastMapper> fixedPointMapper(float sampleDistance) {
+  auto m = vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New();
+  m->SetSampleDistance(sampleDistance);
+  m->SetAutoAdjustSampleDistances(0);
+  m->SetImageSampleDistance(1.0f);
+  return m;
 }
 
 // Full resolution on every frame, all cores.
