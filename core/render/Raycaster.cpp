@@ -487,7 +487,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
       r.origin = glm::vec3(o + (double(first) * dt + shift) * d);
       r.step = glm::vec3(dt * d);
       if (lit) {
-        const glm::dvec3 v = -glm::normalize(ray.direction);
+        const glm::dvec3 v = -ray.direction;  // RayGenerator's directions are unit vectors
         rayLights[id] = {glm::vec3(v), firstDirectional ? glm::vec3(halfwayVector(firstLight, v)) : glm::vec3(0.0f)};
       }
       kernel::route(P, W, id, kernel::brickOf(P, kernel::cellBase(P, kernel::samplePosition(P, r, r.n))), w);
