@@ -8,10 +8,12 @@
 // brick's (B+1)^3 grid points (its cells' corners, the layer shared with the next brick included) are
 // split into sub-blocks of S^3 cells (S = min(8, B)); a sub-block's (S+1)^3 grid points are filled in
 // one pass the first time a shaded sample of the brick visit lies in one of its cells: fillSubBlock
-// (PacketKernel.cpp, compiled per instruction set so its loops vectorise to the path's width) copies
-// the sub-block plus a one-sample border (clamped at the volume's edges, the contract's replicated
-// border) into a float scratch of (S+3)^3 and takes central differences, in structure-of-arrays form
-// (x, y, z components apart). Grid points shared by two sub-blocks get the same values from both. The
+// (PacketKernel.cpp, written with Highway per instruction set) copies the sub-block plus a one-sample
+// border (clamped at the volume's edges, the contract's replicated border) into a scratch of (S+3)^3
+// values, takes the central differences at every scratch index at once, whole vectors over the
+// scratch read as one flat array (the offsets +-1, +-(S+3), +-(S+3)^2 are the three axes; indices off
+// the grid points are computed and never copied), then copies the (S+1)^3 grid points' rows into the
+// grid. Grid points shared by two sub-blocks get the same values from both. The
 // values are those of CentralDifferences::atGridPoint bit for bit: the same two samples, the same
 // subtraction and the same halving (the kernels are compiled with -ffp-contract=off). For B = 32:
 // 3 x 33^3 floats = 431 KB of gradients per worker, 64 sub-blocks.
@@ -19,7 +21,10 @@
 // Measured against filling the whole brick at the visit's first shaded sample (the previous scheme),
 // CT head at 512^2, one thread, AVX-512, `tessera-render --stats --repeat 8`, fastest frame: bone
 // 74.6 -> 71.3 ms (grid points computed per frame 4.92 M -> 1.31 M), soft tissue 144.3 -> 120.1 ms
-// (5.32 M -> 2.04 M); same images.
+// (5.32 M -> 2.04 M); same images. The fill itself, vectorised and with every row's cache line
+// requested before the first is read (the rows of a brick not yet read this frame miss the cache):
+// 2 threads, fastest of 10, chest (LIDC 0314) bone at 0.8 mm 77.7 -> 63.8 ms, head bone 43.2 -> 40.5 ms,
+// head soft tissue 70.1 -> 67.6 ms.
 //
 // Packed forms (Format), for integer voxels: a grid point's three central differences before the
 // halving are integers, so they can be stored as such and decoded (sign-extend, convert, halve) to the
@@ -57,8 +62,12 @@ class GradientGrid {
     const std::size_t n = std::size_t(side_) * side_ * side_;
     for (auto& c : g_) c.assign(format == Format::Float ? n + kSlack : 0, 0.0f);
     words_.assign(format == Format::Packed10 ? n + kSlack : format == Format::Packed16 ? 2 * n + kSlack : 0, 0u);
-    const int e = (1 << subShift_) + 3;
-    scratch_.assign(std::size_t(e) * e * e, 0.0f);
+    const std::size_t e = std::size_t(1 << subShift_) + 3, cube = e * e * e + kFlatSlack;
+    const bool packed = format != Format::Float;
+    intValues_.assign(packed ? cube : 0, 0);
+    floatValues_.assign(packed ? 0 : cube, 0.0f);
+    flatWords_.assign(format == Format::Packed16 ? 2 * cube : format == Format::Packed10 ? cube : 0, 0u);
+    flatFloats_.assign(packed ? 0 : 3 * cube, 0.0f);
     filled_.assign(std::size_t(subSide_) * subSide_ * subSide_ + 4, 0);  // + 4: read as 32-bit words
   }
   int side() const { return side_; }
@@ -68,8 +77,8 @@ class GradientGrid {
   const float* component(int axis) const { return g_[axis].data(); }
   const std::uint32_t* words() const { return words_.data(); }  // the packed forms
   std::size_t byteSize() const {
-    return (3 * g_[0].size() + scratch_.size()) * sizeof(float) + words_.size() * sizeof(std::uint32_t) +
-           filled_.size();
+    return (3 * g_[0].size() + floatValues_.size() + flatFloats_.size()) * sizeof(float) +
+           (words_.size() + intValues_.size() + flatWords_.size()) * sizeof(std::uint32_t) + filled_.size();
   }
 
   // A new brick visit: no sub-block is filled.
@@ -80,16 +89,26 @@ class GradientGrid {
 
   float* component(int axis) { return g_[axis].data(); }
   std::uint32_t* words() { return words_.data(); }
-  float* scratch() { return scratch_.data(); }
+  // fillSubBlock's scratch (GradientGrid.h's header comment): the sub-block's values with their border,
+  // (S+3)^3 in x-fastest order (int32 for the packed forms, float otherwise), and the differences at
+  // every scratch index in the same order (two words, one word or three floats per index).
+  std::int32_t* intValues() { return intValues_.data(); }
+  float* floatValues() { return floatValues_.data(); }
+  std::uint32_t* flatWords() { return flatWords_.data(); }
+  float* flatFloats(int axis) { return flatFloats_.data() + std::size_t(axis) * (flatFloats_.size() / 3); }
 
  private:
-  static constexpr std::size_t kSlack = 16;  // gathers never read past the end
+  static constexpr std::size_t kSlack = 16;      // gathers never read past the end
+  static constexpr std::size_t kFlatSlack = 64;  // whole-vector loads and stores past the scratch's last index
   static constexpr int kMaxSubBlock = 8;
   int side_ = 0, subShift_ = 0, subSide_ = 0;
   Format format_ = Format::Float;
   std::vector<float> g_[3];
   std::vector<std::uint32_t> words_;
-  std::vector<float> scratch_;
+  std::vector<std::int32_t> intValues_;
+  std::vector<float> floatValues_;
+  std::vector<std::uint32_t> flatWords_;
+  std::vector<float> flatFloats_;
   std::vector<std::uint8_t> filled_;
 };
 

@@ -5,6 +5,7 @@
 // still marked invisible and the cache persists, and TESSERA_ISA / EngineOptions::isa select a path.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <string>
@@ -42,6 +43,18 @@ transfer::TransferFunction withGradientOpacity(transfer::TransferFunction tf, do
   return tf;
 }
 
+// Int16 over nearly its whole range, so no 16-bit packed gradient holds its differences.
+std::shared_ptr<const volume::Volume> wideRangeSphere() {
+  auto v = std::make_shared<volume::Volume>(*testing::fixture("sphere", {34, 31, 38}, volume::VoxelType::Int16));
+  const double scale = volume::fixtureValueScale(volume::VoxelType::Int16);
+  const glm::ivec3 d = v->dims();
+  for (int k = 0; k < d.z; ++k)
+    for (int j = 0; j < d.y; ++j)
+      for (int i = 0; i < d.x; ++i) v->setValue(i, j, k, std::round(v->value(i, j, k) / scale * 62000.0 - 31000.0));
+  v->updateRange();
+  return v;
+}
+
 std::vector<Case> cases() {
   return {
       {"head_bone_shaded", testing::ctHead, testing::boneTF, true, 0.7},
@@ -56,6 +69,12 @@ std::vector<Case> cases() {
        [] { return testing::bandTF(60, 250); }, false, 0.5},
       {"sphere_u16_shaded", [] { return testing::fixture("sphere", {37, 29, 40}, volume::VoxelType::UInt16); },
        [] { return testing::bandTF(100, 2000); }, true, 0.6},
+      // The other two gradient-grid forms (GradientGrid.h): 10-bit packed (8-bit voxels), and float for
+      // 16-bit voxels whose range is wider than 32767; sizes that are no multiple of the brick or
+      // sub-block, so sub-blocks at the volume's edge clamp their borders.
+      {"sphere_u8_shaded", [] { return testing::fixture("sphere", {30, 33, 35}, volume::VoxelType::UInt8); },
+       [] { return testing::bandTF(60, 250); }, true, 0.5},
+      {"sphere_i16_wide_range_shaded", wideRangeSphere, [] { return testing::bandTF(-20000, 25000); }, true, 0.6},
   };
 }
 
@@ -137,7 +156,7 @@ TEST_P(PacketKernel, ThreadCountsAndBrickSizesOnEveryPath) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Cases, PacketKernel, ::testing::Combine(::testing::Range(0, 7), ::testing::Bool()),
+INSTANTIATE_TEST_SUITE_P(Cases, PacketKernel, ::testing::Combine(::testing::Range(0, 9), ::testing::Bool()),
                          [](const auto& info) {
                            return cases()[std::get<0>(info.param)].name +
                                   (std::get<1>(info.param) ? "_parallel" : "_perspective");
