@@ -75,6 +75,10 @@ MainWindow::MainWindow(bool askToRestore, QWidget* parent) : QMainWindow(parent)
   slices_[1] = new SliceView(doc_, SliceOrientation::Coronal);
   slices_[2] = new SliceView(doc_, SliceOrientation::Sagittal);
   grid_ = new ViewGrid({view3d_, slices_[0], slices_[1], slices_[2]}, this);
+  for (SliceView* s : slices_)
+    connect(grid_, &ViewGrid::viewDoubleClicked, s, [s](QWidget* w) {
+      if (w == s) s->takeBackClick();
+    });
   setCentralWidget(grid_);
   loader_ = new LoadController(this);
   loader_->setBrickSize(view3d_->mapper()->GetBrickSize());
@@ -491,11 +495,7 @@ void MainWindow::restoreState(const SessionState& s) {
   doc_->setAppearance(s.scene.appearance);
   if (!s.hasUi) {  // a bare scene: its view, and the volume's own defaults for the rest
     if (!s.scene.view.clipPlanes.empty()) statusBar()->showMessage(tr("The scene's clip planes are not shown as a crop box"), 8000);
-    if (const auto& f = s.scene.cameraFit)  // fitted to the volume now that it is in
-      view3d_->setCamera(render::fitCamera(doc_->volume()->geometry(), f->view, f->zoom, f->azimuth, f->elevation,
-                                           f->parallel, f->viewAngle));
-    else
-      view3d_->setCamera(s.scene.view.camera);
+    restoreCamera(s.scene);
     doc_->undoStack()->clear();
     return;
   }
@@ -506,8 +506,16 @@ void MainWindow::restoreState(const SessionState& s) {
   doc_->setSlabThickness(s.slab);
   slabAction_->setChecked(s.slab > 0.0);
   grid_->setLayoutMode(layoutFromName(s.layout));
-  view3d_->setCamera(s.scene.view.camera);
+  restoreCamera(s.scene);
   doc_->undoStack()->clear();
+}
+
+void MainWindow::restoreCamera(const io::Scene& scene) {
+  if (const auto& f = scene.cameraFit)  // "fit": fitted to the volume now that it is in
+    view3d_->setCamera(render::fitCamera(doc_->volume()->geometry(), f->view, f->zoom, f->azimuth, f->elevation,
+                                         f->parallel, f->viewAngle));
+  else
+    view3d_->setCamera(scene.view.camera);
 }
 
 bool MainWindow::saveSessionTo(const QString& path) {

@@ -74,6 +74,7 @@ class MainWindow : public QMainWindow {
   void closeEvent(QCloseEvent* event) override;
 
  private:
+  void restoreCamera(const io::Scene& scene);  // the scene's camera, or its fit to the open volume
   void createActions();
   void createMenus();
   void onLoaded(const loaders::LoadedVolume& v, const io::VolumeSource& source, const QString& title,

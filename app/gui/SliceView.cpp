@@ -2,7 +2,9 @@
 // SliceView: reslice mapper, camera per orientation, crosshair lines, edge letters, ruler, slab.
 #include "app/gui/SliceView.h"
 
+#include <QApplication>
 #include <QStringList>
+#include <QTimer>
 #include <cmath>
 
 #include "app/gui/SliceInteractorStyle.h"
@@ -163,18 +165,41 @@ void SliceView::placeCamera(bool reset) {
     cam->SetFocalPoint(focal.x, focal.y, focal.z);
     cam->SetPosition(eye.x, eye.y, eye.z);
     cam->SetViewUp(u.x, u.y, u.z);
-    const glm::dvec3 extent = hi - lo;
-    const glm::dvec3 right = glm::cross(f, u);
-    const double halfHeight = 0.5 * std::abs(glm::dot(extent, u));
-    const double halfWidth = 0.5 * std::abs(glm::dot(extent, right));
-    const double aspect = height() > 0 ? double(width()) / double(height()) : 1.0;
-    cam->SetParallelScale(1.05 * std::max(halfHeight, halfWidth / aspect));
+    fitScale_ = fitScale();
+    cam->SetParallelScale(fitScale_);
   }
   renderer_->ResetCameraClippingRange();
   updateCrosshairLines();
   updateLetters();
   updateOverlay();
   renderNow();
+}
+
+double SliceView::fitScale() const {
+  glm::dvec3 f, u;
+  axesFor(orientation_, f, u);
+  double b[6];
+  doc_->worldBounds(b);
+  const glm::dvec3 extent(b[1] - b[0], b[3] - b[2], b[5] - b[4]);
+  const double halfHeight = 0.5 * std::abs(glm::dot(extent, u));
+  const double halfWidth = 0.5 * std::abs(glm::dot(extent, glm::cross(f, u)));
+  const double aspect = height() > 0 ? double(width()) / double(height()) : 1.0;
+  return 1.05 * std::max(halfHeight, halfWidth / aspect);
+}
+
+void SliceView::resizeEvent(QResizeEvent* event) {
+  QVTKOpenGLNativeWidget::resizeEvent(event);
+  if (!hasVolume_ || fitScale_ <= 0.0) return;
+  vtkCamera* cam = renderer_->GetActiveCamera();
+  const double zoom = cam->GetParallelScale() / fitScale_;
+  fitScale_ = fitScale();
+  cam->SetParallelScale(zoom * fitScale_);
+  renderNow();
+}
+
+void SliceView::showEvent(QShowEvent* event) {
+  QVTKOpenGLNativeWidget::showEvent(event);
+  if (stale_) QTimer::singleShot(0, this, &SliceView::renderNow);  // once the show (and its resize) is through
 }
 
 // DICOM-viewer corners: the view and slice (number, position along the view's patient axis) upper left,
@@ -305,7 +330,16 @@ void SliceView::windowLevelDrag(int dx, int dy) {
 }
 
 void SliceView::clickAt(int x, int y) {
-  if (hasVolume_) doc_->setCrosshair(worldAt(x, y));
+  if (!hasVolume_) return;
+  beforeClick_ = doc_->crosshair();
+  sinceClick_.start();
+  doc_->setCrosshair(worldAt(x, y));
+}
+
+void SliceView::takeBackClick() {
+  if (!hasVolume_ || !sinceClick_.isValid()) return;
+  if (sinceClick_.elapsed() <= QApplication::doubleClickInterval()) doc_->setCrosshair(beforeClick_);
+  sinceClick_.invalidate();
 }
 
 void SliceView::hoverAt(int x, int y) {
@@ -327,7 +361,8 @@ double SliceView::rulerLength() const {
 }
 
 void SliceView::renderNow() {
-  if (isVisible()) window_->Render();
+  stale_ = !isVisible();
+  if (!stale_) window_->Render();
 }
 
 }  // namespace tessera::gui

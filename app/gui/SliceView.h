@@ -6,6 +6,7 @@
 // the left). Left drag: window / level; left click: move the crosshair (all views follow); wheel or
 // Page Up / Down: next slice; right drag: zoom; middle drag: pan. Orientation letters at the edges come
 // from the camera's axes in patient coordinates. Optional distance ruler (mm) and thick-slab MIP.
+#include <QElapsedTimer>
 #include <QVTKOpenGLNativeWidget.h>
 
 #include <glm/glm.hpp>
@@ -58,6 +59,17 @@ class SliceView : public QVTKOpenGLNativeWidget {
   void windowLevelDrag(int dx, int dy);
   void clickAt(int x, int y);
   void hoverAt(int x, int y);
+  // A double-click on the view (ViewGrid maximises it): the click that began it puts the crosshair
+  // back where it was, so maximising a view never moves the crosshair.
+  void takeBackClick();
+
+ protected:
+  // Refit on a resize (a layout change, maximise, the window): the image keeps the user's zoom
+  // relative to the fit, so a narrower view never cuts the slice off.
+  void resizeEvent(QResizeEvent* event) override;
+  // A view hidden while the slice, crosshair or W/L changed (another layout, a maximised view, a
+  // session restored) renders when it shows again rather than showing its last frame.
+  void showEvent(QShowEvent* event) override;
 
  signals:
   void hovered(const glm::dvec3& world, double value);
@@ -68,6 +80,8 @@ class SliceView : public QVTKOpenGLNativeWidget {
   void onWindowLevelChanged();
   void onSlabChanged();
   void placeCamera(bool resetZoom);
+  // The parallel scale that fits the volume's projection into the view at its current size.
+  double fitScale() const;
   void updateCrosshairLines();
   void updateLetters();
   void updateOverlay();
@@ -86,6 +100,10 @@ class SliceView : public QVTKOpenGLNativeWidget {
   vtkNew<vtkCornerAnnotation> annotation_;
   vtkNew<vtkDistanceWidget> ruler_;
   bool hasVolume_ = false;
+  bool stale_ = false;     // a render was skipped while hidden
+  double fitScale_ = 0.0;  // fitScale() when the camera was last fitted or the view resized
+  glm::dvec3 beforeClick_{0.0};
+  QElapsedTimer sinceClick_;  // invalid when no click can be taken back
   double dragWindow_ = 0.0, dragLevel_ = 0.0;
   int dragStep_ = 0;  // VolumeDocument::beginDrag of the window / level drag under way
 };

@@ -261,7 +261,10 @@ void View3D::setAnnotationVisible(bool visible) {
 void View3D::renderInteractiveFrame() {
   renderRequest_.stop();
   fullRequested_ = false;
-  if (!isVisible()) return;
+  if (!isVisible()) {
+    stale_ = true;
+    return;
+  }
   vtkRenderWindowInteractor* interactor = window_->GetInteractor();
   window_->SetDesiredUpdateRate(interactor->GetDesiredUpdateRate());
   window_->Render();
@@ -275,9 +278,18 @@ void View3D::renderNow() {
   renderRequest_.stop();
   refine_.stop();
   fullRequested_ = false;
-  if (!isVisible()) return;
+  if (!isVisible()) {
+    stale_ = true;
+    return;
+  }
+  stale_ = false;
   window_->Render();
   ++frames_;
+}
+
+void View3D::showEvent(QShowEvent* event) {
+  QVTKOpenGLNativeWidget::showEvent(event);
+  if (stale_) requestRender();
 }
 
 void View3D::requestRender() {

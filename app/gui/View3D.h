@@ -84,6 +84,11 @@ class View3D : public QVTKOpenGLNativeWidget {
  signals:
   void frameRendered(const tessera::gui::FrameTiming& timing);
 
+ protected:
+  // A render skipped while the view was hidden (another layout, a maximised slice view) is made when
+  // it shows again, so it never shows a frame older than the document.
+  void showEvent(QShowEvent* event) override;
+
  private:
   void onVolumeChanged();
   void onTransferChanged();
@@ -104,6 +109,7 @@ class View3D : public QVTKOpenGLNativeWidget {
   vtkNew<vtkOrientationMarkerWidget> marker_;
   vtkNew<vtkCornerAnnotation> annotation_;
   bool hasVolume_ = false;
+  bool stale_ = false;  // a render was skipped while hidden
   int cropDrag_ = 0;  // VolumeDocument::beginDrag of the crop-box drag under way
   QElapsedTimer frameClock_, sinceStart_;
   std::deque<qint64> shown_;  // when the frames of the last second ended (ms since sinceStart_)

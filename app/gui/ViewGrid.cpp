@@ -34,6 +34,7 @@ void ViewGrid::toggleMaximised(QWidget* view) {
 bool ViewGrid::eventFilter(QObject* watched, QEvent* event) {
   if (event->type() == QEvent::MouseButtonDblClick) {
     if (auto* w = qobject_cast<QWidget*>(watched)) {
+      emit viewDoubleClicked(w);
       toggleMaximised(w);
       return true;
     }

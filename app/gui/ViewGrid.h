@@ -2,7 +2,8 @@
 #pragma once
 // The views' arrangement: the 3D view alone (1x1), 3D + axial + coronal + sagittal in a 2x2 grid, or
 // the 3D view large with the three slice views stacked beside it (1+3). Double-clicking a view
-// maximises it; double-clicking again restores the layout.
+// maximises it; double-clicking again restores the layout. The double-click itself never reaches the
+// view (viewDoubleClicked tells it, so a slice view can take back the click that began it).
 #include <QWidget>
 #include <vector>
 
@@ -24,6 +25,7 @@ class ViewGrid : public QWidget {
 
  signals:
   void layoutChanged();
+  void viewDoubleClicked(QWidget* view);  // before the layout changes
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;

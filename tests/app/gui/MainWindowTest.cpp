@@ -356,6 +356,66 @@ class MainWindowTest : public QObject {
     grid->setLayoutMode(Layout::Grid);
   }
 
+  // Double-clicking a slice view maximises it and leaves the crosshair where it was (the click that
+  // began the double-click is taken back); a single click still moves it.
+  void maximisingKeepsTheCrosshair() {
+    VolumeDocument* doc = window_->document();
+    SliceView* axial = window_->sliceView(0);
+    const glm::dvec3 before = doc->crosshair();
+    const QPoint at = axial->rect().center() + QPoint(-60, 40);
+    // What the window system sends: a click (press, release), then the second press as a double-click.
+    QTest::mouseClick(axial, Qt::LeftButton, Qt::NoModifier, at);
+    QTest::mouseDClick(axial, Qt::LeftButton, Qt::NoModifier, at);
+    QCOMPARE(window_->viewGrid()->maximised(), static_cast<QWidget*>(axial));
+    QVERIFY2(glm::length(doc->crosshair() - before) < 1e-9, "the double-click did not move the crosshair");
+    QTest::mouseDClick(axial, Qt::LeftButton, Qt::NoModifier, axial->rect().center());
+    QVERIFY(window_->viewGrid()->maximised() == nullptr);
+    QVERIFY(glm::length(doc->crosshair() - before) < 1e-9);
+    QTest::qWait(QApplication::doubleClickInterval() + 50);
+    QTest::mouseClick(axial, Qt::LeftButton, Qt::NoModifier, at);
+    QVERIFY2(glm::length(doc->crosshair() - before) > 1.0, "a single click moves it");
+  }
+
+  // A slice view that was hidden while the crosshair moved (the 3D view alone, then the grid again)
+  // shows the current slice, not its last frame; a layout change refits the slice views (the slice
+  // fits the new shape, at the user's zoom relative to the fit).
+  void hiddenViewsCatchUpAndLayoutsRefit() {
+    VolumeDocument* doc = window_->document();
+    ViewGrid* grid = window_->viewGrid();
+    SliceView* coronal = window_->sliceView(1);
+    grid->setLayoutMode(Layout::Grid);
+    QTest::qWait(50);
+    const QImage shownBefore = coronal->grabFramebuffer();
+    grid->setLayoutMode(Layout::Single);
+    double b[6];
+    doc->worldBounds(b);
+    doc->setCrosshair(doc->crosshair() + glm::dvec3(0.0, 0.3 * (b[3] - b[2]), 0.0));  // another coronal slice
+    grid->setLayoutMode(Layout::Grid);
+    QTest::qWait(50);
+    const QImage shown = coronal->grabFramebuffer();
+    coronal->renderNow();
+    const QImage current = coronal->grabFramebuffer();
+    QVERIFY2(shown != shownBefore, "the coronal view moved on to the new slice");
+    QVERIFY2(shown == current, "the coronal view shows the current slice once it is shown again");
+
+    // Fit: the projected volume within the view in both directions, at 1.05 of the larger need.
+    auto fitOf = [&](SliceView* v) {
+      double scale = v->renderer()->GetActiveCamera()->GetParallelScale();
+      const double aspect = double(v->width()) / double(v->height());
+      const double halfWidth = 0.5 * (b[1] - b[0]), halfHeight = 0.5 * (b[5] - b[4]);  // coronal: x across, z up
+      return scale / std::max(halfHeight, halfWidth / aspect);
+    };
+    QVERIFY2(std::abs(fitOf(coronal) - 1.05) < 1e-6, qPrintable(QString::number(fitOf(coronal))));
+    coronal->renderer()->GetActiveCamera()->SetParallelScale(coronal->renderer()->GetActiveCamera()->GetParallelScale() / 2.0);
+    grid->setLayoutMode(Layout::OnePlusThree);  // a smaller view of another shape
+    QTest::qWait(50);
+    QVERIFY2(std::abs(fitOf(coronal) - 1.05 / 2.0) < 1e-6, qPrintable(QString::number(fitOf(coronal))));
+    coronal->resetZoom();
+    grid->setLayoutMode(Layout::Grid);
+    QTest::qWait(50);
+    QVERIFY2(std::abs(fitOf(coronal) - 1.05) < 1e-6, qPrintable(QString::number(fitOf(coronal))));
+  }
+
   void aLoadOrAnEditRendersOnce() {
     // Renders are requested and coalesced: a load (volume, preset, crop, camera) is one frame, with
     // the new camera; so is a transfer-function edit; nothing renders before control returns.
@@ -534,6 +594,24 @@ class MainWindowTest : public QObject {
       }
     }
     QVERIFY2(after == before, "the restored session renders the same image");
+  }
+
+  // A session whose scene asks for a fitted camera ("camera": {"fit": ...}, as a hand-written or
+  // scripted session may) gets that fit, as a bare scene does, rather than a default camera.
+  void aSessionWithAFittedCameraIsFitted() {
+    SessionState s = window_->currentState();
+    tessera::io::CameraFit fit;
+    fit.view = "left";
+    s.scene.cameraFit = fit;
+    s.scene.view.camera = tessera::render::Camera();  // looks down -z: not the fit's direction
+    const QString path = dir_.filePath("fitted.tessera-session");
+    saveSession(path, s);
+    window_->openSession(path);
+    double dop[3];
+    window_->view3D()->renderer()->GetActiveCamera()->GetDirectionOfProjection(dop);
+    qInfo() << "direction of projection" << dop[0] << dop[1] << dop[2];
+    QVERIFY2(std::abs(dop[0]) > 0.99, "the patient's left view looks along the x axis");
+    QVERIFY2(nonBlackFraction(pixels(window_->view3D())) > 0.02, "the 3D view shows the volume");
   }
 
   void sceneFileOpensItsVolumeAndView() {
