@@ -59,6 +59,8 @@ Rendering:
   --renderer NAME         engine (default: the bricked raycaster) or reference (the plain ground truth)
   --threads N             worker threads, 0 = one per hardware thread (overrides the scene)
   --size WxH              image size (overrides the scene's "image")
+  --jitter                each ray's samples at a fixed per-pixel offset: noise instead of rings
+                          (the scene's "jitter"; both renderers)
   --repeat N              render N frames (timing); the last one is written
   --stats                 print timings (load, bricking, classification, every frame), the engine's
                           counters and its memory
@@ -79,6 +81,7 @@ struct Arguments {
   bool reference = false;
   bool stats = false;
   bool alpha = false;
+  bool jitter = false;
   std::optional<std::array<double, 3>> background;
   std::optional<int> threads, brickSize, subsample, width, height;
   std::optional<render::Isa> isa;
@@ -244,6 +247,8 @@ bool parseArguments(int argc, char** argv, Arguments& args, std::string& error) 
       ok = flag(args.noGradientCache);
     } else if (arg == "--no-early-termination") {
       ok = flag(args.noEarlyTermination);
+    } else if (arg == "--jitter") {
+      ok = flag(args.jitter);
     } else if (arg.size() > 1 && arg[0] == '-') {
       error = "unknown option " + arg;
       ok = false;
@@ -326,6 +331,7 @@ int run(const Arguments& args) {
   if (args.width) scene.view.width = *args.width;
   if (args.height) scene.view.height = *args.height;
   applyEngineOverrides(args, scene.engine);
+  if (args.jitter) scene.appearance.jitter = true;
   const std::shared_ptr<const volume::Volume> volume =
       std::make_shared<const volume::Volume>(io::loadSceneVolume(scene, [&](const io::VolumeSource& s) {
         loaders::LoadedVolume l = loaders::readVolumeSource(s);  // every format the loaders read

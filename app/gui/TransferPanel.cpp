@@ -23,12 +23,18 @@ TransferPanel::TransferPanel(VolumeDocument* doc, QWidget* parent) : QWidget(par
   shade_ = new QCheckBox(tr("Shading"), this);
   shade_->setObjectName(QStringLiteral("shading"));
   shade_->setChecked(doc_->appearance().shading.enabled);
+  jitter_ = new QCheckBox(tr("Jitter"), this);
+  jitter_->setObjectName(QStringLiteral("jitter"));
+  jitter_->setToolTip(tr("Start each ray's samples at a fixed offset per pixel: the wood-grain rings of a fixed "
+                         "sampling lattice on smooth surfaces become fine noise (the same on every machine)"));
+  jitter_->setChecked(doc_->appearance().jitter);
   blend_ = new QComboBox(this);
   blend_->addItem(tr("Composite"), int(render::BlendMode::Composite));
   blend_->addItem(tr("Maximum intensity (MIP)"), int(render::BlendMode::Maximum));
   blend_->addItem(tr("Minimum intensity"), int(render::BlendMode::Minimum));
   blend_->addItem(tr("Average (X-ray)"), int(render::BlendMode::Average));
   row->addWidget(shade_);
+  row->addWidget(jitter_);
   row->addWidget(new QLabel(tr("Blend"), this));
   row->addWidget(blend_, 1);
   layout->addLayout(row);
@@ -55,6 +61,8 @@ TransferPanel::TransferPanel(VolumeDocument* doc, QWidget* parent) : QWidget(par
   connect(editor_, &TransferFunctionEditor::presetApplied, this, &TransferPanel::onPreset);
   connect(shade_, &QCheckBox::toggled, this,
           [this](bool on) { pushAppearance(on ? tr("Shading on") : tr("Shading off")); });
+  connect(jitter_, &QCheckBox::toggled, this,
+          [this](bool on) { pushAppearance(on ? tr("Jitter on") : tr("Jitter off")); });
   connect(blend_, qOverload<int>(&QComboBox::currentIndexChanged), this,
           [this] { pushAppearance(tr("Blend: %1").arg(blend_->currentText())); });
   connect(doc_, &VolumeDocument::volumeChanged, this, &TransferPanel::onVolume);
@@ -99,8 +107,9 @@ void TransferPanel::onDocumentTransfer() {
 
 void TransferPanel::onDocumentAppearance() {
   const render::Appearance& a = doc_->appearance();
-  const QSignalBlocker b1(shade_), b2(blend_);
+  const QSignalBlocker b1(shade_), b2(blend_), b3(jitter_);
   shade_->setChecked(a.shading.enabled);
+  jitter_->setChecked(a.jitter);
   blend_->setCurrentIndex(std::max(0, blend_->findData(int(a.blend))));
   editor_->setAppearance(a);
 }
@@ -108,6 +117,7 @@ void TransferPanel::onDocumentAppearance() {
 void TransferPanel::pushAppearance(const QString& what) {
   render::Appearance a = doc_->appearance();
   a.shading.enabled = shade_->isChecked();
+  a.jitter = jitter_->isChecked();
   a.blend = render::BlendMode(blend_->currentData().toInt());
   doc_->editAppearance(a, what);
 }

@@ -37,6 +37,7 @@ class TransferPanel : public QWidget {
   VolumeDocument* doc_;
   TransferFunctionEditor* editor_;
   QCheckBox* shade_;
+  QCheckBox* jitter_;
   QComboBox* blend_;
   bool previewing_ = false;  // the document's change came from our own live preview
   std::optional<render::Appearance> presetPending_;  // a preset's shading / blend, undone with its curve

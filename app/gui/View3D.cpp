@@ -168,6 +168,7 @@ void View3D::onTransferChanged() {
     default: mapper_->SetBlendModeToComposite();
   }
   mapper_->SetSampleDistance(doc_->appearance().sampleDistance);
+  mapper_->SetUseJittering(doc_->appearance().jitter);
   if (doc_->previewing())
     requestInteractiveRender();
   else

@@ -86,6 +86,7 @@ void VolumeDocument::editCrop(const std::array<double, 6>& bounds, bool enabled,
 VolumeDocument::VolumeDocument(QObject* parent) : QObject(parent) {
   appearance_.shading.enabled = true;
   appearance_.sampleDistance = 0.5;
+  appearance_.jitter = true;  // fine noise rather than wood-grain rings (a session says otherwise when restored)
 }
 
 VolumeDocument::~VolumeDocument() = default;

@@ -534,7 +534,7 @@ Scene parseScene(std::string_view text, const std::string& sourceName, const fs:
   if (!root.isObject()) r.fail("", "expected an object at the top level, found " + describeValue(root));
   r.checkKeys(root, "",
               {"version", "volume", "transfer", "shading", "interpolation", "blend", "isoValues", "averageRange",
-               "sampleDistance", "opacityUnitDistance", "terminationThreshold", "camera", "image", "crop",
+               "sampleDistance", "jitter", "opacityUnitDistance", "terminationThreshold", "camera", "image", "crop",
                "clipPlanes", "lighting", "volumeTransform", "engine"});
 
   Scene s;
@@ -569,6 +569,7 @@ Scene parseScene(std::string_view text, const std::string& sourceName, const fs:
   });
   optional(root, "", "sampleDistance",
            [&](const Json& x, const std::string& p) { s.appearance.sampleDistance = r.number(x, p); });
+  optional(root, "", "jitter", [&](const Json& x, const std::string& p) { s.appearance.jitter = r.boolean(x, p); });
   optional(root, "", "opacityUnitDistance",
            [&](const Json& x, const std::string& p) { s.appearance.opacityUnitDistance = r.number(x, p); });
   optional(root, "", "terminationThreshold",

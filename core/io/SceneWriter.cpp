@@ -84,6 +84,7 @@ std::string writeScene(const Scene& s) {
                                               std::clamp(a.averageRange[1], -big, big)}));
   }
   root.set("sampleDistance", a.sampleDistance);
+  if (a.jitter) root.set("jitter", true);
   root.set("opacityUnitDistance", a.opacityUnitDistance);
   root.set("terminationThreshold", a.terminationThreshold);
 

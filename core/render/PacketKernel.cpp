@@ -575,7 +575,7 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
         const MF update = hn::And(sampling, hn::Or(first, better));
         hn::Store(hn::IfThenElse(update, s, ext), df, S.extreme);
         forEachLane(laneBits(df, update), [&](int l) {
-          S.depth[l] = float(double(P.rays[S.id[l]].nBase + S.n[l]) * P.sampleDistance);
+          S.depth[l] = float((P.rays[S.id[l]].lattice + double(S.n[l])) * P.sampleDistance);
         });
         hn::Store(hn::IfThenElse(hn::RebindMask(di, sampling), oneI, hn::Load(di, S.count)), di, S.count);
       } else {
@@ -746,7 +746,7 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
           hn::Store(hn::IfThenElse(contributing, A1, A), df, S.a);
           const MF firstHit = hn::And(contributing, hn::Eq(hn::Load(df, S.depth), hn::Set(df, kInf)));
           forEachLane(laneBits(df, firstHit), [&](int l) {
-            S.depth[l] = float(double(P.rays[S.id[l]].nBase + S.n[l]) * P.sampleDistance);
+            S.depth[l] = float((P.rays[S.id[l]].lattice + double(S.n[l])) * P.sampleDistance);
           });
           terminateBits = laneBits(df, hn::And(contributing, hn::Ge(A1, hn::Set(df, P.terminationThreshold))));
           W.counters.raysTerminatedEarly += std::uint64_t(__builtin_popcount(terminateBits));

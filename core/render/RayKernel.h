@@ -14,7 +14,7 @@
 // combination and chosen by one switch per frame (Raycaster.cpp); there is no virtual call or
 // std::function per sample. Kernels read flat views (KernelParams) filled once per frame.
 //
-// Exactness: a sample's position is origin + (n - nBase) * step with nBase fixed per ray, so every
+// Exactness: a sample's position is origin + n * step with origin fixed per ray, so every
 // skipping mechanism (entry points, transparent bricks, invisible cells) changes only where work
 // starts, never which positions are sampled or how they are computed; a skipped sample is one whose
 // opacity is provably zero, and compositing a zero-opacity sample changes nothing. Determinism: each
@@ -45,8 +45,9 @@
 namespace tessera::render {
 
 // One ray's state between brick visits: one cache line, so taking a ray into a brick visit (and
-// writing it back) touches one line. Sample indices n are relative to the ray's first lattice sample
-// nBase (absolute index nBase + n, at t = (nBase + n) * dt); a ray takes at most kMaxSamplesPerRay
+// writing it back) touches one line. Sample indices n are relative to the ray's first lattice sample:
+// sample n sits at t = (lattice + n) * dt, lattice = first + j (RenderContract.h: the first lattice
+// index plus the ray's lattice offset, exact in a double); a ray takes at most kMaxSamplesPerRay
 // samples, so they fit 32 bits. The directions shading reads are kept apart (RayLight).
 struct alignas(64) RayState {
   // The running result of MIP / MinIP (extreme, count), the averages and additive (sum, count).
@@ -55,9 +56,9 @@ struct alignas(64) RayState {
     std::int32_t count;
     double sum;
   };
-  glm::vec3 origin{0.0f};   // index-space position of sample nBase
+  glm::vec3 origin{0.0f};   // index-space position of sample 0
   glm::vec3 step{0.0f};     // index-space offset between consecutive samples
-  std::int64_t nBase = 0;
+  double lattice = 0.0;     // t of sample n = (lattice + n) * dt
   std::int32_t n = 0, nLast = -1;
   union {
     float rgba[4] = {0, 0, 0, 0};  // composite: premultiplied colour and opacity
@@ -451,7 +452,7 @@ inline bool gradientStage(const KernelParams& P, const RayLight& ray, const glm:
 
 // The integrators, one per blend mode. Composite returns true when the ray terminates.
 inline float depthOf(const KernelParams& P, const RayState& r, std::int64_t n) {
-  return float(double(r.nBase + n) * P.sampleDistance);
+  return float((r.lattice + double(n)) * P.sampleDistance);
 }
 inline bool composite(const KernelParams& P, RayState& r, std::int64_t n, const Classified& c) {
   const float wgt = (1.0f - r.rgba[3]) * c.a;

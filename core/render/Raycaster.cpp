@@ -460,19 +460,20 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
       if (!clipToBox(o, d, boxLo, boxHi, t0, t1) || !clipToPlanes(ray.origin, ray.direction, view.clipPlanes, t0, t1))
         continue;
       t1 = std::min(t1, depthLimitAt(view, px, py));
+      const double j = ap.jitter ? rayJitter(px, py) : 0.0;  // the ray's lattice offset
       double shift = 0.0;  // a grazing ray's lattice, shifted onto its segment's midpoint
-      const bool grazing = !sampleRange(t0, t1, dt, first, last);
+      const bool grazing = !sampleRange(t0, t1, dt, j, first, last);
       if (grazing) {
         double tMid = 0.0;
-        if (!grazingSample(t0, t1, dt, tMid, first)) continue;
+        if (!grazingSample(t0, t1, dt, j, tMid, first)) continue;
         last = first;
-        shift = tMid - double(first) * dt;
+        shift = tMid - (double(first) + j) * dt;
       }
       // The entry point: samples before the first visible node's depth (one sample earlier still) are
       // skipped; a ray whose every sample lies before it needs no state.
       std::int64_t n0 = 0;
       if (entryPoints && !grazing) {
-        n0 = std::max<std::int64_t>(0, std::int64_t(std::floor(double(entryDepth) / dt)) - 1 - first);
+        n0 = std::max<std::int64_t>(0, std::int64_t(std::floor(double(entryDepth) / dt - j)) - 1 - first);
         W.counters.skippedByEntryPoint += std::uint64_t(std::min<std::int64_t>(n0, last - first + 1));
       }
       ++W.counters.rays;
@@ -481,10 +482,10 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
       traced[id] = 1;
       RayState& r = rays[id];
       r = RayState();
-      r.nBase = first;
+      r.lattice = double(first) + j;
       r.n = std::int32_t(n0);
       r.nLast = std::int32_t(last - first);
-      r.origin = glm::vec3(o + (double(first) * dt + shift) * d);
+      r.origin = glm::vec3(o + (r.lattice * dt + shift) * d);
       r.step = glm::vec3(dt * d);
       if (lit) {
         const glm::dvec3 v = -ray.direction;  // RayGenerator's directions are unit vectors

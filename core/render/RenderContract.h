@@ -9,12 +9,16 @@
 //    crop by other region sets than the sub-volume takes only the samples in kept regions, cropKeeps);
 //    the ray is further clipped by View::clipPlanes in world space (clipToPlanes) and ends at the
 //    opaque-geometry depth View::depthLimit of its pixel (depthLimitAt): t_n <= limit.
-//  * Sample n of a ray sits at t_n = n * dt from the ray origin; a ray takes the samples with
-//    t_n in [tEnter, tExit] (sampleRange). Skipping never changes which n are taken. A ray whose
-//    segment holds no lattice sample - it grazes the box at the volume's silhouette, inside for less
-//    than dt - takes one, at the segment's midpoint, as sample n = round(midpoint / dt) (its depth n dt;
-//    grazingSample): its lattice is shifted onto the midpoint, so the edges of the box are drawn
-//    where VTK's mappers (which sample the entry face) draw them, instead of dashed gaps.
+//  * Sample n of a ray sits at t_n = (n + j) * dt from the ray origin, j its lattice offset: 0, or
+//    with Appearance::jitter a fixed offset in [0, 1) per pixel (rayJitter: an integer hash of the
+//    pixel, the same on every machine), which turns the rings of a fixed lattice - shells at equal
+//    distances from the eye - into fine noise; the lattice stays fixed per ray, so what follows holds
+//    for it unchanged. A ray takes the samples with t_n in [tEnter, tExit] (sampleRange); the depth of
+//    sample n is t_n. Skipping never changes which n are taken. A ray whose segment holds no lattice
+//    sample - it grazes the box at the volume's silhouette, inside for less than dt - takes one, at the
+//    segment's midpoint, as sample n = round(midpoint / dt - j) (its depth t_n; grazingSample): its
+//    lattice is shifted onto the midpoint, so the edges of the box are drawn where VTK's mappers (which
+//    sample the entry face) draw them, instead of dashed gaps.
 //  * Reconstruction: trilinear over the cell whose base is clamp(floor(p), 0, dims-2) (so positions on
 //    the last voxel plane interpolate inside the volume); nearest rounds to the closest voxel.
 //  * Gradient at a grid point: central differences in index space with clamped (replicated) borders;
@@ -152,12 +156,24 @@ inline bool clipToBox(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3
   return t0 <= t1;
 }
 
+// The lattice offset j of the ray through continuous image position (px, py) of a full-resolution
+// image with jittering on: Roberts' R2 sequence over the pixel that contains it, frac(x a1 + y a2)
+// with a1 = 1/phi_2, a2 = 1/phi_2^2 (phi_2 the plastic number), in 32-bit fixed point, so it is exact
+// and the same on every machine; neighbouring pixels get well-spread offsets (a blue-noise-like
+// dither, finer than white noise). 24 bits of it: j = k / 2^24, k in [0, 2^24).
+inline double rayJitter(double px, double py) {
+  const std::uint32_t x = std::uint32_t(std::int64_t(std::floor(px))), y = std::uint32_t(std::int64_t(std::floor(py)));
+  const std::uint32_t h = x * 3242174889u + y * 2447445413u;  // round(2^32 a1), round(2^32 a2)
+  return double(h >> 8) * (1.0 / 16777216.0);
+}
+
 // The lattice samples a ray takes inside [tEnter, tExit] (tEnter clamped to 0: nothing behind the
-// origin): n in [first, last], at most kMaxSamplesPerRay of them. Returns false if there are none.
-inline bool sampleRange(double tEnter, double tExit, double dt, std::int64_t& first, std::int64_t& last) {
+// origin) with lattice offset j (t_n = (n + j) dt): n in [first, last], at most kMaxSamplesPerRay of
+// them. Returns false if there are none.
+inline bool sampleRange(double tEnter, double tExit, double dt, double j, std::int64_t& first, std::int64_t& last) {
   tEnter = std::max(tEnter, 0.0);
   if (!(tExit >= tEnter)) return false;
-  const double f = std::ceil(tEnter / dt), l = std::floor(tExit / dt);
+  const double f = std::ceil(tEnter / dt - j), l = std::floor(tExit / dt - j);
   if (!(l >= f) || f > 9.0e15) return false;
   first = std::int64_t(f);
   last = std::min(std::int64_t(l), first + kMaxSamplesPerRay - 1);
@@ -165,13 +181,13 @@ inline bool sampleRange(double tEnter, double tExit, double dt, std::int64_t& fi
 }
 
 // A grazing ray (RenderContract: sampleRange found no lattice sample in a segment that is not empty):
-// the midpoint of [max(tEnter, 0), tExit] and the lattice index n it is taken as; false when the
-// segment is empty.
-inline bool grazingSample(double tEnter, double tExit, double dt, double& tMid, std::int64_t& n) {
+// the midpoint of [max(tEnter, 0), tExit] and the lattice index n it is taken as (lattice offset j);
+// false when the segment is empty.
+inline bool grazingSample(double tEnter, double tExit, double dt, double j, double& tMid, std::int64_t& n) {
   tEnter = std::max(tEnter, 0.0);
   if (!(tExit >= tEnter)) return false;
   tMid = 0.5 * (tEnter + tExit);
-  const double k = std::round(tMid / dt);
+  const double k = std::round(tMid / dt - j);
   if (!(k <= 9.0e15)) return false;
   n = std::int64_t(k);
   return true;

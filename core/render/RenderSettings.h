@@ -61,6 +61,9 @@ struct Appearance {
   // Compositing stops once accumulated opacity reaches this value (1.0: only when saturated, which
   // keeps the image exact). The reference renderer honours the same threshold.
   double terminationThreshold = 0.99;
+  // Each ray's samples at a fixed per-pixel offset along it (RenderContract.h: rayJitter), VTK's
+  // UseJittering: fine noise instead of the rings a fixed lattice draws on smooth surfaces.
+  bool jitter = false;
   // Average and OpacityWeightedAverage count only samples whose scalar lies in [min, max] (VTK's
   // AverageIPScalarRange); the default counts every sample.
   glm::dvec2 averageRange{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};

@@ -417,6 +417,7 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
     blend.averageClassifiedMean = this->AverageIntensityMode == AVERAGE_CLASSIFIED_MEAN;
     this->GetAverageIPScalarRange(blend.averageRange);
     ap = plugin::appearanceFrom(property, blend, this->GetEffectiveSampleDistance(vol));
+    ap.jitter = this->UseJittering;
   } catch (const util::Error& e) {
     return failed(e.what());
   }

@@ -153,8 +153,9 @@ public:
   float GetEstimatedRenderTime(vtkRenderer*, vtkVolume*) { return float(this->LastFrameMs / 1000.0); }
   float GetEstimatedRenderTime(vtkRenderer*) { return float(this->LastFrameMs / 1000.0); }
   /**
-   * vtkGPUVolumeRayCastMapper's jittering. Accepted and kept; this mapper samples every ray on a fixed
-   * lattice, so the image does not change (a deterministic per-ray offset is planned).
+   * vtkGPUVolumeRayCastMapper's jittering: each ray's samples start at a fixed offset per pixel (a
+   * dither that is the same on every machine and every frame, not random), so the rings a fixed lattice
+   * draws on smooth surfaces become fine noise. Every skip stays exact; off by default, as in VTK.
    */
   vtkSetMacro(UseJittering, bool);
   vtkGetMacro(UseJittering, bool);

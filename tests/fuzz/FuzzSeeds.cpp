@@ -254,7 +254,7 @@ void sceneSeeds(const fs::path& dir) {
       {"nrrd-fit", R"({"version": 1, "volume": {"path": "volume.nrrd"},
  "transfer": {"color": [[-1000, 0, 0, 0], [300, 0.9, 0.8, 0.6]], "opacity": [[150, 0], [400, 0.6]], "gradientOpacity": [[0, 0], [50, 1]]},
  "shading": {"enabled": true, "ambient": 0.1, "diffuse": 0.7, "specular": 0.2, "power": 10},
- "interpolation": "nearest", "blend": "maximum", "sampleDistance": 0.5, "opacityUnitDistance": 2.0, "terminationThreshold": 0.95,
+ "interpolation": "nearest", "blend": "maximum", "sampleDistance": 0.5, "jitter": true, "opacityUnitDistance": 2.0, "terminationThreshold": 0.95,
  "camera": {"fit": "left", "zoom": 1.5, "azimuth": 30, "elevation": -10, "parallel": true, "viewAngle": 20},
  "image": {"width": 64, "height": 48}, "crop": {"min": [0, 0, 1], "max": [10, 10, 5]},
  "engine": {"brickSize": 16, "entryPoints": false, "cellCache": false, "brickSkipping": false, "gradientCache": false,

@@ -325,6 +325,7 @@ TEST(vtkTesseraVolumeMapperState, TheOtherMappersApiBehaves) {
   EXPECT_EQ(mapper->IsRenderSupported(vs.window, vs.volume->GetProperty()), 1);
   mapper->UseJitteringOn();
   EXPECT_TRUE(mapper->GetUseJittering());
+  mapper->UseJitteringOff();  // the colour image below is compared with the plain frame on screen
   mapper->SetMaximumImageSampleDistance(4.4f);
   mapper->SetMinimumImageSampleDistance(0.5f);
   EXPECT_EQ(mapper->GetMaximumImageSampleDistance(), 4.0f);

@@ -44,6 +44,23 @@ TEST(vtkTesseraVolumeMapper, MatchesTheReferenceUnshadedParallel) {
   expectClose(vs.renderAndCapture(), reference(s), "soft tissue, unshaded, parallel");
 }
 
+// SetUseJittering (vtkGPUVolumeRayCastMapper's): the engine's per-pixel lattice offset
+// (RenderContract.h: rayJitter), so the window shows the reference's jittered image - not the plain one.
+TEST(vtkTesseraVolumeMapper, JitteringFollowsTheReference) {
+  Scene s = headScene(true, false);
+  s.ap.sampleDistance *= 3.0;  // coarse, so the offset shows
+  auto mapper = exactMapper();
+  mapper->SetSampleDistance(s.ap.sampleDistance);
+  mapper->UseJitteringOn();
+  VtkScene vs(mapper, s.volume, s.tf, s.ap, s.view);
+  const render::Image img = vs.renderAndCapture();
+  const ColorError plain = compareColor(img, overBlack(reference(s)), kMaxStep);
+  s.ap.jitter = true;
+  const ColorError jittered = expectClose(img, reference(s), "bone, shaded, jittered");
+  std::cout << "[ measured ] against the plain image: PSNR " << plain.psnr << " dB\n";
+  EXPECT_GT(plain.rmse, 10.0 * jittered.rmse) << "the window is the jittered image, not the plain one";
+}
+
 // The fixed-point mapper differs by design: 15-bit fixed-point compositing, normals quantised to a
 // table, its own opacity correction and ray start. The difference is recorded here, and ours must be
 // the closer of the two to the reference.

@@ -362,15 +362,19 @@ Pixel renderPixel(const Frame& f, const Sampler<T>& sampler, int x, int y) {
   const double dt = f.appearance->sampleDistance;
   dvec3 o = oLattice;
   render::Ray ray = rayLattice;
-  if (!render::sampleRange(tEnter, tExit, dt, first, last)) {
+  // The integrators take sample n at n dt from (o, ray.origin): both are moved by the ray's lattice
+  // offset j dt (and a grazing ray's shift onto its midpoint); depths get j dt back below.
+  const double j = f.appearance->jitter ? render::rayJitter(x + 0.5, y + 0.5) : 0.0;
+  double shift = j * dt;
+  if (!render::sampleRange(tEnter, tExit, dt, j, first, last)) {
     // A grazing ray: one sample at the segment's midpoint, taken as lattice sample n.
     double tMid = 0.0;
-    if (!render::grazingSample(tEnter, tExit, dt, tMid, first)) return px;
+    if (!render::grazingSample(tEnter, tExit, dt, j, tMid, first)) return px;
     last = first;
-    const double shift = tMid - double(first) * dt;
-    o += shift * d;
-    ray.origin += shift * ray.direction;
+    shift = tMid - double(first) * dt;
   }
+  o += shift * d;
+  ray.origin += shift * ray.direction;
   switch (f.appearance->blend) {
     case render::BlendMode::Composite: composite(f, sampler, ray, o, d, first, last, px); break;
     case render::BlendMode::Maximum:
@@ -380,6 +384,7 @@ Pixel renderPixel(const Frame& f, const Sampler<T>& sampler, int x, int y) {
     case render::BlendMode::OpacityWeightedAverage: weightedSum(f, sampler, o, d, first, last, px); break;
     case render::BlendMode::Isosurface: isosurfaces(f, sampler, ray, o, d, first, last, px); break;
   }
+  if (px.depth != kInfinity) px.depth += j * dt;  // t_n = (n + j) dt
   return px;
 }
 

@@ -483,6 +483,20 @@ class MainWindowTest : public QObject {
     undo->undo();
     QVERIFY(doc->transfer() == original);
 
+    // Jittered sampling: on in a new window, one undoable step, and what the 3D view's mapper does.
+    auto* jitter = window_->transferPanel()->findChild<QCheckBox*>(QStringLiteral("jitter"));
+    QVERIFY(jitter);
+    QVERIFY(jitter->isChecked() == doc->appearance().jitter);
+    QVERIFY(window_->view3D()->mapper()->GetUseJittering() == doc->appearance().jitter);
+    const bool jittered = doc->appearance().jitter;
+    jitter->setChecked(!jittered);
+    QCOMPARE(doc->appearance().jitter, !jittered);
+    QCOMPARE(window_->view3D()->mapper()->GetUseJittering(), !jittered);
+    undo->undo();
+    QCOMPARE(doc->appearance().jitter, jittered);
+    QCOMPARE(jitter->isChecked(), jittered);
+    QCOMPARE(window_->view3D()->mapper()->GetUseJittering(), jittered);
+
     const double w0 = doc->window(), l0 = doc->level();
     const int drag = VolumeDocument::beginDrag();
     for (int i = 1; i <= 5; ++i) doc->editWindowLevel(w0 + 10 * i, l0 - i, "W/L", drag);

@@ -100,6 +100,7 @@ void expectSameScene(const Scene& a, const Scene& b) {
   EXPECT_EQ(pa.isoValues, pb.isoValues);
   EXPECT_EQ(pa.averageRange, pb.averageRange);
   EXPECT_EQ(pa.sampleDistance, pb.sampleDistance);
+  EXPECT_EQ(pa.jitter, pb.jitter);
   EXPECT_EQ(pa.opacityUnitDistance, pb.opacityUnitDistance);
   EXPECT_EQ(pa.terminationThreshold, pb.terminationThreshold);
   const render::View &va = a.view, &vb = b.view;
@@ -155,6 +156,7 @@ const char* kFullScene = R"({
   "interpolation": "nearest",
   "blend": "maximum",
   "sampleDistance": 0.33,
+  "jitter": true,
   "opacityUnitDistance": 0.9,
   "terminationThreshold": 0.995,
   "camera": {"position": [1.5, -400, 20], "focalPoint": [1, 2, 3], "viewUp": [0, 0.1, 1], "viewAngle": 25,
@@ -178,6 +180,7 @@ TEST_F(SceneFile, Defaults_fromTheStructs) {
   EXPECT_FALSE(s.view.crop.enabled);
   EXPECT_EQ(s.engine.brickSize, 32);
   EXPECT_EQ(s.appearance.terminationThreshold, 0.99);
+  EXPECT_FALSE(s.appearance.jitter);
 }
 
 TEST_F(SceneFile, Full_everyKeyIsRead) {
@@ -195,6 +198,7 @@ TEST_F(SceneFile, Full_everyKeyIsRead) {
   EXPECT_EQ(s.appearance.interpolation, render::Interpolation::Nearest);
   EXPECT_EQ(s.appearance.blend, render::BlendMode::Maximum);
   EXPECT_EQ(s.appearance.sampleDistance, 0.33);
+  EXPECT_TRUE(s.appearance.jitter);
   EXPECT_FALSE(s.cameraFit.has_value());
   EXPECT_EQ(s.view.camera.position, glm::dvec3(1.5, -400, 20));
   EXPECT_TRUE(s.view.camera.parallel);
@@ -414,6 +418,7 @@ TEST_F(SceneFile, Errors_wrongTypesAndLengths) {
               {"camera.position[1]: expected a number"});
   expectError(withFixture(R"("camera": {"parallel": 1})"),
               {"camera.parallel: expected true or false, found a number (1)"});
+  expectError(withFixture(R"("jitter": "yes")"), {"jitter: expected true or false, found a string ('yes')"});
   expectError(withFixture(R"("transfer": {"opacity": [[0, 0], [1, 1], [2]]})"),
               {"transfer.opacity[2]: expected an array of 2 numbers [x, alpha], found 1 element"});
   expectError(withFixture(R"("transfer": {"color": [[0, 1, 1]]})"),

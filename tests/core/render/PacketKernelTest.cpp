@@ -36,6 +36,7 @@ struct Case {
   std::function<transfer::TransferFunction()> tf;
   bool shaded;
   double dt;
+  bool jitter = false;  // Appearance::jitter
 };
 
 transfer::TransferFunction withGradientOpacity(transfer::TransferFunction tf, double top) {
@@ -75,6 +76,7 @@ std::vector<Case> cases() {
       {"sphere_u8_shaded", [] { return testing::fixture("sphere", {30, 33, 35}, volume::VoxelType::UInt8); },
        [] { return testing::bandTF(60, 250); }, true, 0.5},
       {"sphere_i16_wide_range_shaded", wideRangeSphere, [] { return testing::bandTF(-20000, 25000); }, true, 0.6},
+      {"head_bone_shaded_jittered", testing::ctHead, testing::boneTF, true, 0.7, true},
   };
 }
 
@@ -85,6 +87,7 @@ Image render(const Case& c, const View& view, EngineOptions o, BlendMode blend =
   rc.setTransferFunction(c.tf());
   Appearance a = appearance(c.shaded, c.dt);
   a.blend = blend;
+  a.jitter = c.jitter;
   Image img = rc.render(a, view);
   if (ran) *ran = rc.lastStats().isa;
   return img;
@@ -156,7 +159,7 @@ TEST_P(PacketKernel, ThreadCountsAndBrickSizesOnEveryPath) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Cases, PacketKernel, ::testing::Combine(::testing::Range(0, 9), ::testing::Bool()),
+INSTANTIATE_TEST_SUITE_P(Cases, PacketKernel, ::testing::Combine(::testing::Range(0, 10), ::testing::Bool()),
                          [](const auto& info) {
                            return cases()[std::get<0>(info.param)].name +
                                   (std::get<1>(info.param) ? "_parallel" : "_perspective");

@@ -23,6 +23,7 @@ struct Scene {
   std::function<transfer::TransferFunction()> tf;
   bool shaded;
   double dt;
+  bool jitter = false;  // Appearance::jitter: a per-pixel lattice offset, so skips meet other samples
 };
 
 std::vector<Scene> scenes() {
@@ -38,6 +39,10 @@ std::vector<Scene> scenes() {
       // skipped (exact bins for integer voxels, constant cells), everything else sampled.
       {"sphere_u8_ramp_from_background", [] { return testing::fixture("sphere", {30, 33, 35}, volume::VoxelType::UInt8); },
        [] { return testing::xrayRampTF(0, 255); }, true, 0.6},
+      {"head_bone_shaded_jittered", testing::ctHead, testing::boneTF, true, 0.7, true},
+      {"sphere_u8_ramp_from_background_jittered",
+       [] { return testing::fixture("sphere", {30, 33, 35}, volume::VoxelType::UInt8); },
+       [] { return testing::xrayRampTF(0, 255); }, true, 0.6, true},
   };
 }
 
@@ -49,6 +54,7 @@ Image renderWith(const Scene& s, const View& view, EngineOptions o, BlendMode bl
   Appearance a = appearance(s.shaded, s.dt);
   a.blend = blend;
   a.terminationThreshold = threshold;
+  a.jitter = s.jitter;
   return rc.render(a, view);
 }
 
@@ -129,7 +135,7 @@ TEST_P(Exactness, ThreadCountsGiveBitIdenticalImages) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, Exactness,
-                         ::testing::Combine(::testing::Range(0, 6), ::testing::Bool(), ::testing::ValuesIn(paths())),
+                         ::testing::Combine(::testing::Range(0, 8), ::testing::Bool(), ::testing::ValuesIn(paths())),
                          [](const auto& info) {
                            return scenes()[std::get<0>(info.param)].name +
                                   (std::get<1>(info.param) ? "_parallel_" : "_perspective_") +
