@@ -18,6 +18,7 @@ void SliceInteractorStyle::OnLeftButtonDown() {
   const int* p = GetInteractor()->GetEventPosition();
   leftDown_ = true;
   dragging_ = false;
+  if (view_) view_->forgetClick();
   pressX_ = lastX_ = p[0];
   pressY_ = lastY_ = p[1];
 }

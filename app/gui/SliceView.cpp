@@ -2,7 +2,6 @@
 // SliceView: reslice mapper, camera per orientation, crosshair lines, edge letters, ruler, slab.
 #include "app/gui/SliceView.h"
 
-#include <QApplication>
 #include <QStringList>
 #include <QTimer>
 #include <cmath>
@@ -332,14 +331,13 @@ void SliceView::windowLevelDrag(int dx, int dy) {
 void SliceView::clickAt(int x, int y) {
   if (!hasVolume_) return;
   beforeClick_ = doc_->crosshair();
-  sinceClick_.start();
+  clickPending_ = true;
   doc_->setCrosshair(worldAt(x, y));
 }
 
 void SliceView::takeBackClick() {
-  if (!hasVolume_ || !sinceClick_.isValid()) return;
-  if (sinceClick_.elapsed() <= QApplication::doubleClickInterval()) doc_->setCrosshair(beforeClick_);
-  sinceClick_.invalidate();
+  if (hasVolume_ && clickPending_) doc_->setCrosshair(beforeClick_);
+  clickPending_ = false;
 }
 
 void SliceView::hoverAt(int x, int y) {

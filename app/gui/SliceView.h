@@ -6,7 +6,6 @@
 // the left). Left drag: window / level; left click: move the crosshair (all views follow); wheel or
 // Page Up / Down: next slice; right drag: zoom; middle drag: pan. Orientation letters at the edges come
 // from the camera's axes in patient coordinates. Optional distance ruler (mm) and thick-slab MIP.
-#include <QElapsedTimer>
 #include <QVTKOpenGLNativeWidget.h>
 
 #include <glm/glm.hpp>
@@ -60,8 +59,10 @@ class SliceView : public QVTKOpenGLNativeWidget {
   void clickAt(int x, int y);
   void hoverAt(int x, int y);
   // A double-click on the view (ViewGrid maximises it): the click that began it puts the crosshair
-  // back where it was, so maximising a view never moves the crosshair.
+  // back where it was, so maximising a view never moves the crosshair. A left press forgets the last
+  // click (a double-click's first press may become a drag instead), so only that click is taken back.
   void takeBackClick();
+  void forgetClick() { clickPending_ = false; }
 
  protected:
   // Refit on a resize (a layout change, maximise, the window): the image keeps the user's zoom
@@ -103,7 +104,7 @@ class SliceView : public QVTKOpenGLNativeWidget {
   bool stale_ = false;     // a render was skipped while hidden
   double fitScale_ = 0.0;  // fitScale() when the camera was last fitted or the view resized
   glm::dvec3 beforeClick_{0.0};
-  QElapsedTimer sinceClick_;  // invalid when no click can be taken back
+  bool clickPending_ = false;  // the last left press was a click, not taken back yet
   double dragWindow_ = 0.0, dragLevel_ = 0.0;
   int dragStep_ = 0;  // VolumeDocument::beginDrag of the window / level drag under way
 };

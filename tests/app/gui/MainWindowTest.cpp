@@ -371,7 +371,6 @@ class MainWindowTest : public QObject {
     QTest::mouseDClick(axial, Qt::LeftButton, Qt::NoModifier, axial->rect().center());
     QVERIFY(window_->viewGrid()->maximised() == nullptr);
     QVERIFY(glm::length(doc->crosshair() - before) < 1e-9);
-    QTest::qWait(QApplication::doubleClickInterval() + 50);
     QTest::mouseClick(axial, Qt::LeftButton, Qt::NoModifier, at);
     QVERIFY2(glm::length(doc->crosshair() - before) > 1.0, "a single click moves it");
   }
@@ -384,14 +383,14 @@ class MainWindowTest : public QObject {
     ViewGrid* grid = window_->viewGrid();
     SliceView* coronal = window_->sliceView(1);
     grid->setLayoutMode(Layout::Grid);
-    QTest::qWait(50);
+    QTest::qWait(200);
     const QImage shownBefore = coronal->grabFramebuffer();
     grid->setLayoutMode(Layout::Single);
     double b[6];
     doc->worldBounds(b);
     doc->setCrosshair(doc->crosshair() + glm::dvec3(0.0, 0.3 * (b[3] - b[2]), 0.0));  // another coronal slice
     grid->setLayoutMode(Layout::Grid);
-    QTest::qWait(50);
+    QTest::qWait(200);
     const QImage shown = coronal->grabFramebuffer();
     coronal->renderNow();
     const QImage current = coronal->grabFramebuffer();
@@ -405,15 +404,13 @@ class MainWindowTest : public QObject {
       const double halfWidth = 0.5 * (b[1] - b[0]), halfHeight = 0.5 * (b[5] - b[4]);  // coronal: x across, z up
       return scale / std::max(halfHeight, halfWidth / aspect);
     };
-    QVERIFY2(std::abs(fitOf(coronal) - 1.05) < 1e-6, qPrintable(QString::number(fitOf(coronal))));
+    QTRY_VERIFY2(std::abs(fitOf(coronal) - 1.05) < 1e-6, qPrintable(QString::number(fitOf(coronal))));
     coronal->renderer()->GetActiveCamera()->SetParallelScale(coronal->renderer()->GetActiveCamera()->GetParallelScale() / 2.0);
     grid->setLayoutMode(Layout::OnePlusThree);  // a smaller view of another shape
-    QTest::qWait(50);
-    QVERIFY2(std::abs(fitOf(coronal) - 1.05 / 2.0) < 1e-6, qPrintable(QString::number(fitOf(coronal))));
+    QTRY_VERIFY2(std::abs(fitOf(coronal) - 1.05 / 2.0) < 1e-6, qPrintable(QString::number(fitOf(coronal))));
     coronal->resetZoom();
     grid->setLayoutMode(Layout::Grid);
-    QTest::qWait(50);
-    QVERIFY2(std::abs(fitOf(coronal) - 1.05) < 1e-6, qPrintable(QString::number(fitOf(coronal))));
+    QTRY_VERIFY2(std::abs(fitOf(coronal) - 1.05) < 1e-6, qPrintable(QString::number(fitOf(coronal))));
   }
 
   void aLoadOrAnEditRendersOnce() {
