@@ -159,9 +159,16 @@ void MainWindow::createMenus() {
   rebuildRecentMenu();
   file->addSeparator();
   action(file, tr("Open &session..."), QKeySequence("Ctrl+Shift+S"), [this] { openSessionDialog(); });
-  action(file, tr("&Save session..."), QKeySequence::Save, [this] { saveSessionDialog(); });
+  // What needs a volume is disabled until one is open (onLoaded): a crop box, ruler, slab or export of
+  // nothing does nothing useful.
+  const auto needsVolume = [this](QAction* a) {
+    volumeActions_ << a;
+    a->setEnabled(false);
+    return a;
+  };
+  needsVolume(action(file, tr("&Save session..."), QKeySequence::Save, [this] { saveSessionDialog(); }));
   file->addSeparator();
-  action(file, tr("&Export image..."), QKeySequence("Ctrl+E"), [this] { exportImage(); });
+  needsVolume(action(file, tr("&Export image..."), QKeySequence("Ctrl+E"), [this] { exportImage(); }));
   file->addSeparator();
   action(file, tr("&Quit"), QKeySequence::Quit, [this] { close(); });
 
@@ -189,37 +196,52 @@ void MainWindow::createMenus() {
   for (const char* name : {"anterior", "posterior", "left", "right", "superior", "inferior"}) {
     QString label = QString(name);
     label[0] = label[0].toUpper();
-    action(view, tr("%1 view").arg(label), QKeySequence(QString("Ctrl+%1").arg(n++)),
-           [this, name] { view3d_->standardView(name); });
+    needsVolume(action(view, tr("%1 view").arg(label), QKeySequence(QString("Ctrl+%1").arg(n++)),
+                       [this, name] { view3d_->standardView(name); }));
   }
-  action(view, tr("Reset views"), QKeySequence("Ctrl+R"), [this] {
+  needsVolume(action(view, tr("Reset views"), QKeySequence("Ctrl+R"), [this] {
     view3d_->resetView();
     for (SliceView* s : slices_) s->resetZoom();
-  });
+  }));
   parallelAction_ = action(view, tr("Parallel projection"), QKeySequence("P"), [this] {
     view3d_->setParallel(parallelAction_->isChecked());
   });
   parallelAction_->setCheckable(true);
+  needsVolume(parallelAction_);
+  identifiersAction_ = action(view, tr("Show patient identifiers"), QKeySequence("Ctrl+Shift+I"),
+                              [this] { doc_->setIdentifiersShown(identifiersAction_->isChecked()); });
+  identifiersAction_->setCheckable(true);
+  identifiersAction_->setToolTip(tr("Patient name and ID in the 3D view's corner and the file name unredacted; "
+                                    "off, a window grab or screenshot carries no identifier (as exports)"));
+  identifiersAction_->setChecked(QSettings().value("showIdentifiers", false).toBool());
+  doc_->setIdentifiersShown(identifiersAction_->isChecked());
+  connect(doc_, &VolumeDocument::identifiersShownChanged, this, [this] {
+    QSettings().setValue("showIdentifiers", doc_->identifiersShown());
+    if (doc_->hasVolume()) setWindowTitle(tr("%1 - Tessera").arg(doc_->displayTitle()));
+  });
   view->addSeparator();
   cropAction_ = action(view, tr("Crop box"), QKeySequence("C"), [this] {
     view3d_->setCropBoxVisible(cropAction_->isChecked());
   });
   cropAction_->setCheckable(true);
-  action(view, tr("Remove crop"), QKeySequence("Shift+C"), [this] {
+  needsVolume(cropAction_);
+  needsVolume(action(view, tr("Remove crop"), QKeySequence("Shift+C"), [this] {
     double b[6];
     doc_->worldBounds(b);
     doc_->editCrop({b[0], b[1], b[2], b[3], b[4], b[5]}, false, tr("Remove crop"));
-  });
+  }));
   rulerAction_ = action(view, tr("Distance ruler"), QKeySequence("M"), [this] {
     for (SliceView* s : slices_) s->setRulerEnabled(rulerAction_->isChecked());
   });
   rulerAction_->setCheckable(true);
+  needsVolume(rulerAction_);
   slabAction_ = action(view, tr("Thick-slab MIP (10 mm)"), QKeySequence("T"), [this] {
     doc_->setSlabThickness(slabAction_->isChecked() ? 10.0 : 0.0);
   });
   slabAction_->setCheckable(true);
-  action(view, tr("Next slice"), QKeySequence(Qt::Key_PageUp), [this] { slices_[0]->scroll(1); });
-  action(view, tr("Previous slice"), QKeySequence(Qt::Key_PageDown), [this] { slices_[0]->scroll(-1); });
+  needsVolume(slabAction_);
+  needsVolume(action(view, tr("Next slice"), QKeySequence(Qt::Key_PageUp), [this] { slices_[0]->scroll(1); }));
+  needsVolume(action(view, tr("Previous slice"), QKeySequence(Qt::Key_PageDown), [this] { slices_[0]->scroll(-1); }));
 
   windowMenu_ = menuBar()->addMenu(tr("&Window / level"));
   rebuildWindowMenu();
@@ -372,14 +394,15 @@ void MainWindow::openStackDialog() {
 void MainWindow::onLoaded(const loaders::LoadedVolume& v, const io::VolumeSource& source, const QString& title,
                           std::shared_ptr<const render::PreparedVolume> prepared) {
   const bool first = !doc_->hasVolume();
+  for (QAction* a : volumeActions_) a->setEnabled(true);
   view3d_->mapper()->SetPreparedVolume(std::move(prepared));  // the first frame shows it without bricking
   doc_->setVolume(v, source, title);
-  setWindowTitle(tr("%1 - Tessera").arg(title));
+  setWindowTitle(tr("%1 - Tessera").arg(doc_->displayTitle()));
   addRecent(QString::fromStdString(source.path.string()));
   rebuildWindowMenu();
   const glm::ivec3 d = v.volume->dims();
   memoryLabel_->setText(tr("%1x%2x%3  %4").arg(d.x).arg(d.y).arg(d.z).arg(mebibytes(double(v.volume->byteSize()))));
-  QString message = tr("Loaded %1 (%2)").arg(title, QString::fromStdString(v.format));
+  QString message = tr("Loaded %1 (%2)").arg(doc_->displayTitle(), QString::fromStdString(v.format));
   for (const std::string& w : v.warnings) message += "  -  " + QString::fromStdString(w);
   statusBar()->showMessage(message, 15000);
   if (!v.warnings.empty() && !qEnvironmentVariableIsSet("TESSERA_NO_DIALOGS")) {
@@ -619,20 +642,11 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   event->accept();
 }
 
-exporting::PatientIdentifiers MainWindow::patientIdentifiers() const {
-  exporting::PatientIdentifiers p;
-  for (const auto& [key, value] : doc_->loaded().details) {
-    if (key == "Patient") p.name = value;
-    if (key == "Patient ID") p.id = value;
-  }
-  return p;
-}
-
 QStringList MainWindow::exportTo(const exporting::ExportRequest& request) {
   if (!doc_->hasVolume()) return {};
   io::Scene scene = currentState().scene;
   const auto volume = doc_->volume();
-  const exporting::PatientIdentifiers patient = patientIdentifiers();
+  const exporting::PatientIdentifiers patient = doc_->patientIdentifiers();
   std::vector<std::filesystem::path> written;
   const TaskResult r = runWithProgress(this, tr("Exporting %1").arg(QString::fromStdString(request.path.filename().string())),
                                        [&](const util::Progress& progress) {

@@ -87,7 +87,6 @@ class MainWindow : public QMainWindow {
   void rebuildWindowMenu();
   void showShortcuts();
   void exportImage();
-  exporting::PatientIdentifiers patientIdentifiers() const;
   void openFileDialog();
   void openFolderDialog();
   void openRawDialog();
@@ -108,6 +107,8 @@ class MainWindow : public QMainWindow {
   QList<QAction*> ctWindowActions_;  // the CT window presets (F5-F8), made once
   QList<QAction*> actions_;
   QAction *cropAction_ = nullptr, *rulerAction_ = nullptr, *slabAction_ = nullptr, *parallelAction_ = nullptr;
+  QAction* identifiersAction_ = nullptr;
+  QList<QAction*> volumeActions_;  // disabled until a volume is open
   QString lastError_, autosavePath_;
   QTimer autosave_;
   bool dirty_ = false;

@@ -124,6 +124,10 @@ View3D::View3D(VolumeDocument* doc, QWidget* parent) : QVTKOpenGLNativeWidget(pa
   connect(doc_, &VolumeDocument::volumeChanged, this, &View3D::onVolumeChanged);
   connect(doc_, &VolumeDocument::transferChanged, this, &View3D::onTransferChanged);
   connect(doc_, &VolumeDocument::appearanceChanged, this, &View3D::onTransferChanged);
+  connect(doc_, &VolumeDocument::identifiersShownChanged, this, [this] {
+    updateCorners();
+    requestRender();
+  });
   connect(doc_, &VolumeDocument::cropChanged, this, &View3D::onCropChanged);
 }
 
@@ -151,13 +155,19 @@ void View3D::onVolumeChanged() {
   if (!hasVolume_) renderer_->AddVolume(volume_);
   hasVolume_ = true;
   onTransferChanged();
-  annotation_->SetText(vtkCornerAnnotation::UpperLeft, doc_->patientLine().toUtf8().constData());
-  annotation_->SetText(vtkCornerAnnotation::UpperRight, doc_->title().toUtf8().constData());
+  updateCorners();
   double b[6];
   doc_->worldBounds(b);
   box_->GetRepresentation()->PlaceWidget(b);
   standardView(firstView(doc_->volume()->geometry()));
 }
+
+void View3D::updateCorners() {
+  annotation_->SetText(vtkCornerAnnotation::UpperLeft, doc_->patientLine().toUtf8().constData());
+  annotation_->SetText(vtkCornerAnnotation::UpperRight, doc_->displayTitle().toUtf8().constData());
+}
+
+QString View3D::cornerText(int corner) const { return QString::fromUtf8(annotation_->GetText(corner)); }
 
 void View3D::onTransferChanged() {
   applyTransfer(property_, doc_->transfer(), doc_->appearance());

@@ -79,6 +79,8 @@ class View3D : public QVTKOpenGLNativeWidget {
   void renderInteractiveFrame();
 
   vtkTesseraVolumeMapper* mapper() const { return mapper_; }
+  // The text of an overlay corner (vtkCornerAnnotation::UpperLeft, ...), for tests.
+  QString cornerText(int corner) const;
   vtkRenderer* renderer() const { return renderer_; }
 
  signals:
@@ -93,6 +95,7 @@ class View3D : public QVTKOpenGLNativeWidget {
   void onVolumeChanged();
   void onTransferChanged();
   void onCropChanged();
+  void updateCorners();  // patient line and title, as VolumeDocument shows them
   void cropFromWidget();
 
   VolumeDocument* doc_;

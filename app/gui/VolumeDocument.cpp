@@ -146,11 +146,35 @@ double VolumeDocument::valueAt(const glm::dvec3& world) const {
   return v.value(n.x, n.y, n.z);
 }
 
+exporting::PatientIdentifiers VolumeDocument::patientIdentifiers() const {
+  exporting::PatientIdentifiers p;
+  for (const auto& [key, value] : loaded_.details) {
+    if (key == "Patient") p.name = value;
+    if (key == "Patient ID") p.id = value;
+    if (key == "Birth date") p.birthDate = value;
+  }
+  return p;
+}
+
+void VolumeDocument::setIdentifiersShown(bool shown) {
+  if (shown == identifiersShown_) return;
+  identifiersShown_ = shown;
+  emit identifiersShownChanged();
+}
+
 QString VolumeDocument::patientLine() const {
+  if (!identifiersShown_) return {};
+  const exporting::PatientIdentifiers p = patientIdentifiers();
   QStringList parts;
-  for (const auto& [key, value] : loaded_.details)
-    if (key == "Patient" || key == "Patient ID") parts << QString::fromStdString(value);
+  for (const std::string& part : {p.name, p.id})
+    if (!part.empty()) parts << QString::fromStdString(part);
   return parts.join("  ");
+}
+
+QString VolumeDocument::displayTitle() const {
+  if (identifiersShown_) return title_;
+  const exporting::PatientIdentifiers p = patientIdentifiers();
+  return QString::fromStdString(exporting::redactIdentifiers(title_.toStdString(), &p));
 }
 
 void VolumeDocument::setTransfer(const transfer::TransferFunction& tf) {

@@ -13,6 +13,7 @@
 
 #include <glm/glm.hpp>
 
+#include "app/export/Privacy.h"
 #include "app/io/VolumeLoader.h"
 #include "core/io/Scene.h"
 #include "core/render/RenderSettings.h"
@@ -42,8 +43,16 @@ class VolumeDocument : public QObject {
   void worldBounds(double bounds[6]) const;
   // The scalar at a world point (nearest voxel), or NaN outside the volume.
   double valueAt(const glm::dvec3& world) const;
-  // How many identifiers the loader reported (patient name, ID): the overlay shows them, exports do not.
+  // The patient's identifiers as the loader reported them (DICOM name, ID).
+  exporting::PatientIdentifiers patientIdentifiers() const;
+  // On screen, the export's identifier rule (Privacy.h) holds too, so that a window grab or a
+  // --screenshot carries none unless the user shows them (View > Show patient identifiers): the
+  // patient line (name and ID; empty while hidden) and the volume's title (file or folder name, its
+  // identifiers redacted while hidden).
+  void setIdentifiersShown(bool shown);
+  bool identifiersShown() const { return identifiersShown_; }
   QString patientLine() const;
+  QString displayTitle() const;
 
   // -- classification
   const transfer::TransferFunction& transfer() const { return transfer_; }
@@ -85,6 +94,7 @@ class VolumeDocument : public QObject {
   std::vector<render::ClipPlane> clipPlanes() const;
 
  signals:
+  void identifiersShownChanged();
   void volumeChanged();
   void transferChanged();
   void appearanceChanged();
@@ -97,6 +107,7 @@ class VolumeDocument : public QObject {
   loaders::LoadedVolume loaded_;
   io::VolumeSource source_;
   QString title_;
+  bool identifiersShown_ = false;
   vtkSmartPointer<vtkImageData> image_;
   vtkSmartPointer<vtkMatrix4x4> patientMatrix_;
   transfer::TransferFunction transfer_;

@@ -37,7 +37,8 @@ LoadedVolume loadedFromDicom(DicomVolume d) {
   const DicomMetadata& m = d.meta;
   l.format = "dicom (" + m.transferSyntax + ")";
   for (const auto& [key, value] : std::initializer_list<std::pair<const char*, const std::string*>>{
-           {"Patient", &m.patientName}, {"Patient ID", &m.patientId}, {"Study", &m.studyDescription},
+           {"Patient", &m.patientName}, {"Patient ID", &m.patientId}, {"Birth date", &m.patientBirthDate},
+           {"Study", &m.studyDescription},
            {"Study date", &m.studyDate}, {"Series", &m.seriesDescription}, {"Series number", &m.seriesNumber},
            {"Modality", &m.modality}, {"Body part", &m.bodyPart}, {"SOP class", &m.sopClass}})
     if (!value->empty()) l.details.emplace_back(key, *value);

@@ -94,8 +94,22 @@ class MainWindowTest : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
   }
 
+  // Before any file is open, the tools that need a volume are disabled (a crop box, ruler, slab or
+  // export of nothing does nothing useful); opening one enables them.
+  void toolsWaitForAVolume() {
+    QStringList disabled, enabled;
+    for (QAction* a : window_->shortcutActions()) (a->isEnabled() ? enabled : disabled) << a->text();
+    for (const QString& tool : {"&Export image...", "Crop box", "Distance ruler", "Thick-slab MIP (10 mm)",
+                                "&Save session...", "Reset views", "Parallel projection"})
+      QVERIFY2(disabled.contains(tool), qPrintable(tool));
+    for (const QString& always : {"&Open file...", "Open DICOM &folder...", "Open &session...", "&Quit"})
+      QVERIFY2(enabled.contains(always), qPrintable(always));
+  }
+
   void loadsASeriesAndRendersIt() {
     loadJ2k();
+    for (QAction* a : window_->shortcutActions())
+      QVERIFY2(a->isEnabled() || a->text() == "&Undo" || a->text() == "&Redo", qPrintable(a->text()));
     VolumeDocument* doc = window_->document();
     QCOMPARE(doc->volume()->dims().x, 512);
     QCOMPARE(doc->volume()->dims().z, 20);
@@ -129,6 +143,35 @@ class MainWindowTest : public QObject {
     const auto p = pixels(window_->view3D());
     QVERIFY2(nonBlackFraction(p) > 0.01, "the 3D view shows the slice");
     saveScreenshot(window_.get(), "main-window-single-slice");
+  }
+
+  // The export's identifier rule on screen too: the patient's name and ID stay out of the 3D view's
+  // corner, and out of the title (the file is named after the patient here), until the user shows them.
+  void patientIdentifiersStayOffTheScreenUntilShown() {
+    const QString file = dir_.filePath("CompressedSamples_CT1.dcm");
+    QVERIFY(QFile::copy(kData + "/dicom-edge/CT_small.dcm", file));
+    window_->openPath(file);
+    QVERIFY(window_->document()->hasVolume());
+    QAction* show = nullptr;
+    for (QAction* a : window_->findChildren<QAction*>())
+      if (a->text() == "Show patient identifiers") show = a;
+    QVERIFY(show);
+    if (show->isChecked()) show->trigger();  // the default, whatever an earlier run left in the settings
+    View3D* v = window_->view3D();
+    QCOMPARE(v->cornerText(vtkCornerAnnotation::UpperLeft), QString());
+    QVERIFY2(!v->cornerText(vtkCornerAnnotation::UpperRight).contains("CompressedSamples", Qt::CaseInsensitive),
+             qPrintable(v->cornerText(vtkCornerAnnotation::UpperRight)));
+    QVERIFY(v->cornerText(vtkCornerAnnotation::UpperRight).contains("***"));
+    QVERIFY2(!window_->windowTitle().contains("CompressedSamples", Qt::CaseInsensitive), qPrintable(window_->windowTitle()));
+    saveScreenshot(window_.get(), "main-window-identifiers-hidden");
+    show->trigger();
+    QVERIFY2(v->cornerText(vtkCornerAnnotation::UpperLeft).contains("CompressedSamples^CT1"),
+             qPrintable(v->cornerText(vtkCornerAnnotation::UpperLeft)));
+    QVERIFY(v->cornerText(vtkCornerAnnotation::UpperLeft).contains("1CT1"));
+    QVERIFY(v->cornerText(vtkCornerAnnotation::UpperRight).contains("CompressedSamples_CT1"));
+    QVERIFY(window_->windowTitle().contains("CompressedSamples_CT1"));
+    show->trigger();
+    QCOMPARE(v->cornerText(vtkCornerAnnotation::UpperLeft), QString());
   }
 
   // A file on which GDCM aborts (an assertion inside the library) ends the DICOM worker process, not
