@@ -86,8 +86,11 @@ MainWindow::MainWindow(bool askToRestore, QWidget* parent) : QMainWindow(parent)
   auto* dock = new QDockWidget(tr("Transfer function"), this);
   dock->setObjectName("transferDock");
   dock->setWidget(panel_);
-  dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  // Closable (View > Transfer-function panel, F9, brings it back): on a small screen the views get
+  // the whole width.
+  dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable | QDockWidget::DockWidgetClosable);
   addDockWidget(Qt::RightDockWidgetArea, dock);
+  transferDock_ = dock;
 
   frameLabel_ = new QLabel(this);
   qualityLabel_ = new QLabel(this);
@@ -191,6 +194,13 @@ void MainWindow::createMenus() {
     a->setChecked(mode == Layout::Grid);
     layouts->addAction(a);
   }
+  view->addSeparator();
+  QAction* panel = transferDock_->toggleViewAction();
+  panel->setText(tr("Transfer-function panel"));
+  panel->setShortcut(QKeySequence(Qt::Key_F9));
+  view->addAction(panel);
+  addAction(panel);
+  actions_ << panel;
   view->addSeparator();
   int n = 1;
   for (const char* name : {"anterior", "posterior", "left", "right", "superior", "inferior"}) {

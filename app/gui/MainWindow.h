@@ -15,6 +15,7 @@
 #include "app/io/VolumeLoader.h"
 
 class QAction;
+class QDockWidget;
 class QActionGroup;
 class QLabel;
 class QMenu;
@@ -108,7 +109,8 @@ class MainWindow : public QMainWindow {
   QList<QAction*> actions_;
   QAction *cropAction_ = nullptr, *rulerAction_ = nullptr, *slabAction_ = nullptr, *parallelAction_ = nullptr;
   QAction* identifiersAction_ = nullptr;
-  QList<QAction*> volumeActions_;  // disabled until a volume is open
+  QList<QAction*> volumeActions_;
+  QDockWidget* transferDock_ = nullptr;  // disabled until a volume is open
   QString lastError_, autosavePath_;
   QTimer autosave_;
   bool dirty_ = false;

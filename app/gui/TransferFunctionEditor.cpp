@@ -411,6 +411,12 @@ void TransferFunctionEditor::setVolume(std::shared_ptr<const volume::Volume> vol
   }));
 }
 
+void TransferFunctionEditor::setModality(const QString& modality) {
+  if (modality == modality_) return;
+  modality_ = modality;
+  reloadPresets();
+}
+
 void TransferFunctionEditor::setUnit(const QString& unit) {
   curve_->setUnit(unit);
   bar_->setUnit(unit);
@@ -488,6 +494,7 @@ void TransferFunctionEditor::reloadPresets() {
   bool separated = false;
   for (int i = 0; i < int(all.size()); ++i) {
     const Preset& p = all[std::size_t(i)];
+    if (!modality_.isEmpty() && !p.modality.isEmpty() && p.modality.compare(modality_, Qt::CaseInsensitive) != 0) continue;
     if (!p.builtIn && !separated) {
       presets_->insertSeparator(presets_->count());
       separated = true;

@@ -61,6 +61,10 @@ class TransferFunctionEditor : public QWidget {
   void setVolume(std::shared_ptr<const volume::Volume> volume);
   // The data unit on the axes: "HU" (the default) for CT, "" for uncalibrated MR intensities.
   void setUnit(const QString& unit);
+  // The volume's modality ("CT", "MR", or "" when unknown): the preset list offers that modality's
+  // presets and those for any (an MR preset on HU data only misleads); unknown offers all.
+  void setModality(const QString& modality);
+  QString modality() const { return modality_; }
   // Shading and blend mode that "Save preset..." stores with the function.
   void setAppearance(const render::Appearance& appearance);
 
@@ -120,6 +124,7 @@ class TransferFunctionEditor : public QWidget {
   std::optional<render::Appearance> appearance_;
   std::optional<Histogram> histogram_;
   PresetLibrary library_;
+  QString modality_;
   PresetThumbnails thumbnails_;
   QFutureWatcher<std::pair<Histogram, Histogram>> histogramJob_;
 

@@ -38,7 +38,7 @@ TransferPanel::TransferPanel(VolumeDocument* doc, QWidget* parent) : QWidget(par
   row->addWidget(new QLabel(tr("Blend"), this));
   row->addWidget(blend_, 1);
   layout->addLayout(row);
-  setMinimumWidth(420);
+  setMinimumWidth(330);
 
   connect(editor_, &TransferFunctionEditor::previewChanged, this, [this](const transfer::TransferFunction& tf) {
     previewing_ = true;
@@ -99,6 +99,7 @@ void TransferPanel::onPreset(const Preset& preset) {
 void TransferPanel::onVolume() {
   editor_->setVolume(doc_->volume());
   editor_->setUnit(QString::fromStdString(doc_->loaded().units));
+  editor_->setModality(doc_->modality());
 }
 
 void TransferPanel::onDocumentTransfer() {

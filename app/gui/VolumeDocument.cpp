@@ -171,6 +171,12 @@ QString VolumeDocument::patientLine() const {
   return parts.join("  ");
 }
 
+QString VolumeDocument::modality() const {
+  for (const auto& [key, value] : loaded_.details)
+    if (key == "Modality" && (value == "CT" || value == "MR")) return QString::fromStdString(value);
+  return loaded_.units == "HU" ? QStringLiteral("CT") : QString();
+}
+
 QString VolumeDocument::displayTitle() const {
   if (identifiersShown_) return title_;
   const exporting::PatientIdentifiers p = patientIdentifiers();

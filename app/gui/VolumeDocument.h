@@ -53,6 +53,8 @@ class VolumeDocument : public QObject {
   bool identifiersShown() const { return identifiersShown_; }
   QString patientLine() const;
   QString displayTitle() const;
+  // "CT" (Hounsfield units or a CT series), "MR" (an MR series), or "" when the file does not say.
+  QString modality() const;
 
   // -- classification
   const transfer::TransferFunction& transfer() const { return transfer_; }

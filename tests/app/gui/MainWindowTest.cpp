@@ -3,6 +3,7 @@
 // cancelled load, window / level by mouse, the linked crosshair, orientation letters, layouts,
 // presets and undo, and a session saved and restored to the same image.
 #include <QAction>
+#include <QComboBox>
 #include <QMessageBox>
 #include <QSlider>
 #include <QCheckBox>
@@ -121,6 +122,13 @@ class MainWindowTest : public QObject {
     QCOMPARE(window_->view3D()->mapper()->GetAdoptedVolumeCount(), 1);
     QCOMPARE(window_->view3D()->mapper()->GetBrickBuildCount(), 0);
     saveScreenshot(window_.get(), "main-window-j2k");
+    // A CT series is offered the CT presets (and those for any modality), not MR ones.
+    auto* presets = window_->transferPanel()->findChild<QComboBox*>(QStringLiteral("presets"));
+    QVERIFY(presets);
+    QStringList names;
+    for (int i = 0; i < presets->count(); ++i) names << presets->itemText(i);
+    QVERIFY2(names.contains("CT Bone") && names.contains("CT Soft Tissue"), qPrintable(names.join(", ")));
+    for (const QString& n : names) QVERIFY2(!n.startsWith("MR "), qPrintable(names.join(", ")));
   }
 
   void failedLoadKeepsTheVolume() {
@@ -375,6 +383,24 @@ class MainWindowTest : public QObject {
     QVERIFY(axial->cornerText(vtkCornerAnnotation::LowerLeft).startsWith("W "));
     QVERIFY2(axial->cornerText(vtkCornerAnnotation::LowerRight).contains("2 mm"),
              qPrintable(axial->cornerText(vtkCornerAnnotation::LowerRight)));
+  }
+
+  // The transfer-function panel can be closed (F9 or the View menu brings it back): the views take the
+  // width, which matters on a 1024-pixel screen.
+  void theTransferPanelCanBeHidden() {
+    QAction* panel = nullptr;
+    for (QAction* a : window_->shortcutActions())
+      if (a->text() == "Transfer-function panel") panel = a;
+    QVERIFY(panel);
+    QCOMPARE(panel->shortcut(), QKeySequence(Qt::Key_F9));
+    QVERIFY(window_->transferPanel()->isVisible());
+    const int before = window_->viewGrid()->width();
+    panel->trigger();
+    QTRY_VERIFY(!window_->transferPanel()->isVisible());
+    QTRY_VERIFY(window_->viewGrid()->width() > before + 200);
+    panel->trigger();
+    QTRY_VERIFY(window_->transferPanel()->isVisible());
+    QVERIFY(window_->transferPanel()->minimumWidth() <= 340);
   }
 
   void orientationLettersAreRadiological() {
