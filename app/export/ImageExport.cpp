@@ -93,6 +93,7 @@ std::vector<fs::path> exportImages(render::Raycaster& raycaster, const volume::V
   app::ImageWriteOptions write;
   write.alpha = request.transparent;
   write.background = request.background;
+  write.backgroundTop = request.backgroundTop;
 
   StagedFiles staged;
   fs::path target = frameFile(request, 0);

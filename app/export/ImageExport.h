@@ -15,6 +15,7 @@
 // Not thread-safe per raycaster; the volume overload uses its own raycaster, so it may run on a worker
 // thread while the GUI keeps drawing with another (progress is then called on that worker thread).
 #include <array>
+#include <optional>
 #include <filesystem>
 #include <vector>
 
@@ -32,6 +33,7 @@ struct ExportRequest {
   int multiplier = 1;          // pixels per axis times the scene's image size, 1..kMaxMultiplier
   bool transparent = false;    // PNG / TIFF: straight alpha instead of the background
   std::array<double, 3> background{0.0, 0.0, 0.0};  // PNG / TIFF without transparency
+  std::optional<std::array<double, 3>> backgroundTop;  // a gradient to this at the top (the 3D view's)
   AnnotationOptions annotation;
   // Patient identifiers (passed to exportImages) go into the annotation and the "tessera:export"
   // metadata only when this is true; otherwise they are only used to redact them where they appear.

@@ -35,6 +35,7 @@ ExportDialog::ExportDialog(const QString& suggestedPath, const QSize& viewSize, 
   transparent_ = new QCheckBox(tr("Transparent background (PNG, TIFF; EXR always has alpha)"), this);
   annotate_ = new QCheckBox(tr("Burn in an annotation"), this);
   annotation_ = new QLineEdit(this);
+  annotation_->setObjectName(QStringLiteral("annotation"));
   annotation_->setPlaceholderText(tr("e.g. Tessera, bone preset"));
   identifiers_ = new QCheckBox(tr("Include the patient's name and ID (off: never in the image or its metadata)"), this);
   orbit_ = new QSpinBox(this);
@@ -53,6 +54,15 @@ ExportDialog::ExportDialog(const QString& suggestedPath, const QSize& viewSize, 
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
   form->addRow(buttons);
   connect(multiplier_, qOverload<int>(&QComboBox::currentIndexChanged), this, &ExportDialog::updateSize);
+  // A report wants more than the view's few hundred pixels: the smallest multiple at least 1600 wide.
+  for (int i = 0; i < multiplier_->count(); ++i) {
+    multiplier_->setCurrentIndex(i);
+    if (viewSize_.width() * multiplier_->currentData().toInt() >= 1600) break;
+  }
+  // Typing an annotation means burning it in.
+  connect(annotation_, &QLineEdit::textEdited, this, [this](const QString& text) {
+    if (!text.trimmed().isEmpty()) annotate_->setChecked(true);
+  });
   updateSize();
   resize(640, sizeHint().height());
 }

@@ -676,11 +676,18 @@ QStringList MainWindow::exportTo(const exporting::ExportRequest& request) {
 
 void MainWindow::exportImage() {
   if (!doc_->hasVolume()) return;
-  const QString suggested = QSettings().value("lastFolder").toString() + "/" +
-                            QFileInfo(QString::fromStdString(doc_->source().path.string())).completeBaseName() + ".png";
+  // Images go where images went last, else the user's pictures folder - never beside the scan (a
+  // DICOM folder, often on a PACS share or a CD); named after the volume as the title shows it.
+  QString folder = QSettings().value("lastExportFolder").toString();
+  if (folder.isEmpty()) folder = QStandardPaths::writableLocation(QStandardPaths::PicturesLocation);
+  if (folder.isEmpty()) folder = QDir::homePath();
+  const QString suggested = folder + "/" + QFileInfo(doc_->displayTitle()).completeBaseName() + ".png";
   ExportDialog dialog(suggested, view3d_->size(), this);
   if (dialog.exec() != QDialog::Accepted) return;
-  exportTo(dialog.request());
+  exporting::ExportRequest request = dialog.request();
+  view3d_->background(request.background, request.backgroundTop);  // what the view shows behind the volume
+  if (!exportTo(request).isEmpty())
+    QSettings().setValue("lastExportFolder", QFileInfo(QString::fromStdString(request.path.string())).absolutePath());
 }
 
 void MainWindow::openExportedImage(const QString& path) {

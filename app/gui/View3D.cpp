@@ -167,6 +167,15 @@ void View3D::updateCorners() {
   annotation_->SetText(vtkCornerAnnotation::UpperRight, doc_->displayTitle().toUtf8().constData());
 }
 
+void View3D::background(std::array<double, 3>& bottom, std::optional<std::array<double, 3>>& top) const {
+  renderer_->GetBackground(bottom.data());
+  top.reset();
+  if (renderer_->GetGradientBackground()) {
+    top.emplace();
+    renderer_->GetBackground2(top->data());
+  }
+}
+
 QString View3D::cornerText(int corner) const { return QString::fromUtf8(annotation_->GetText(corner)); }
 
 void View3D::onTransferChanged() {

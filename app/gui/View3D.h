@@ -11,6 +11,7 @@
 
 #include <array>
 #include <deque>
+#include <optional>
 #include <string>
 
 #include "core/volume/Geometry.h"
@@ -81,6 +82,8 @@ class View3D : public QVTKOpenGLNativeWidget {
   vtkTesseraVolumeMapper* mapper() const { return mapper_; }
   // The text of an overlay corner (vtkCornerAnnotation::UpperLeft, ...), for tests.
   QString cornerText(int corner) const;
+  // The background behind the volume: the bottom colour, and the top one when it is a gradient.
+  void background(std::array<double, 3>& bottom, std::optional<std::array<double, 3>>& top) const;
   vtkRenderer* renderer() const { return renderer_; }
 
  signals:

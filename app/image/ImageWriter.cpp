@@ -36,16 +36,24 @@ T quantize(double v) {
   return T(std::lround(v * maxCode));
 }
 
-// RGB: the premultiplied colour over the background.
+// RGB: the premultiplied colour over the background (a gradient from `background` at the bottom row
+// to `top` at the top one, when given).
 template <typename T>
-std::vector<T> composited(const render::Image& image, const std::array<double, 3>& background) {
+std::vector<T> composited(const render::Image& image, const std::array<double, 3>& background,
+                          const std::optional<std::array<double, 3>>& top) {
   std::vector<T> out;
   out.reserve(std::size_t(image.width) * std::size_t(image.height) * 3);
+  const std::size_t rowValues = std::size_t(image.width) * 4;
+  std::array<double, 3> under = background;
   for (std::size_t p = 0; p + 3 < image.rgba.size(); p += 4) {
+    if (top && rowValues && p % rowValues == 0) {
+      const double up = 1.0 - (double(p / rowValues) + 0.5) / double(image.height);  // 1 at the top
+      for (int c = 0; c < 3; ++c) under[std::size_t(c)] = background[std::size_t(c)] + up * ((*top)[std::size_t(c)] - background[std::size_t(c)]);
+    }
     double a = image.rgba[p + 3];
     a = a >= 0.0 ? std::min(a, 1.0) : 0.0;  // NaN counts as transparent
     for (int c = 0; c < 3; ++c)
-      out.push_back(quantize<T>(double(image.rgba[p + c]) + (1.0 - a) * background[c]));
+      out.push_back(quantize<T>(double(image.rgba[p + c]) + (1.0 - a) * under[std::size_t(c)]));
   }
   return out;
 }
@@ -185,14 +193,16 @@ std::vector<fs::path> writeImage(const fs::path& file, const render::Image& imag
   return {};
 }
 
-std::vector<std::uint8_t> toRgb8(const render::Image& image, const std::array<double, 3>& background) {
-  return composited<std::uint8_t>(image, background);
+std::vector<std::uint8_t> toRgb8(const render::Image& image, const std::array<double, 3>& background,
+                                 const std::optional<std::array<double, 3>>& top) {
+  return composited<std::uint8_t>(image, background, top);
 }
 std::vector<std::uint8_t> toStraightRgba8(const render::Image& image) {
   return straight<std::uint8_t>(image);
 }
-std::vector<std::uint16_t> toRgb16(const render::Image& image, const std::array<double, 3>& background) {
-  return composited<std::uint16_t>(image, background);
+std::vector<std::uint16_t> toRgb16(const render::Image& image, const std::array<double, 3>& background,
+                                   const std::optional<std::array<double, 3>>& top) {
+  return composited<std::uint16_t>(image, background, top);
 }
 std::vector<std::uint16_t> toStraightRgba16(const render::Image& image) {
   return straight<std::uint16_t>(image);
@@ -204,7 +214,7 @@ void writePng(const fs::path& file, const render::Image& image, const ImageWrite
   if (options.alpha)
     writeWithOiio(file, image.width, image.height, 4, type, toStraightRgba8(image).data(), true, options);
   else
-    writeWithOiio(file, image.width, image.height, 3, type, toRgb8(image, options.background).data(), false,
+    writeWithOiio(file, image.width, image.height, 3, type, toRgb8(image, options.background, options.backgroundTop).data(), false,
                   options);
 }
 
@@ -214,7 +224,7 @@ void writeTiff(const fs::path& file, const render::Image& image, const ImageWrit
   if (options.alpha)
     writeWithOiio(file, image.width, image.height, 4, type, toStraightRgba16(image).data(), true, options);
   else
-    writeWithOiio(file, image.width, image.height, 3, type, toRgb16(image, options.background).data(), false,
+    writeWithOiio(file, image.width, image.height, 3, type, toRgb16(image, options.background, options.backgroundTop).data(), false,
                   options);
 }
 

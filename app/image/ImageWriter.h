@@ -38,6 +38,9 @@ std::optional<ImageFormat> imageFormatFor(const std::filesystem::path& file);
 
 struct ImageWriteOptions {
   std::array<double, 3> background{0.0, 0.0, 0.0};  // PNG / TIFF without alpha only
+  // With it, a vertical gradient from `background` at the bottom to this at the top instead (VTK's
+  // gradient background: Background below, Background2 above), linear over the rows' centres.
+  std::optional<std::array<double, 3>> backgroundTop;
   bool alpha = false;  // PNG / TIFF: straight RGBA instead of RGB over the background
   // (OpenImageIO attribute name, text) pairs written with the pixels; a PFM refuses them (util::Error).
   std::vector<std::pair<std::string, std::string>> attributes;
@@ -63,9 +66,11 @@ std::filesystem::path alphaSidecarPath(const std::filesystem::path& file);
 
 // The pixels writePng (8-bit) and writeTiff (16-bit) hand to OpenImageIO, row-major from the top: RGB
 // over the background, or straight RGBA; values in [0, 1] map to [0, 255] or [0, 65535], rounded.
-std::vector<std::uint8_t> toRgb8(const render::Image& image, const std::array<double, 3>& background);
+std::vector<std::uint8_t> toRgb8(const render::Image& image, const std::array<double, 3>& background,
+                                 const std::optional<std::array<double, 3>>& top = std::nullopt);
 std::vector<std::uint8_t> toStraightRgba8(const render::Image& image);
-std::vector<std::uint16_t> toRgb16(const render::Image& image, const std::array<double, 3>& background);
+std::vector<std::uint16_t> toRgb16(const render::Image& image, const std::array<double, 3>& background,
+                                   const std::optional<std::array<double, 3>>& top = std::nullopt);
 std::vector<std::uint16_t> toStraightRgba16(const render::Image& image);
 
 // One PFM file: 1 ('Pf') or 3 ('PF') interleaved float channels, rows from the top in memory.

@@ -4,6 +4,7 @@
 // presets and undo, and a session saved and restored to the same image.
 #include <QAction>
 #include <QComboBox>
+#include <QLineEdit>
 #include <QMessageBox>
 #include <QSlider>
 #include <QCheckBox>
@@ -20,6 +21,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "QVTKOpenGLNativeWidget.h"
+#include "app/gui/ExportDialog.h"
 #include "app/gui/LoadController.h"
 #include "vtkCornerAnnotation.h"
 #include "app/gui/OpacityCurveWidget.h"
@@ -752,6 +754,31 @@ class MainWindowTest : public QObject {
       for (float v : data) sum += v;
       QVERIFY2(sum / double(data.size()) > 0.005, "the exported image is not blank");
       in->close();
+    }
+    // The background the view shows (its gradient) is what the export composites over: transparent
+    // corners of the image come out as the view's top and bottom colours.
+    {
+      tessera::exporting::ExportRequest g;
+      g.path = dir_.filePath("gradient.png").toStdString();
+      window_->view3D()->background(g.background, g.backgroundTop);
+      QVERIFY2(g.backgroundTop.has_value(), "the 3D view has a gradient background");
+      const QStringList files = window_->exportTo(g);
+      QCOMPARE(files.size(), 1);
+      const QImage img(files.front());
+      const QColor top = img.pixelColor(0, 0), bottom = img.pixelColor(0, img.height() - 1);
+      QVERIFY2(std::abs(top.blue() - int(std::lround(255.0 * (*g.backgroundTop)[2]))) <= 2, qPrintable(top.name()));
+      QVERIFY2(std::abs(bottom.blue() - int(std::lround(255.0 * g.background[2]))) <= 2, qPrintable(bottom.name()));
+    }
+    // The dialog's defaults: a report-sized multiple of the view, an annotation that is typed is burnt in.
+    {
+      ExportDialog dialog(dir_.filePath("x.png"), QSize(496, 436));
+      QCOMPARE(dialog.request().multiplier, 4);
+      auto* text = dialog.findChild<QLineEdit*>(QStringLiteral("annotation"));
+      QVERIFY(text);
+      QVERIFY(!dialog.request().annotation.enabled);
+      QTest::keyClicks(text, "bone preset");
+      QVERIFY(dialog.request().annotation.enabled);
+      QCOMPARE(QString::fromStdString(dialog.request().annotation.text), QString("bone preset"));
     }
     // Opening the image restores its view.
     window_->view3D()->standardView("posterior");

@@ -168,6 +168,29 @@ TEST(ImageWriter, PngCompositesOverTheBackground) {
   EXPECT_EQ(back, rgb);
 }
 
+// A gradient background (the application's 3D view): `background` at the bottom, `backgroundTop` at
+// the top, linear over the rows' centres; an opaque pixel hides it.
+TEST(ImageWriter, PngCompositesOverAGradientBackground) {
+  Image img(1, 4);  // transparent but for the last row's pixel, opaque grey
+  float* p = img.pixel(0, 3);
+  p[0] = p[1] = p[2] = 0.5f, p[3] = 1.0f;
+  ImageWriteOptions options;
+  options.background = {0.0, 0.0, 0.0};
+  options.backgroundTop = {{0.8, 0.4, 0.0}};
+  const std::vector<std::uint8_t> rgb = toRgb8(img, options.background, options.backgroundTop);
+  // Row centres at 1/8, 3/8, 5/8 of the height from the top: 7/8, 5/8, 3/8 of the way up.
+  EXPECT_EQ(rgb, (std::vector<std::uint8_t>{179, 89, 0, 128, 64, 0, 77, 38, 0, 128, 128, 128}));
+  const fs::path file = scratch("gradient.tif");
+  writeTiff(file, img, options);
+  auto in = OIIO::ImageInput::open(file.string());
+  ASSERT_TRUE(in) << OIIO::geterror();
+  std::vector<float> back(12);
+  ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, back.data()));
+  EXPECT_NEAR(back[0], 0.8 * 7.0 / 8.0, 1e-4);
+  EXPECT_NEAR(back[6], 0.8 * 3.0 / 8.0, 1e-4);
+  EXPECT_NEAR(back[9], 0.5, 1e-4);
+}
+
 TEST(ImageWriter, PngStraightAlphaUnpremultipliesSafely) {
   Image img(4, 1);
   const float values[4][4] = {{0.25f, 0.1f, 0.0f, 0.5f},
