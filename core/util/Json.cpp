@@ -1,13 +1,17 @@
 // SPDX-License-Identifier: MIT
 #include "core/util/Json.h"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <numeric>
+#include <cstring>
+#include <iterator>
 #include <system_error>
+#include <unordered_set>
 
 #include "core/util/Error.h"
 
@@ -20,55 +24,87 @@ namespace {
       "expected " + std::string(Json::describe(expected)) + ", found " + std::string(Json::describe(found)));
 }
 
-bool isDigit(char c) {
-  return c >= '0' && c <= '9';
+std::string inQuotes(std::string_view s) {
+  return "'" + std::string(s) + "'";
 }
 
-std::string quoted(std::string_view s) {
-  std::string out;
-  out.reserve(s.size() + 2);
-  out += '\'';
-  out += s;
-  out += '\'';
-  return out;
-}
-
-void appendUtf8(std::string& out, std::uint32_t cp) {
-  if (cp < 0x80) {
-    out += char(cp);
-  } else if (cp < 0x800) {
-    out += char(0xC0 | (cp >> 6));
-    out += char(0x80 | (cp & 0x3F));
-  } else if (cp < 0x10000) {
-    out += char(0xE0 | (cp >> 12));
-    out += char(0x80 | ((cp >> 6) & 0x3F));
-    out += char(0x80 | (cp & 0x3F));
-  } else {
-    out += char(0xF0 | (cp >> 18));
-    out += char(0x80 | ((cp >> 12) & 0x3F));
-    out += char(0x80 | ((cp >> 6) & 0x3F));
-    out += char(0x80 | (cp & 0x3F));
-  }
-}
-
-// Recursive descent over the text. The position is kept as an offset only; line and column are computed
-// from it when an error is reported, so the happy path pays nothing for them.
-class Parser {
+// The input as nlohmann's lexer reads it, counting what it has consumed: the offset that positions in
+// messages (line:column) come from. The lexer reads one character ahead after numbers and literals.
+class CountingIterator {
  public:
-  Parser(std::string_view text, const std::string& source) : text_(text), source_(source) {}
+  using iterator_category = std::input_iterator_tag;
+  using value_type = char;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const char*;
+  using reference = const char&;
 
-  Json parseDocument() {
-    if (text_.substr(0, 3) == "\xEF\xBB\xBF") pos_ = 3;
-    skipSpace();
-    Json v = parseValue(0);
-    skipSpace();
-    if (pos_ < text_.size())
-      fail("expected the end of the input after the top-level value, found " + found());
-    return v;
+  CountingIterator(const char* at, const char* base, std::size_t* consumed) : at_(at), base_(base), consumed_(consumed) {}
+  reference operator*() const { return *at_; }
+  CountingIterator& operator++() {
+    ++at_;
+    *consumed_ = std::size_t(at_ - base_);
+    return *this;
+  }
+  bool operator==(const CountingIterator& other) const { return at_ == other.at_; }
+  bool operator!=(const CountingIterator& other) const { return at_ != other.at_; }
+
+ private:
+  const char* at_;
+  const char* base_;
+  std::size_t* consumed_;
+};
+
+// Builds util::Json values from nlohmann's SAX events, adding what RFC 8259 leaves to the reader and
+// this format requires: keys kept in file order and never repeated, a nesting limit, and messages that
+// say where (line:column) and what was expected and found.
+class Builder {
+ public:
+  using Sax = nlohmann::json;
+
+  Builder(std::string_view text, const std::string& source) : text_(text), source_(source) {}
+
+  Json parse() {
+    const CountingIterator first(text_.data(), text_.data(), &consumed_);
+    const CountingIterator last(text_.data() + text_.size(), text_.data(), &consumed_);
+    nlohmann::json::sax_parse(first, last, this, nlohmann::json::input_format_t::json, /*strict=*/true,
+                              /*ignore_comments=*/false);
+    return std::move(root_);
+  }
+
+  // nlohmann::json_sax's interface.
+  bool null() { return place(Json(nullptr)); }
+  bool boolean(bool v) { return place(Json(v)); }
+  bool number_integer(Sax::number_integer_t v) {
+    // The lexer gives "-0" as the integer 0: its sign is read back from the text (after the lookahead).
+    if (v == 0 && negativeZero()) return place(Json(-0.0));
+    return place(Json(double(v)));
+  }
+  bool number_unsigned(Sax::number_unsigned_t v) { return place(Json(double(v))); }
+  bool number_float(Sax::number_float_t v, const std::string&) { return place(Json(double(v))); }
+  bool string(std::string& v) { return place(Json(std::move(v))); }
+  bool binary(Sax::binary_t&) { fail(consumed_, "binary values are not JSON"); }
+  bool start_object(std::size_t) { return open(Json::object()); }
+  bool key(std::string& k) {
+    Open& o = open_.back();
+    if (!o.keys.insert(k).second) fail(keyStart(), "duplicate key '" + k + "' in an object");
+    key_ = std::move(k);
+    return true;
+  }
+  bool end_object() { return close(); }
+  bool start_array(std::size_t) { return open(Json::array()); }
+  bool end_array() { return close(); }
+  bool parse_error(std::size_t, const std::string& lastToken, const nlohmann::json::exception& e) {
+    if (e.id == 406) fail(tokenStart(lastToken), "number " + lastToken + " is outside the range of a double");
+    syntaxError(e.what(), lastToken);
   }
 
  private:
-  [[noreturn]] void failAt(std::size_t at, const std::string& reason) const {
+  struct Open {
+    Json* value;
+    std::unordered_set<std::string> keys;
+  };
+
+  [[noreturn]] void fail(std::size_t at, const std::string& reason) const {
     int line = 1, column = 1;
     for (std::size_t i = 0; i < at && i < text_.size(); ++i) {
       if (text_[i] == '\n') {
@@ -80,313 +116,137 @@ class Parser {
     }
     throw Error(source_, std::to_string(line) + ":" + std::to_string(column), reason);
   }
-  [[noreturn]] void fail(const std::string& reason) const { failAt(pos_, reason); }
 
-  // What sits at the current position, for "found ..." in messages.
-  std::string found() const {
-    if (pos_ >= text_.size()) return "the end of the input";
-    const unsigned char c = static_cast<unsigned char>(text_[pos_]);
-    if (std::isalpha(c)) {
-      std::size_t end = pos_;
-      while (end < text_.size() && end - pos_ < 24 && std::isalnum(static_cast<unsigned char>(text_[end])))
-        ++end;
-      return quoted(text_.substr(pos_, end - pos_));
+  // Where a number or string token the lexer just read begins: it ends at the offset consumed or one
+  // before (the lookahead). A token the text does not hold verbatim (nlohmann writes control characters
+  // as <U+..>) is placed at the last character read.
+  std::size_t tokenStart(const std::string& token) const {
+    const std::size_t end = std::min(consumed_, text_.size());
+    if (!token.empty() && end >= token.size()) {
+      const std::size_t at = text_.rfind(token, end - token.size());
+      if (at != std::string_view::npos && at + token.size() + 1 >= end) return at;
     }
-    if (c >= 0x20 && c < 0x7F) return quoted(std::string_view(&text_[pos_], 1));
-    if (c == '\n') return "a line break";
-    static const char* hex = "0123456789abcdef";
-    return std::string("byte 0x") + hex[c >> 4] + hex[c & 15];
+    return end > 0 ? end - 1 : 0;
   }
 
-  bool atEnd() const { return pos_ >= text_.size(); }
-  char peek() const { return atEnd() ? '\0' : text_[pos_]; }
-
-  void skipSpace() {
-    while (!atEnd()) {
-      const char c = text_[pos_];
-      if (c != ' ' && c != '\t' && c != '\n' && c != '\r') break;
-      ++pos_;
+  // A key's opening quote: the last unescaped '"' before its closing one (the last character read).
+  std::size_t keyStart() const {
+    std::size_t i = consumed_ >= 2 ? consumed_ - 2 : 0;
+    for (; i > 0; --i) {
+      if (text_[i] != '"') continue;
+      std::size_t slashes = 0;
+      while (i > slashes && text_[i - 1 - slashes] == '\\') ++slashes;
+      if (slashes % 2 == 0) break;
     }
+    return i;
   }
 
-  void expect(char c, const char* what) {
-    if (peek() != c || atEnd()) fail(std::string("expected ") + what + ", found " + found());
-    ++pos_;
+  bool negativeZero() const {
+    std::size_t q = std::min(consumed_, text_.size());
+    while (q > 0 && text_[q - 1] != '0') --q;
+    return q >= 2 && text_[q - 2] == '-';
   }
 
-  Json parseValue(int depth) {
-    if (atEnd()) fail("expected a value, found the end of the input");
-    switch (text_[pos_]) {
-      case '{':
-        return parseObject(depth + 1);
-      case '[':
-        return parseArray(depth + 1);
-      case '"':
-        return Json(parseString());
-      case 't':
-        return parseLiteral("true", Json(true));
-      case 'f':
-        return parseLiteral("false", Json(false));
-      case 'n':
-        return parseLiteral("null", Json(nullptr));
-      default:
-        break;
+  // nlohmann's "syntax error while parsing <context> - <what>; expected <token>" in this format's words,
+  // "expected <what the context needs>, found <what is there>", placed where what is there begins.
+  // (Its token text is only exact for numbers and strings; words and punctuation are read off the text.)
+  [[noreturn]] void syntaxError(const std::string& what, const std::string& lastToken) const {
+    const std::size_t at = what.find("while parsing ");
+    const std::size_t dash = what.find(" - ", at);
+    if (at == std::string::npos || dash == std::string::npos) fail(std::min(consumed_, text_.size()), what);
+    const std::string context = what.substr(at + 14, dash - at - 14), detail = what.substr(dash + 3);
+    const std::size_t end = std::min(consumed_, text_.size());
+    // Inside a string or a number the lexer's own words are the better message.
+    if (detail.rfind("invalid string", 0) == 0 || detail.rfind("invalid number", 0) == 0)
+      fail(tokenStart(lastToken), detail.substr(0, detail.find("; last read")));
+    std::size_t start = end;
+    std::string found = "the end of the input";
+    if (detail.rfind("invalid literal", 0) == 0) {
+      // A word that is no value ("nul", "NaN", "'a'", "//"): the run of characters around the last read.
+      auto delimiter = [](char c) { return std::isspace(static_cast<unsigned char>(c)) || std::strchr("[]{},:\"", c); };
+      start = end > 0 ? end - 1 : 0;
+      while (start > 0 && !delimiter(text_[start - 1])) --start;
+      std::size_t stop = end;
+      while (stop < text_.size() && !delimiter(text_[stop])) ++stop;
+      found = inQuotes(text_.substr(start, std::max(stop, start + 1) - start));
+      fail(start, (context == "object key" ? "expected a string key in double quotes, found " : "expected a value, found ") + found);
     }
-    if (text_[pos_] == '-' || isDigit(text_[pos_])) return Json(parseNumber());
-    fail("expected a value (object, array, string, number, true, false or null), found " + found());
-  }
-
-  Json parseLiteral(std::string_view word, Json value) {
-    if (text_.substr(pos_, word.size()) != word) fail("expected a value, found " + found());
-    const std::size_t end = pos_ + word.size();
-    if (end < text_.size() && std::isalnum(static_cast<unsigned char>(text_[end])))
-      fail("expected a value, found " + found());
-    pos_ = end;
-    return value;
-  }
-
-  void enter(int depth) const {
-    if (depth > Json::kMaxDepth)
-      fail("nesting deeper than " + std::to_string(Json::kMaxDepth) + " levels is not supported");
-  }
-
-  Json parseArray(int depth) {
-    enter(depth);
-    ++pos_;  // '['
-    Json::Array items;
-    skipSpace();
-    if (peek() == ']' && !atEnd()) {
-      ++pos_;
-      return Json(std::move(items));
-    }
-    for (;;) {
-      skipSpace();
-      items.push_back(parseValue(depth));
-      skipSpace();
-      if (peek() == ',' && !atEnd()) {
-        ++pos_;
-        skipSpace();
-        if (peek() == ']' && !atEnd()) fail("expected a value after ',' (trailing commas are not allowed)");
-        continue;
+    const std::string unexpected = detail.substr(11, detail.find(';') == std::string::npos ? std::string::npos : detail.find(';') - 11);
+    if (unexpected == "number literal" || unexpected == "string literal") {
+      start = tokenStart(lastToken);
+      found = inQuotes(lastToken);
+      // "01" reads as 0 and then 1.
+      if (unexpected == "number literal" && start > 0 && text_[start - 1] == '0')
+        fail(start - 1, "numbers must not have leading zeros");
+    } else if (unexpected != "end of input") {
+      start = end > 0 ? end - 1 : 0;  // punctuation or true / false / null: read off the text
+      std::size_t stop = start + 1;
+      if (std::isalpha(static_cast<unsigned char>(text_[start]))) {
+        while (start > 0 && std::isalpha(static_cast<unsigned char>(text_[start - 1]))) --start;
+        stop = end;
       }
-      expect(']', "',' or ']' in an array");
-      return Json(std::move(items));
+      found = inQuotes(text_.substr(start, stop - start));
     }
+    if (detail.find("; expected end of input") != std::string::npos)
+      fail(start, "expected the end of the input after the top-level value, found " + found);
+    std::string expected = "a value";
+    if (context == "object key") expected = "a string key in double quotes";
+    else if (context == "object separator") expected = "':' after an object key";
+    else if (context == "object") expected = "',' or '}' in an object";
+    else if (context == "array") expected = "',' or ']' in an array";
+    std::string message = "expected " + expected + ", found " + found;
+    // "[1,]" and "{"a": 1,}": a closing bracket right after a comma.
+    if (found == "']'" || found == "'}'") {
+      std::size_t i = start;
+      while (i > 0 && std::isspace(static_cast<unsigned char>(text_[i - 1]))) --i;
+      if (i > 0 && text_[i - 1] == ',') message += " (trailing commas are not allowed)";
+    }
+    fail(start, message);
   }
 
-  Json parseObject(int depth) {
-    enter(depth);
-    ++pos_;  // '{'
-    Json::Object members;
-    std::vector<std::size_t> keyOffsets;
-    skipSpace();
-    if (peek() == '}' && !atEnd()) {
-      ++pos_;
-      return Json(std::move(members));
+  bool place(Json v) {
+    if (open_.empty()) {
+      root_ = std::move(v);
+      return true;
     }
-    for (;;) {
-      skipSpace();
-      if (peek() != '"' || atEnd()) {
-        if (peek() == '}' && !atEnd() && !members.empty())
-          fail("expected a key after ',' (trailing commas are not allowed)");
-        fail("expected a string key in double quotes, found " + found());
+    Json* top = open_.back().value;
+    if (top->isArray()) top->asArray().push_back(std::move(v));
+    else top->asObject().emplace_back(std::move(key_), std::move(v));
+    return true;
+  }
+
+  // The new container is the last element of its parent, which only grows once the container is closed.
+  bool open(Json v) {
+    if (open_.size() >= std::size_t(Json::kMaxDepth))
+      fail(consumed_ - 1, "nesting deeper than " + std::to_string(Json::kMaxDepth) + " levels is not supported");
+    Json* at = &root_;
+    if (!open_.empty()) {
+      Json* top = open_.back().value;
+      if (top->isArray()) {
+        top->asArray().push_back(std::move(v));
+        at = &top->asArray().back();
+      } else {
+        top->asObject().emplace_back(std::move(key_), std::move(v));
+        at = &top->asObject().back().second;
       }
-      keyOffsets.push_back(pos_);
-      std::string key = parseString();
-      skipSpace();
-      expect(':', "':' after an object key");
-      skipSpace();
-      Json value = parseValue(depth);
-      members.emplace_back(std::move(key), std::move(value));
-      skipSpace();
-      if (peek() == ',' && !atEnd()) {
-        ++pos_;
-        continue;
-      }
-      expect('}', "',' or '}' in an object");
-      break;
-    }
-    checkDuplicates(members, keyOffsets);
-    return Json(std::move(members));
-  }
-
-  // Sorting indices keeps this O(n log n) for objects with very many keys.
-  void checkDuplicates(const Json::Object& members, const std::vector<std::size_t>& offsets) const {
-    if (members.size() < 2) return;
-    std::vector<std::size_t> order(members.size());
-    std::iota(order.begin(), order.end(), std::size_t{0});
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return members[a].first < members[b].first; });
-    for (std::size_t i = 1; i < order.size(); ++i)
-      if (members[order[i]].first == members[order[i - 1]].first)
-        failAt(offsets[std::max(order[i], order[i - 1])],
-               "duplicate key '" + members[order[i]].first + "' in an object");
-  }
-
-  unsigned parseHex4() {
-    unsigned v = 0;
-    for (int i = 0; i < 4; ++i) {
-      if (atEnd()) fail("expected 4 hex digits after \\u, found the end of the input");
-      const char c = text_[pos_];
-      unsigned d;
-      if (c >= '0' && c <= '9')
-        d = unsigned(c - '0');
-      else if (c >= 'a' && c <= 'f')
-        d = unsigned(c - 'a' + 10);
-      else if (c >= 'A' && c <= 'F')
-        d = unsigned(c - 'A' + 10);
-      else
-        fail("expected 4 hex digits after \\u, found " + found());
-      v = v * 16 + d;
-      ++pos_;
-    }
-    return v;
-  }
-
-  // Copies one UTF-8 encoded character, checking it is well formed (no overlong forms, no surrogates,
-  // nothing above U+10FFFF).
-  void copyUtf8(std::string& out) {
-    const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text_[i]); };
-    const unsigned char c = byte(pos_);
-    int extra;
-    std::uint32_t cp;
-    if (c >= 0xC2 && c <= 0xDF) {
-      extra = 1;
-      cp = c & 0x1F;
-    } else if (c >= 0xE0 && c <= 0xEF) {
-      extra = 2;
-      cp = c & 0x0F;
-    } else if (c >= 0xF0 && c <= 0xF4) {
-      extra = 3;
-      cp = c & 0x07;
     } else {
-      fail("invalid UTF-8 in a string");
+      root_ = std::move(v);
     }
-    if (pos_ + std::size_t(extra) >= text_.size()) fail("invalid UTF-8 in a string (truncated character)");
-    for (int i = 1; i <= extra; ++i) {
-      const unsigned char cc = byte(pos_ + i);
-      if ((cc & 0xC0) != 0x80) fail("invalid UTF-8 in a string");
-      cp = (cp << 6) | (cc & 0x3F);
-    }
-    const std::uint32_t minimum = extra == 1 ? 0x80 : extra == 2 ? 0x800 : 0x10000;
-    if (cp < minimum || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) fail("invalid UTF-8 in a string");
-    out.append(text_.substr(pos_, std::size_t(extra) + 1));
-    pos_ += std::size_t(extra) + 1;
+    open_.push_back({at, {}});
+    return true;
   }
 
-  std::string parseString() {
-    const std::size_t start = pos_;
-    ++pos_;  // opening quote
-    std::string out;
-    for (;;) {
-      if (atEnd()) failAt(start, "unterminated string (no closing '\"')");
-      const unsigned char c = static_cast<unsigned char>(text_[pos_]);
-      if (c == '"') {
-        ++pos_;
-        return out;
-      }
-      if (c < 0x20) fail("control characters must be escaped in strings (found " + found() + ")");
-      if (c >= 0x80) {
-        copyUtf8(out);
-        continue;
-      }
-      if (c != '\\') {
-        out += char(c);
-        ++pos_;
-        continue;
-      }
-      ++pos_;
-      if (atEnd()) failAt(start, "unterminated string (no closing '\"')");
-      const char e = text_[pos_++];
-      switch (e) {
-        case '"':
-          out += '"';
-          break;
-        case '\\':
-          out += '\\';
-          break;
-        case '/':
-          out += '/';
-          break;
-        case 'b':
-          out += '\b';
-          break;
-        case 'f':
-          out += '\f';
-          break;
-        case 'n':
-          out += '\n';
-          break;
-        case 'r':
-          out += '\r';
-          break;
-        case 't':
-          out += '\t';
-          break;
-        case 'u': {
-          std::uint32_t cp = parseHex4();
-          if (cp >= 0xDC00 && cp <= 0xDFFF) fail("unpaired low surrogate in a \\u escape");
-          if (cp >= 0xD800 && cp <= 0xDBFF) {
-            if (text_.substr(pos_, 2) != "\\u") fail("expected a \\u low surrogate after a high surrogate");
-            pos_ += 2;
-            const std::uint32_t lo = parseHex4();
-            if (lo < 0xDC00 || lo > 0xDFFF) fail("expected a low surrogate (\\uDC00..\\uDFFF)");
-            cp = 0x10000 + ((cp - 0xD800) << 10) + (lo - 0xDC00);
-          }
-          appendUtf8(out, cp);
-          break;
-        }
-        default:
-          --pos_;
-          fail("invalid escape '\\" + std::string(1, e) +
-               "' (expected one of \\\" \\\\ \\/ \\b \\f \\n \\r \\t \\u)");
-      }
-    }
-  }
-
-  double parseNumber() {
-    const std::size_t start = pos_;
-    if (peek() == '-') ++pos_;
-    if (!isDigit(peek())) fail("expected a digit after '-', found " + found());
-    if (peek() == '0') {
-      ++pos_;
-      if (isDigit(peek())) fail("numbers must not have leading zeros");
-    } else {
-      while (isDigit(peek())) ++pos_;
-    }
-    if (peek() == '.') {
-      ++pos_;
-      if (!isDigit(peek())) fail("expected a digit after the decimal point, found " + found());
-      while (isDigit(peek())) ++pos_;
-    }
-    if (peek() == 'e' || peek() == 'E') {
-      ++pos_;
-      if (peek() == '+' || peek() == '-') ++pos_;
-      if (!isDigit(peek())) fail("expected a digit in the exponent, found " + found());
-      while (isDigit(peek())) ++pos_;
-    }
-    double v = 0.0;
-    const char* first = text_.data() + start;
-    const char* last = text_.data() + pos_;
-    const auto [ptr, ec] = std::from_chars(first, last, v);
-    if (ec == std::errc::result_out_of_range) {
-      // from_chars also reports underflow as out of range; a tiny number is zero for our purposes.
-      bool nonZeroMantissa = false;
-      for (const char* p = first; p < last && *p != 'e' && *p != 'E'; ++p)
-        if (*p >= '1' && *p <= '9') nonZeroMantissa = true;
-      const char* e = std::find_if(first, last, [](char c) { return c == 'e' || c == 'E'; });
-      const bool negativeExponent = e != last && e + 1 < last && e[1] == '-';
-      if (nonZeroMantissa && !negativeExponent)
-        failAt(start, "number " + std::string(first, last) + " is outside the range of a double");
-      return *first == '-' ? -0.0 : 0.0;
-    }
-    if (ec != std::errc() || ptr != last) failAt(start, "malformed number");
-    return v;
+  bool close() {
+    open_.pop_back();
+    return true;
   }
 
   std::string_view text_;
   const std::string& source_;
-  std::size_t pos_ = 0;
+  std::size_t consumed_ = 0;
+  Json root_;
+  std::vector<Open> open_;
+  std::string key_;
 };
 
 void appendEscaped(std::string& out, const std::string& s) {
@@ -513,7 +373,7 @@ std::string Json::formatNumber(double v) {
 }
 
 Json Json::parse(std::string_view text, const std::string& sourceName) {
-  return Parser(text, sourceName).parseDocument();
+  return Builder(text, sourceName).parse();
 }
 
 std::string Json::dump() const {

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// tessera::util::Json - a small, strict JSON value, parser and serialiser (RFC 8259) for the scene file,
-// presets and sessions. core/ may not depend on a JSON library, hence this one.
+// tessera::util::Json - a small, strict JSON value, reader and writer (RFC 8259) for the scene file,
+// presets and sessions. Reading is nlohmann-json's parser (its SAX events, in Json.cpp; no nlohmann type
+// leaks out of this header), with what this format adds on top: file order, no repeated keys, a depth
+// limit and messages with line:column.
 //
 // Values: null, boolean, number (always a double), string (UTF-8), array, object. Objects keep their
 // keys in file order; a key given twice is a parse error, as is anything RFC 8259 does not allow

@@ -62,12 +62,12 @@ TEST(Json, Strings_escapesAndUtf8) {
 }
 
 TEST(Json, Strings_badOnesAreRefused) {
-  EXPECT_NE(parseError(R"("\ud83d")").find("low surrogate"), std::string::npos);
-  EXPECT_NE(parseError(R"("\ude00")").find("unpaired low surrogate"), std::string::npos);
+  EXPECT_NE(parseError(R"("\ud83d")").find("must be followed by U+DC00..U+DFFF"), std::string::npos);
+  EXPECT_NE(parseError(R"("\ude00")").find("must follow U+D800..U+DBFF"), std::string::npos);
   EXPECT_NE(parseError(R"("\u12G4")").find("hex digits"), std::string::npos);
-  EXPECT_NE(parseError(R"("\x")").find("invalid escape"), std::string::npos);
-  EXPECT_NE(parseError("\"a\nb\"").find("control characters"), std::string::npos);
-  EXPECT_NE(parseError("\"abc").find("unterminated string"), std::string::npos);
+  EXPECT_NE(parseError(R"("\x")").find("forbidden character after backslash"), std::string::npos);
+  EXPECT_NE(parseError("\"a\nb\"").find("1:3: invalid string: control character U+000A"), std::string::npos);
+  EXPECT_NE(parseError("\"abc").find("missing closing quote"), std::string::npos);
   EXPECT_NE(parseError("\"\xC3\"").find("UTF-8"), std::string::npos);          // truncated sequence
   EXPECT_NE(parseError("\"\xC0\xAF\"").find("UTF-8"), std::string::npos);      // overlong '/'
   EXPECT_NE(parseError("\"\xED\xA0\x80\"").find("UTF-8"), std::string::npos);  // encoded surrogate
@@ -81,19 +81,24 @@ TEST(Json, Errors_giveLineColumnAndExpectation) {
             std::string::npos);
   EXPECT_NE(parseError("[1,]").find("trailing commas"), std::string::npos);
   EXPECT_NE(parseError("{\"a\":1,}").find("trailing commas"), std::string::npos);
-  EXPECT_NE(parseError("{'a': 1}").find("expected a string key in double quotes, found '''"),
+  EXPECT_NE(parseError("{'a': 1}").find("1:2: expected a string key in double quotes, found ''a''"),
             std::string::npos);
   EXPECT_NE(parseError("nul").find("expected a value, found 'nul'"), std::string::npos);
   EXPECT_NE(parseError("truex").find("expected a value"), std::string::npos);
   EXPECT_NE(parseError("1 2").find("1:3: expected the end of the input"), std::string::npos);
   EXPECT_NE(parseError("").find("expected a value, found the end of the input"), std::string::npos);
   EXPECT_NE(parseError("// c\n1").find("1:1: expected a value"), std::string::npos);
-  EXPECT_NE(parseError("NaN").find("expected a value"), std::string::npos);
+  EXPECT_NE(parseError("NaN").find("expected a value, found 'NaN'"), std::string::npos);
+  EXPECT_NE(parseError("[1,\n ]").find("2:2: expected a value, found ']' (trailing commas"), std::string::npos);
+  EXPECT_NE(parseError("[1 true]").find("1:4: expected ',' or ']' in an array, found 'true'"), std::string::npos);
+  EXPECT_NE(parseError(R"({"a":1 "b"})").find(R"(1:8: expected ',' or '}' in an object, found '"b"')"),
+            std::string::npos);
+  EXPECT_NE(parseError("[00]").find("leading zeros"), std::string::npos);
 }
 
 TEST(Json, Numbers_strictGrammar) {
   EXPECT_NE(parseError("01").find("leading zeros"), std::string::npos);
-  EXPECT_NE(parseError("1.").find("after the decimal point"), std::string::npos);
+  EXPECT_NE(parseError("1.").find("digit after '.'"), std::string::npos);
   EXPECT_NE(parseError(".5").find("expected a value"), std::string::npos);
   EXPECT_NE(parseError("-").find("digit after '-'"), std::string::npos);
   EXPECT_NE(parseError("1e").find("exponent"), std::string::npos);
@@ -106,6 +111,9 @@ TEST(Json, Numbers_strictGrammar) {
 TEST(Json, Objects_duplicateKeysAreAnError) {
   const std::string e = parseError("{\"a\": 1,\n \"b\": 2,\n \"a\": 3}");
   EXPECT_NE(e.find("3:2: duplicate key 'a'"), std::string::npos) << e;
+  // A key with escaped quotes is placed at its opening quote.
+  const std::string escaped = parseError(R"({"a\"b": 1, "a\"b": 2})");
+  EXPECT_NE(escaped.find(R"(1:13: duplicate key 'a"b')"), std::string::npos) << escaped;
   // Same key in different objects is fine.
   EXPECT_EQ(parseError(R"({"a": {"a": 1}, "b": {"a": 2}})"), "");
 }
