@@ -57,6 +57,8 @@ set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 # Depends: computed by dpkg-shlibdeps from the binaries (Qt, VTK, GDCM, OpenImageIO, ...); it finds our
 # own library through the programs' RUNPATH in the staged tree and leaves it out.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# And what no binary links but the programs read: the typeface of text burned into exports.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "fonts-dejavu-core")
 # Only what no binary links: building against the VTK module, and its Python module.
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "libvtk9-dev, python3-vtk9")
 include(CPack)

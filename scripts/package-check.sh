@@ -63,8 +63,9 @@ field() { dpkg-deb -f "$deb" "$1"; }
 [[ $(field Version) == "$version" ]] || fail "Version is '$(field Version)', not the project's $version"
 [[ $(field Architecture) == "$arch" ]] || fail "Architecture is '$(field Architecture)', not $arch"
 depends=$(field Depends)
-# What dpkg-shlibdeps must have found in the binaries: the C++ runtime, Qt, VTK, GDCM, OpenImageIO.
-for dep in libc6 libstdc++6 libqt5widgets5 libvtk9.1 libgdcm3.0 libopenimageio2.4; do
+# What dpkg-shlibdeps must have found in the binaries (the C++ runtime, Qt, VTK, GDCM, OpenImageIO,
+# FreeType) and the typeface listed by hand.
+for dep in libc6 libstdc++6 libqt5widgets5 libvtk9.1 libgdcm3.0 libopenimageio2.4 libfreetype6 fonts-dejavu-core; do
   [[ ", $depends," == *", $dep "* || ", $depends," == *", $dep,"* ]] || fail "Depends lacks $dep: $depends"
 done
 [[ $depends != *tessera* ]] || fail "Depends names the package itself: $depends"

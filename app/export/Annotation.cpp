@@ -12,7 +12,7 @@
 namespace tessera::exporting {
 namespace {
 
-constexpr int kMarginFontPixels = 4;
+constexpr int kMarginPerScale = 4, kFontPixelsPerScale = 10;
 
 std::string joined(const std::vector<std::string>& parts) {
   std::string out;
@@ -63,12 +63,20 @@ int annotationScale(int baseHeight, int multiplier) {
   return multiplier * std::max(1, int(std::lround(double(baseHeight) / 256.0)));
 }
 
+int annotationFontSize(int scale) {
+  return kFontPixelsPerScale * scale;
+}
+
+int annotationMargin(int scale) {
+  return kMarginPerScale * scale;
+}
+
 void burnAnnotation(render::Image& image, const std::vector<std::string>& lines, int scale) {
   if (lines.empty()) return;
-  const app::TextExtent extent = app::measureText(lines, scale);
-  const int margin = kMarginFontPixels * scale;
   app::TextStyle style;
-  style.scale = scale;
+  style.size = annotationFontSize(scale);
+  const app::TextExtent extent = app::measureText(lines, style.size);
+  const int margin = annotationMargin(scale);
   app::drawText(image, margin, image.height - margin - extent.height, lines, style);
 }
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// The optional text burned into an exported image, in its bottom-left corner: white on a black outline
-// (TextOverlay.h), opaque also over a transparent background.
+// The optional text burned into an exported image, in its bottom-left corner: white, anti-aliased, on a
+// black halo (TextOverlay.h), so it reads over any picture and over a transparent background.
 //
 // Lines, top to bottom, each only when it has something to say:
 //   the patient: name, "ID <id>", "born <date>"  - only with includePatientIdentifiers
@@ -10,9 +10,10 @@
 //   "Tessera <version>", the export date (YYYY-MM-DD HH:MM, local time), the scale: world units (mm
 //     for medical volumes) per pixel - exact for a parallel view; for a perspective view the value at
 //     the focal point's distance, marked "at focus"
-// Text is ASCII (the font's); other characters show as '?'.
-// Size: one font pixel is multiplier x max(1, round(base height / 256)) image pixels, so the text
-// covers the same fraction of the image at every multiplier; the margin is 4 font pixels.
+// Text is UTF-8, drawn with the typeface as written (accented names included).
+// Size: the text scale is multiplier x max(1, round(base height / 256)); the typeface is 10 pixels per
+// unit of scale (annotationFontSize) and the margin 4, so the text covers the same fraction of the
+// image at every multiplier - a 4x export has text four times as large, as sharp as the 1x one.
 #include <string>
 #include <vector>
 
@@ -37,8 +38,12 @@ std::vector<std::string> annotationLines(const AnnotationOptions& options, const
                                          const PatientIdentifiers* ids, bool includePatientIdentifiers,
                                          const std::string& now);
 
-// Font pixel size in image pixels for a base (on-screen) view height and the multiplier.
+// The text scale for a base (on-screen) view height and the multiplier.
 int annotationScale(int baseHeight, int multiplier);
+
+// The typeface's pixel size and the margin at a text scale.
+int annotationFontSize(int scale);
+int annotationMargin(int scale);
 
 // Draws the lines into the bottom-left corner.
 void burnAnnotation(render::Image& image, const std::vector<std::string>& lines, int scale);

@@ -1,11 +1,15 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// Text burned into a rendered frame (render::Image, premultiplied RGBA) with the built-in BitmapFont.
+// Text burned into a rendered frame (render::Image, premultiplied RGBA): anti-aliased glyphs of a real
+// typeface, laid out (advances, kerning) and rasterised by FreeType, in `colour` over a halo in
+// `outline`, so the text reads on any background, transparent included.
 //
-// Each font pixel becomes a scale x scale square. Glyphs are drawn in `colour` over a one-font-pixel
-// outline in `outline`, both opaque (alpha 1), so the text reads on any background, transparent
-// included. A block of lines is laid out left-aligned; its extent counts the outline. Pixels outside the
-// image are clipped; the text is never wrapped.
+// The typeface is $TESSERA_FONT when set, else DejaVu Sans (Debian's fonts-dejavu-core, which the
+// package depends on); text is UTF-8, so names with accents are drawn as written (a malformed byte as
+// U+FFFD). A block of lines is
+// laid out left-aligned, one line every lineHeight(size) pixels; its extent counts the halo. Pixels
+// outside the image are clipped; the text is never wrapped. A missing or unreadable typeface is a
+// util::Error naming what to install or the file.
 #include <array>
 #include <string>
 #include <vector>
@@ -15,7 +19,7 @@
 namespace tessera::app {
 
 struct TextStyle {
-  int scale = 2;  // image pixels per font pixel, >= 1
+  int size = 20;  // the typeface's nominal height in image pixels (its em), >= 1
   std::array<float, 3> colour{1.0f, 1.0f, 1.0f};
   std::array<float, 3> outline{0.0f, 0.0f, 0.0f};
 };
@@ -24,10 +28,13 @@ struct TextExtent {
   int width = 0, height = 0;
 };
 
-// The pixel size of the block of lines at a scale (0 x 0 for no lines or only empty ones).
-TextExtent measureText(const std::vector<std::string>& lines, int scale);
+// The halo's width in pixels at a size (about a twelfth of the em, at least 1).
+int haloWidth(int size);
 
-// Draws the block with its top-left corner (outline included) at pixel (x, y).
+// The pixel size of the block of lines at a size (0 x 0 for no lines or only empty ones).
+TextExtent measureText(const std::vector<std::string>& lines, int size);
+
+// Draws the block with its top-left corner (halo included) at pixel (x, y).
 void drawText(render::Image& image, int x, int y, const std::vector<std::string>& lines,
               const TextStyle& style);
 

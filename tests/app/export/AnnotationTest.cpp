@@ -72,10 +72,11 @@ TEST(Annotation, BurnedIntoTheBottomLeftCornerOnly) {
   exportImages(*t.volume, t.scene, plain);
   exportImages(*t.volume, t.scene, annotated);
   const testing::ReadImage a = testing::readImage(plain.path), b = testing::readImage(annotated.path);
-  // Two lines ("Bone", the software line) at 2 x 1 image pixels per font pixel, 4 font pixels of margin.
-  const int scale = annotationScale(30, 2), margin = 4 * scale;
-  const int top = a.height - margin - app::measureText({"Bone", "x"}, scale).height;
-  int changed = 0;
+  // Two lines ("Bone", the software line) at text scale 2 (20-pixel type), a margin of 8 pixels.
+  const int scale = annotationScale(30, 2), margin = annotationMargin(scale);
+  EXPECT_EQ(annotationFontSize(scale), 20);
+  const int top = a.height - margin - app::measureText({"Bone", "x"}, annotationFontSize(scale)).height;
+  int changed = 0, opaque = 0;
   for (int y = 0; y < a.height; ++y)
     for (int x = 0; x < a.width; ++x)
       if (a.at(x, y, 3) != b.at(x, y, 3) || a.at(x, y, 0) != b.at(x, y, 0)) {
@@ -83,9 +84,11 @@ TEST(Annotation, BurnedIntoTheBottomLeftCornerOnly) {
         EXPECT_GE(y, top) << "text only in the bottom-left box";
         EXPECT_LT(y, a.height - margin);
         EXPECT_GE(x, margin);
-        EXPECT_EQ(b.at(x, y, 3), 1.0f) << "opaque text";
+        EXPECT_GT(b.at(x, y, 3), 0.0f);
+        opaque += b.at(x, y, 3) == 1.0f;
       }
   EXPECT_GT(changed, 100);
+  EXPECT_GT(opaque, changed / 2) << "glyphs and halo are opaque, only their anti-aliased rims are not";
   EXPECT_EQ(b.at(a.width - 1, 0, 3), 0.0f) << "the top-right corner stays transparent";
 }
 

@@ -96,11 +96,11 @@ class MainWindowTest : public QObject {
   void toolsWaitForAVolume() {
     QStringList disabled, enabled;
     for (QAction* a : window_->shortcutActions()) (a->isEnabled() ? enabled : disabled) << a->text();
-    for (const QString& tool : {"&Export image...", "Crop box", "Distance ruler", "Thick-slab MIP (10 mm)",
+    for (const char* tool : {"&Export image...", "Crop box", "Distance ruler", "Thick-slab MIP (10 mm)",
                                 "&Save session...", "Reset views", "Parallel projection"})
-      QVERIFY2(disabled.contains(tool), qPrintable(tool));
-    for (const QString& always : {"&Open file...", "Open DICOM &folder...", "Open &session...", "&Quit"})
-      QVERIFY2(enabled.contains(always), qPrintable(always));
+      QVERIFY2(disabled.contains(tool), tool);
+    for (const char* always : {"&Open file...", "Open DICOM &folder...", "Open &session...", "&Quit"})
+      QVERIFY2(enabled.contains(always), always);
   }
 
   void loadsASeriesAndRendersIt() {
