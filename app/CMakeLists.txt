@@ -46,7 +46,7 @@ if(TESSERA_BUILD_TESTS)
   add_custom_target(tessera_dicom_fixtures ALL DEPENDS ${TESSERA_DICOM_FIXTURES}/stamp)
   add_dependencies(tessera_app_tests tessera_dicom_fixtures)
   target_include_directories(tessera_app_tests PRIVATE ${PROJECT_SOURCE_DIR} ${GDCM_INCLUDE_DIRS})
-  target_link_libraries(tessera_app_tests PRIVATE tessera_image tessera_export tessera_loaders tessera_dicom_decoder OpenImageIO::OpenImageIO ZLIB::ZLIB
+  target_link_libraries(tessera_app_tests PRIVATE tessera_render_arguments tessera_image tessera_export tessera_loaders tessera_dicom_decoder OpenImageIO::OpenImageIO ZLIB::ZLIB
                         VTK::IOImage VTK::CommonDataModel gdcmMSFF
                         GTest::gtest_main)
   target_compile_definitions(tessera_app_tests PRIVATE TESSERA_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"

@@ -3,9 +3,12 @@
 if(NOT TARGET OpenImageIO::OpenImageIO)
   find_package(OpenImageIO CONFIG REQUIRED)
 endif()
+# The command line (one table of options), a library of its own for the unit tests (tests/app/cli).
+add_library(tessera_render_arguments STATIC RenderArguments.cpp RenderArguments.h)
+target_link_libraries(tessera_render_arguments PUBLIC tessera_core tessera_image)
 add_executable(tessera-render RenderMain.cpp)
-target_link_libraries(tessera-render PRIVATE tessera_core tessera_reference tessera_image tessera_loaders
-                      OpenImageIO::OpenImageIO)
+target_link_libraries(tessera-render PRIVATE tessera_render_arguments tessera_core tessera_reference tessera_image
+                      tessera_loaders OpenImageIO::OpenImageIO)
 target_compile_definitions(tessera-render PRIVATE TESSERA_VERSION="${PROJECT_VERSION}")
 install(TARGETS tessera-render RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
