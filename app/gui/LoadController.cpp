@@ -7,7 +7,7 @@
 
 #include "app/gui/BackgroundTask.h"
 #include "app/gui/SeriesDialog.h"
-#include "app/gui/VtkBridge.h"
+#include "plugins/RenderingTessera/TesseraVtkBridge.h"
 #include "app/io/Dicom.h"
 #include "core/render/PreparedVolume.h"
 #include "core/util/Error.h"
@@ -57,7 +57,7 @@ void LoadController::finish(loaders::LoadedVolume v, const io::VolumeSource& sou
   loaders::showSingleSliceAsSlab(v);  // one slice: a slab of its thickness, never a black 3D view
   std::shared_ptr<const render::PreparedVolume> prepared;
   if (!runTask(tr("Preparing %1 for 3D").arg(title), [&](const util::Progress& progress) {
-        prepared = render::prepareVolume(imageVolume(v.volume), brickSize_, 0, progress);
+        prepared = render::prepareVolume(plugin::unplacedVolume(v.volume), brickSize_, 0, progress);
       }))
     return;  // cancelled or failed: the current volume stays
   emit loaded(v, source, title, prepared);

@@ -3,9 +3,8 @@
 #include "app/gui/View3D.h"
 
 #include "app/gui/VolumeDocument.h"
-#include "app/gui/VtkBridge.h"
 #include "core/render/CameraFit.h"
-#include "plugins/RenderingTessera/TesseraVtkConversion.h"
+#include "plugins/RenderingTessera/TesseraVtkBridge.h"
 #include "plugins/RenderingTessera/vtkTesseraVolumeMapper.h"
 #include "vtkAnnotatedCubeActor.h"
 #include "vtkBoxRepresentation.h"
@@ -179,7 +178,7 @@ void View3D::background(std::array<double, 3>& bottom, std::optional<std::array<
 QString View3D::cornerText(int corner) const { return QString::fromUtf8(annotation_->GetText(corner)); }
 
 void View3D::onTransferChanged() {
-  applyTransfer(property_, doc_->transfer(), doc_->appearance());
+  plugin::applyTransfer(property_, doc_->transfer(), doc_->appearance());
   switch (doc_->appearance().blend) {
     case render::BlendMode::Maximum: mapper_->SetBlendModeToMaximumIntensity(); break;
     case render::BlendMode::Minimum: mapper_->SetBlendModeToMinimumIntensity(); break;
@@ -268,7 +267,7 @@ render::Camera View3D::camera() const {
 }
 
 void View3D::setCamera(const render::Camera& c) {
-  applyCamera(renderer_->GetActiveCamera(), c);
+  plugin::applyCamera(renderer_->GetActiveCamera(), c);
   renderer_->ResetCameraClippingRange();
   requestRender();
 }

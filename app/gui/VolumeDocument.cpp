@@ -7,7 +7,7 @@
 #include <functional>
 #include <limits>
 
-#include "app/gui/VtkBridge.h"
+#include "plugins/RenderingTessera/TesseraVtkBridge.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
 
@@ -92,8 +92,8 @@ VolumeDocument::VolumeDocument(QObject* parent) : QObject(parent) {
 VolumeDocument::~VolumeDocument() = default;
 
 void VolumeDocument::setVolume(loaders::LoadedVolume loaded, const io::VolumeSource& source, const QString& title) {
-  vtkSmartPointer<vtkImageData> image = wrapVolume(loaded.volume);
-  vtkSmartPointer<vtkMatrix4x4> matrix = gui::patientMatrix(loaded.volume->geometry());
+  vtkSmartPointer<vtkImageData> image = plugin::imageFromVolume(loaded.volume, false);
+  vtkSmartPointer<vtkMatrix4x4> matrix = plugin::patientMatrix(loaded.volume->geometry());
   loaded_ = std::move(loaded);
   source_ = source;
   title_ = title;

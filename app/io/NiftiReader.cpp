@@ -12,7 +12,7 @@
 
 #include "app/io/VolumeLoader.h"
 #include "core/util/Error.h"
-#include "plugins/RenderingTessera/TesseraVtkConversion.h"
+#include "plugins/RenderingTessera/TesseraVtkBridge.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"

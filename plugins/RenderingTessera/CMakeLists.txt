@@ -7,10 +7,13 @@ vtk_module_add_module(Tessera::RenderingTessera
     vtkTesseraVolumeMapper
     vtkTesseraVolumeMapperSelector
   SOURCES
+    TesseraEngineToVtk.cxx
     TesseraImageDisplay.cxx
-    TesseraVtkConversion.cxx
+    TesseraVtkToEngine.cxx
+  # TesseraVtkBridge.h: the bridge both ways for Tessera's own code (app/); not installed (it speaks
+  # core/'s types).
   PRIVATE_HEADERS
     TesseraImageDisplay.h
-    TesseraVtkConversion.h)
+    TesseraVtkBridge.h)
 vtk_module_link(Tessera::RenderingTessera PRIVATE $<BUILD_INTERFACE:tessera_core>)
 vtk_module_include(Tessera::RenderingTessera PRIVATE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

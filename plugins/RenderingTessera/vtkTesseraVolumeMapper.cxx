@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "TesseraImageDisplay.h"
-#include "TesseraVtkConversion.h"
+#include "TesseraVtkBridge.h"
 #include "core/render/PreparedVolume.h"
 #include "core/render/Raycaster.h"
 #include "core/render/RenderContract.h"

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "TesseraVtkConversion.h"
+#include "TesseraVtkBridge.h"
 #include "core/render/RenderContract.h"
 #include "tests/plugins/support/MapperChecks.h"
 #include "vtkActor.h"

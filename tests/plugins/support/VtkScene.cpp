@@ -23,28 +23,15 @@
 #include "vtkVolumeMapper.h"
 #include "vtkVolumeProperty.h"
 #include "vtkTesseraVolumeMapper.h"
+#include "TesseraVtkBridge.h"
 
 namespace tessera::testing {
 
 vtkSmartPointer<vtkImageData> toVtkImage(const volume::Volume& v) {
+  // The bridge's placed image, deep-copied: the tests write through their images' scalars.
+  const std::shared_ptr<const volume::Volume> borrowed(&v, [](const volume::Volume*) {});
   auto img = vtkSmartPointer<vtkImageData>::New();
-  const volume::Geometry& g = v.geometry();
-  img->SetDimensions(g.dims.x, g.dims.y, g.dims.z);
-  img->SetSpacing(g.spacing.x, g.spacing.y, g.spacing.z);
-  img->SetOrigin(g.origin.x, g.origin.y, g.origin.z);
-  double d[9];
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) d[r * 3 + c] = g.direction[c][r];
-  img->SetDirectionMatrix(d);
-  int type = VTK_UNSIGNED_CHAR;
-  switch (v.type()) {
-    case volume::VoxelType::UInt8: type = VTK_UNSIGNED_CHAR; break;
-    case volume::VoxelType::Int16: type = VTK_SHORT; break;
-    case volume::VoxelType::UInt16: type = VTK_UNSIGNED_SHORT; break;
-    case volume::VoxelType::Float32: type = VTK_FLOAT; break;
-  }
-  img->AllocateScalars(type, 1);
-  std::memcpy(img->GetScalarPointer(), v.bytes(), v.byteSize());
+  img->DeepCopy(plugin::imageFromVolume(borrowed, true));
   return img;
 }
 
@@ -76,38 +63,8 @@ std::shared_ptr<volume::Volume> withIdentityDirection(const volume::Volume& v) {
 
 vtkSmartPointer<vtkVolumeProperty> toVtkProperty(const transfer::TransferFunction& tf, const render::Appearance& ap) {
   auto p = vtkSmartPointer<vtkVolumeProperty>::New();
-  auto color = vtkSmartPointer<vtkColorTransferFunction>::New();
-  for (const auto& c : tf.color) color->AddRGBPoint(c.x, c.rgb[0], c.rgb[1], c.rgb[2]);
-  if (tf.color.empty()) color->AddRGBPoint(0.0, 1.0, 1.0, 1.0);
-  auto opacity = vtkSmartPointer<vtkPiecewiseFunction>::New();
-  for (const auto& o : tf.opacity) opacity->AddPoint(o.x, o.alpha);
-  p->SetColor(color);
-  p->SetScalarOpacity(opacity);
-  if (tf.usesGradientOpacity()) {
-    auto g = vtkSmartPointer<vtkPiecewiseFunction>::New();
-    for (const auto& o : tf.gradientOpacity) g->AddPoint(o.x, o.alpha);
-    p->SetGradientOpacity(g);
-  }
-  p->SetShade(ap.shading.enabled);
-  p->SetAmbient(ap.shading.ambient);
-  p->SetDiffuse(ap.shading.diffuse);
-  p->SetSpecular(ap.shading.specular);
-  p->SetSpecularPower(ap.shading.specularPower);
-  p->SetInterpolationType(ap.interpolation == render::Interpolation::Linear ? VTK_LINEAR_INTERPOLATION
-                                                                            : VTK_NEAREST_INTERPOLATION);
-  p->SetScalarOpacityUnitDistance(ap.opacityUnitDistance);
-  for (std::size_t i = 0; i < ap.isoValues.size(); ++i) p->GetIsoSurfaceValues()->SetValue(int(i), ap.isoValues[i]);
+  plugin::applyTransfer(p, tf, ap);
   return p;
-}
-
-void applyCamera(const render::Camera& c, vtkCamera* cam) {
-  cam->SetPosition(c.position.x, c.position.y, c.position.z);
-  cam->SetFocalPoint(c.focalPoint.x, c.focalPoint.y, c.focalPoint.z);
-  cam->SetViewUp(c.viewUp.x, c.viewUp.y, c.viewUp.z);
-  cam->SetViewAngle(c.viewAngle);
-  cam->SetParallelScale(c.parallelScale);
-  cam->SetParallelProjection(c.parallel);
-  cam->SetWindowCenter(c.windowCenter.x, c.windowCenter.y);
 }
 
 int toVtkBlend(render::BlendMode b) {
@@ -158,7 +115,7 @@ VtkScene::VtkScene(vtkVolumeMapper* m, const std::shared_ptr<const volume::Volum
 
 void VtkScene::setView(const render::View& view) {
   window->SetSize(view.width, view.height);
-  applyCamera(view.camera, renderer->GetActiveCamera());
+  plugin::applyCamera(renderer->GetActiveCamera(), view.camera);
   renderer->ResetCameraClippingRange();
 }
 

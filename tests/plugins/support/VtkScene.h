@@ -23,13 +23,15 @@ class vtkVolumeProperty;
 
 namespace tessera::testing {
 
+// The volume as a placed vtkImageData (TesseraVtkBridge.h's imageFromVolume), with its own copy of the
+// voxels: the tests write through it.
 vtkSmartPointer<vtkImageData> toVtkImage(const volume::Volume& v);
 // The same voxels in the same world places with an identity direction matrix, for mappers that ignore
 // direction matrices (vtkFixedPointVolumeRayCastMapper in VTK 9.1): axes whose direction is -1 are
 // flipped. The direction must be diagonal with entries +-1 (throws std::invalid_argument otherwise).
 std::shared_ptr<volume::Volume> withIdentityDirection(const volume::Volume& v);
+// A new property with the bridge's applyTransfer.
 vtkSmartPointer<vtkVolumeProperty> toVtkProperty(const transfer::TransferFunction& tf, const render::Appearance& ap);
-void applyCamera(const render::Camera& c, vtkCamera* cam);
 // vtkVolumeMapper blend mode constant for the appearance's blend.
 int toVtkBlend(render::BlendMode b);
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-#include "TesseraVtkConversion.h"
+// The VTK-to-engine half of TesseraVtkBridge.h, and the voxel-type mapping.
+#include "TesseraVtkBridge.h"
 
 #include <algorithm>
 #include <cmath>
@@ -56,30 +57,12 @@ void copyScalars(vtkDataArray* scalars, volume::Volume& v) {
   }
 }
 
-volume::VoxelType voxelTypeFor(int vtkType);
 
 // The array's memory is the engine's layout already: one contiguous block of the same scalar type.
 bool wrappable(vtkDataArray* scalars, volume::VoxelType type) {
-  if (!scalars->HasStandardMemoryLayout()) return false;
-  switch (scalars->GetDataType()) {
-    case VTK_UNSIGNED_CHAR: return type == volume::VoxelType::UInt8;
-    case VTK_SHORT: return type == volume::VoxelType::Int16;
-    case VTK_UNSIGNED_SHORT: return type == volume::VoxelType::UInt16;
-    case VTK_FLOAT: return type == volume::VoxelType::Float32;
-    default: return false;
-  }
+  return scalars->HasStandardMemoryLayout() && scalars->GetDataType() == vtkScalarType(type);
 }
 
-volume::VoxelType voxelTypeFor(int vtkType) {
-  switch (vtkType) {
-    case VTK_UNSIGNED_CHAR: return volume::VoxelType::UInt8;
-    case VTK_SHORT:
-    case VTK_CHAR:
-    case VTK_SIGNED_CHAR: return volume::VoxelType::Int16;
-    case VTK_UNSIGNED_SHORT: return volume::VoxelType::UInt16;
-    default: return volume::VoxelType::Float32;
-  }
-}
 
 // Node-by-node copy when every segment is linear, otherwise VTK's own evaluation at fine steps.
 template <typename Eval>
@@ -143,6 +126,27 @@ std::vector<transfer::ColorPoint> colorPoints(vtkColorTransferFunction* f) {
 }
 
 }  // namespace
+
+int vtkScalarType(volume::VoxelType type) {
+  switch (type) {
+    case volume::VoxelType::UInt8: return VTK_UNSIGNED_CHAR;
+    case volume::VoxelType::Int16: return VTK_SHORT;
+    case volume::VoxelType::UInt16: return VTK_UNSIGNED_SHORT;
+    case volume::VoxelType::Float32: return VTK_FLOAT;
+  }
+  return VTK_FLOAT;
+}
+
+volume::VoxelType voxelTypeFor(int vtkType) {
+  switch (vtkType) {
+    case VTK_UNSIGNED_CHAR: return volume::VoxelType::UInt8;
+    case VTK_SHORT:
+    case VTK_CHAR:
+    case VTK_SIGNED_CHAR: return volume::VoxelType::Int16;
+    case VTK_UNSIGNED_SHORT: return volume::VoxelType::UInt16;
+    default: return volume::VoxelType::Float32;
+  }
+}
 
 std::shared_ptr<volume::Volume> volumeFromImage(vtkImageData* image, vtkDataArray* scalars, bool cellScalars) {
   if (!image) fail("input", "no vtkImageData input");

@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: MIT
-// wrapVolume, patientMatrix, applyTransfer, applyCamera.
-#include "app/gui/VtkBridge.h"
+// The engine-to-VTK half of TesseraVtkBridge.h.
+#include "TesseraVtkBridge.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
+#include "vtkContourValues.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
@@ -13,18 +14,8 @@
 #include "vtkPointData.h"
 #include "vtkVolumeProperty.h"
 
-namespace tessera::gui {
+namespace tessera::plugin {
 namespace {
-
-int vtkTypeOf(volume::VoxelType t) {
-  switch (t) {
-    case volume::VoxelType::UInt8: return VTK_UNSIGNED_CHAR;
-    case volume::VoxelType::Int16: return VTK_SHORT;
-    case volume::VoxelType::UInt16: return VTK_UNSIGNED_SHORT;
-    case volume::VoxelType::Float32: return VTK_FLOAT;
-  }
-  return VTK_FLOAT;
-}
 
 // Releases the volume when VTK deletes the array that borrowed its voxels.
 void releaseOnDelete(vtkObject*, unsigned long, void* clientData, void*) {
@@ -33,13 +24,20 @@ void releaseOnDelete(vtkObject*, unsigned long, void* clientData, void*) {
 
 }  // namespace
 
-vtkSmartPointer<vtkImageData> wrapVolume(const std::shared_ptr<const volume::Volume>& v) {
+vtkSmartPointer<vtkImageData> imageFromVolume(const std::shared_ptr<const volume::Volume>& v, bool placed) {
   auto image = vtkSmartPointer<vtkImageData>::New();
   const volume::Geometry& g = v->geometry();
   image->SetDimensions(g.dims.x, g.dims.y, g.dims.z);
   image->SetSpacing(g.spacing.x, g.spacing.y, g.spacing.z);
   image->SetOrigin(0.0, 0.0, 0.0);
-  vtkSmartPointer<vtkDataArray> scalars = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(vtkTypeOf(v->type())));
+  if (placed) {
+    image->SetOrigin(g.origin.x, g.origin.y, g.origin.z);
+    double d[9];
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) d[r * 3 + c] = g.direction[c][r];
+    image->SetDirectionMatrix(d);
+  }
+  vtkSmartPointer<vtkDataArray> scalars = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(vtkScalarType(v->type())));
   scalars->SetNumberOfComponents(1);
   scalars->SetName("scalars");
   // VTK never writes through the array (the views only read), so lending the const voxels is safe.
@@ -52,7 +50,7 @@ vtkSmartPointer<vtkImageData> wrapVolume(const std::shared_ptr<const volume::Vol
   return image;
 }
 
-std::shared_ptr<const volume::Volume> imageVolume(const std::shared_ptr<const volume::Volume>& v) {
+std::shared_ptr<const volume::Volume> unplacedVolume(const std::shared_ptr<const volume::Volume>& v) {
   volume::Geometry g;
   g.dims = v->dims();
   g.spacing = v->geometry().spacing;
@@ -74,12 +72,15 @@ void applyTransfer(vtkVolumeProperty* p, const transfer::TransferFunction& tf, c
   if (tf.color.empty()) color->AddRGBPoint(0.0, 1.0, 1.0, 1.0);
   auto opacity = vtkSmartPointer<vtkPiecewiseFunction>::New();
   for (const auto& o : tf.opacity) opacity->AddPoint(o.x, o.alpha);
-  auto gradient = vtkSmartPointer<vtkPiecewiseFunction>::New();
-  for (const auto& o : tf.gradientOpacity) gradient->AddPoint(o.x, o.alpha);
-  if (tf.gradientOpacity.empty()) gradient->AddPoint(0.0, 1.0);
   p->SetColor(color);
   p->SetScalarOpacity(opacity);
-  p->SetGradientOpacity(gradient);
+  // No gradient opacity: disabled (VTK's mappers then compute no gradients for it).
+  if (tf.usesGradientOpacity()) {
+    auto gradient = vtkSmartPointer<vtkPiecewiseFunction>::New();
+    for (const auto& o : tf.gradientOpacity) gradient->AddPoint(o.x, o.alpha);
+    p->SetGradientOpacity(gradient);
+  }
+  p->SetDisableGradientOpacity(tf.usesGradientOpacity() ? 0 : 1);
   p->SetScalarOpacityUnitDistance(a.opacityUnitDistance);
   p->SetInterpolationType(a.interpolation == render::Interpolation::Linear ? VTK_LINEAR_INTERPOLATION
                                                                            : VTK_NEAREST_INTERPOLATION);
@@ -88,6 +89,8 @@ void applyTransfer(vtkVolumeProperty* p, const transfer::TransferFunction& tf, c
   p->SetDiffuse(a.shading.diffuse);
   p->SetSpecular(a.shading.specular);
   p->SetSpecularPower(a.shading.specularPower);
+  p->GetIsoSurfaceValues()->SetNumberOfContours(int(a.isoValues.size()));
+  for (std::size_t i = 0; i < a.isoValues.size(); ++i) p->GetIsoSurfaceValues()->SetValue(int(i), a.isoValues[i]);
 }
 
 void applyCamera(vtkCamera* camera, const render::Camera& c) {
@@ -101,4 +104,4 @@ void applyCamera(vtkCamera* camera, const render::Camera& c) {
   camera->OrthogonalizeViewUp();
 }
 
-}  // namespace tessera::gui
+}  // namespace tessera::plugin
