@@ -18,6 +18,7 @@
 #include "app/gui/MainWindow.h"
 #include "app/gui/Theme.h"
 #include "app/gui/VolumeDocument.h"
+#include "tests/app/gui/GuiTestSupport.h"
 
 using namespace tessera::gui;
 
@@ -99,12 +100,6 @@ class CommandLineTest : public QObject {
   }
 };
 
-int main(int argc, char** argv) {
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  QApplication app(argc, argv);
-  tessera::gui::applyDarkTheme(app);
-  CommandLineTest test;
-  return QTest::qExec(&test, argc, argv);
-}
+int main(int argc, char** argv) { return tessera::gui::testing::runGuiTest<CommandLineTest>(argc, argv); }
 
 #include "CommandLineTest.moc"

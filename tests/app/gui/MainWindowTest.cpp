@@ -72,22 +72,12 @@ class MainWindowTest : public QObject {
   std::unique_ptr<MainWindow> window_;
   QTemporaryDir dir_;
 
-  void loadJ2k() {
-    const QString path = kData + "/ct-j2k-siemens20";
-    QVERIFY2(QFileInfo::exists(path), "the shared test data (../shared/data) must be present");
-    window_->openPath(path);
-    QVERIFY(window_->document()->hasVolume());
-  }
+  void loadJ2k() { openJ2k(window_.get()); }
 
  private slots:
   void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
-    qputenv("TESSERA_NO_DIALOGS", "1");
     qputenv("TESSERA_PROGRESS_AT_ONCE", "1");  // so that the cancel test finds the dialog on any machine
-    window_ = std::make_unique<MainWindow>(false);
-    window_->setAutosavePath(dir_.filePath("autosave.tessera-session"));
-    window_->resize(1400, 900);
-    window_->show();
+    window_ = testWindow(dir_.filePath("autosave.tessera-session"));
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
   }
 
@@ -657,12 +647,6 @@ class MainWindowTest : public QObject {
   void cleanupTestCase() { window_.reset(); }
 };
 
-int main(int argc, char** argv) {
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  QApplication app(argc, argv);
-  tessera::gui::applyDarkTheme(app);
-  MainWindowTest test;
-  return QTest::qExec(&test, argc, argv);
-}
+int main(int argc, char** argv) { return runGuiTest<MainWindowTest>(argc, argv); }
 
 #include "MainWindowTest.moc"
