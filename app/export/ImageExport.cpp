@@ -29,8 +29,8 @@ ExportInfo exportInfo(const volume::Volume& volume, const io::Scene& embedded, c
                       const PatientIdentifiers* patient, int frame) {
   ExportInfo info;
   const io::VolumeSource& src = embedded.volume;
-  info.volumeFormat = src.format;
-  info.volumeName = src.format == "fixture" ? src.fixture.name : src.path.string();
+  info.volumeFormat = std::string(io::formatName(src.format));
+  info.volumeName = src.format == io::VolumeFormat::Fixture ? src.fixture.name : src.path.string();
   info.voxelType = std::string(volume::voxelTypeName(volume.type()));
   info.dims = volume.dims();
   info.spacing = volume.geometry().spacing;

@@ -97,7 +97,7 @@ std::string embeddableVolumeName(const fs::path& volumePath, const PatientIdenti
 
 io::Scene embeddableScene(const io::Scene& scene, const PatientIdentifiers* ids) {
   io::Scene out = scene;
-  if (out.volume.format == "fixture") return out;
+  if (out.volume.format == io::VolumeFormat::Fixture) return out;
   out.volume.path = embeddableVolumeName(scene.volume.path, ids);
   out.volume.series.clear();
   return out;

@@ -35,7 +35,10 @@ RestoredScene parseEmbeddedScene(std::string_view json, const std::string& sourc
   const Json* format = volume->find("format");
   io::VolumeSource source;
   if (path->isString()) source.path = (baseDir / path->asString()).lexically_normal();
-  if (format && format->isString()) source.format = format->asString();
+  // The format the scene names, else what the file's name says (the file is not here to read).
+  const std::optional<io::VolumeFormat> named = format && format->isString() ? io::formatNamed(format->asString()) : std::nullopt;
+  const std::optional<io::VolumeFormat> guessed = named ? named : io::detectFormat(source.path);
+  if (guessed) source.format = *guessed;
   root.set("volume", placeholderVolume());
   RestoredScene restored{io::parseScene(root.dump(), sourceName, baseDir), false};
   restored.scene.volume = source;

@@ -26,12 +26,6 @@ QString titleFor(const loaders::LoadedVolume& v, const fs::path& path) {
 
 fs::path normalised(const fs::path& p) { return fs::absolute(p).lexically_normal(); }
 
-bool isDicomPath(const QString& path) {
-  const QFileInfo info(path);
-  if (info.isDir()) return true;
-  const QString name = info.fileName().toLower();
-  return name == "dicomdir" || name.endsWith(".dcm");
-}
 
 }  // namespace
 
@@ -65,7 +59,8 @@ void LoadController::finish(loaders::LoadedVolume v, const io::VolumeSource& sou
 
 void LoadController::open(const QString& path) {
   if (busy_) return;
-  if (isDicomPath(path)) {
+  // DICOM (a folder, a DICOMDIR, any file with the preamble) goes through the series chooser.
+  if (io::detectFormat(path.toStdString()) == io::VolumeFormat::Dicom) {
     openDicom(path);
     return;
   }
@@ -77,8 +72,7 @@ void LoadController::open(const QString& path) {
     return;
   io::VolumeSource source;
   source.path = normalised(p);
-  const std::string f = v.format;
-  source.format = f.rfind("nrrd", 0) == 0 ? "nrrd" : f.rfind("dicom", 0) == 0 ? "dicom" : f;
+  source.format = v.kind;
   finish(std::move(v), source);
 }
 
@@ -122,7 +116,7 @@ void LoadController::openDicom(const QString& path) {
     return;
   io::VolumeSource source;
   source.path = normalised(p);
-  source.format = "dicom";
+  source.format = io::VolumeFormat::Dicom;
   source.series = series.uid;
   finish(std::move(v), source);
 }
@@ -139,7 +133,7 @@ void LoadController::openSource(const io::VolumeSource& source) {
 void LoadController::openRaw(const QString& path, const loaders::RawSpec& spec) {
   io::VolumeSource source;
   source.path = normalised(path.toStdString());
-  source.format = "raw";
+  source.format = io::VolumeFormat::Raw;
   source.dims = spec.dims;
   source.rawType = loaders::rawTypeInfo(spec.type, path.toStdString()).sceneName;
   source.bigEndian = spec.bigEndian;
@@ -152,7 +146,7 @@ void LoadController::openRaw(const QString& path, const loaders::RawSpec& spec) 
 void LoadController::openStack(const QString& path, const glm::dvec3& spacing) {
   io::VolumeSource source;
   source.path = normalised(path.toStdString());
-  source.format = "stack";
+  source.format = io::VolumeFormat::Stack;
   source.spacing = spacing;
   openSource(source);
 }

@@ -355,8 +355,8 @@ void MainWindow::openPath(const QString& path) {
 void MainWindow::openFileDialog() {
   const QString path = QFileDialog::getOpenFileName(
       this, tr("Open a volume"), QSettings().value("lastFolder").toString(),
-      tr("Volumes, sessions and exported images (*.dcm *.nrrd *.nhdr *.nii *.nii.gz *.mha *.mhd DICOMDIR "
-         "*.tessera-session *.json *.png *.tif *.tiff *.exr);;All files (*)"));
+      tr("Volumes, sessions and exported images (%1 *.tessera-session *.json *.png *.tif *.tiff *.exr);;All files (*)")
+          .arg(QString::fromStdString(io::nameFilters())));
   if (path.isEmpty()) return;
   QSettings().setValue("lastFolder", QFileInfo(path).absolutePath());
   openPath(path);
@@ -590,7 +590,7 @@ void MainWindow::openScene(const QString& path) {
     SessionState s;
     s.scene = io::loadScene(path.toStdString());
     s.hasUi = false;
-    if (s.scene.volume.format == "fixture") throw util::Error(path.toStdString(), "volume", "a fixture scene has no volume file to open");
+    if (s.scene.volume.format == io::VolumeFormat::Fixture) throw util::Error(path.toStdString(), "volume", "a fixture scene has no volume file to open");
     restoreWithVolume(s);
   } catch (const util::Error& e) {
     onFailed(QString::fromStdString(e.what()));
@@ -697,7 +697,7 @@ void MainWindow::openExportedImage(const QString& path) {
     SessionState s;
     s.scene = restored->scene;
     s.hasUi = false;
-    if (restored->volumeResolved && restored->scene.volume.format != "fixture") {
+    if (restored->volumeResolved && restored->scene.volume.format != io::VolumeFormat::Fixture) {
       restoreWithVolume(s);
     } else if (doc_->hasVolume()) {
       // The image names its volume without a folder (privacy): apply its view to the open one.

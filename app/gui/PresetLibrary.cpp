@@ -221,7 +221,7 @@ QByteArray PresetLibrary::serialise(const Preset& preset) {
   preset.transfer.validate();
   // The scene writer formats the transfer function, shading and blend mode; the preset takes those.
   io::Scene s;
-  s.volume.format = "fixture";
+  s.volume.format = io::VolumeFormat::Fixture;
   s.transfer = preset.transfer;
   if (preset.shading) s.appearance.shading = *preset.shading;
   if (preset.blend) s.appearance.blend = *preset.blend;

@@ -1,15 +1,17 @@
 // SPDX-License-Identifier: MIT
-// loadVolumeFile: the reader for a path (extension, folder or DICOM preamble); readVolumeSource: the
-// reader for a scene's volume.
+// readVolumeSource: one reader per format (io::VolumeFormat); loadVolumeFile: the registry's format for
+// a path (name, folder or first bytes), then the same readers.
 #include "app/io/VolumeLoader.h"
 
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
-#include <fstream>
+#include <optional>
 
 #include "app/io/Dicom.h"
 #include "core/io/RawVolumeIO.h"
+#include "core/io/VolumeFormat.h"
+#include "core/volume/Fixtures.h"
 #include "core/volume/Slab.h"
 #include "core/util/Error.h"
 
@@ -20,13 +22,6 @@ namespace {
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   return s;
-}
-
-// Part 10 files carry "DICM" after a 128-byte preamble.
-bool hasDicomPreamble(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  char magic[4] = {};
-  return in.seekg(128) && in.read(magic, 4) && std::string(magic, 4) == "DICM";
 }
 
 }  // namespace
@@ -59,73 +54,88 @@ void showSingleSliceAsSlab(LoadedVolume& l) {
                        " (its slice thickness), the slice repeated at both faces");
 }
 
-LoadedVolume loadVolumeFile(const fs::path& path, const Progress& progress) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) return loadedFromDicom(readDicom(path, progress));
-  const std::string ext = lower(path.extension().string()), name = lower(path.filename().string());
-  if (ext == ".nrrd" || ext == ".nhdr") {
-    std::string encoding;
-    auto v = std::make_shared<volume::Volume>(readNrrdAnyEncoding(path, progress, &encoding));
-    return {std::move(v), "nrrd (" + encoding + ")", {}, {}, {}, {}};
+namespace {
+
+// DICOM: the default series, or the one the source names by UID.
+LoadedVolume readDicomSource(const io::VolumeSource& s, const Progress& progress) {
+  if (s.series.empty()) return loadedFromDicom(readDicom(s.path, progress));
+  const auto part = [&](double lo, double hi) -> Progress {
+    if (!progress) return {};
+    return [=](double f) { return progress(lo + (hi - lo) * f); };
+  };
+  const DicomScan scan = scanDicom(s.path, part(0.0, 0.1));
+  for (const DicomSeries& series : scan.series) {
+    if (series.uid != s.series) continue;
+    LoadedVolume l = loadedFromDicom(readDicomSeries(series, part(0.1, 1.0)));
+    l.warnings.insert(l.warnings.begin(), scan.warnings.begin(), scan.warnings.end());
+    return l;
   }
-  if (ext == ".nii" || (ext == ".gz" && name.size() > 7 && name.compare(name.size() - 7, 7, ".nii.gz") == 0))
-    return {std::make_shared<volume::Volume>(readNifti(path, progress)), "nifti", {}, {}, {}, {}};
-  if (ext == ".mha" || ext == ".mhd")
-    return {std::make_shared<volume::Volume>(readMetaImage(path, progress)), "metaimage", {}, {}, {}, {}};
-  if (ext == ".dcm" || name == "dicomdir" || hasDicomPreamble(path)) return loadedFromDicom(readDicom(path, progress));
-  if (!fs::exists(path, ec)) throw util::Error(path.string(), "", "no such file or folder");
-  throw util::Error(path.string(), "",
-                    "unknown file type '" + ext +
-                        "' (Tessera loads .nrrd, .nhdr, .nii, .nii.gz, .mha, .mhd and DICOM files or folders here; "
-                        "raw files and image stacks need their dimensions or spacing)");
+  if (const auto skipped = scan.skippedSeries.find(s.series); skipped != scan.skippedSeries.end())
+    throw util::Error(s.path.string(), "series",
+                      "the series with Series Instance UID " + s.series + " is not a volume: " + skipped->second);
+  throw util::Error(s.path.string(), "series",
+                    "no series with Series Instance UID " + s.series + " (" + std::to_string(scan.series.size()) +
+                        " series found there)");
 }
 
-LoadedVolume readVolumeSource(const io::VolumeSource& s, const Progress& progress) {
+// One reader per format (VolumeFormat.h).
+LoadedVolume readOne(const io::VolumeSource& s, const Progress& progress) {
   const auto plain = [](volume::Volume v, std::string format) {
     LoadedVolume l;
     l.volume = std::make_shared<volume::Volume>(std::move(v));
     l.format = std::move(format);
     return l;
   };
-  if (s.format == "nrrd") {
-    std::string encoding;
-    volume::Volume v = readNrrdAnyEncoding(s.path, progress, &encoding);
-    return plain(std::move(v), "nrrd (" + encoding + ")");
-  }
-  if (s.format == "nifti") return plain(readNifti(s.path, progress), "nifti");
-  if (s.format == "metaimage") return plain(readMetaImage(s.path, progress), "metaimage");
-  if (s.format == "stack") return plain(readImageStack(s.path, s.spacing, progress), "stack");
-  if (s.format == "raw") {
-    RawSpec spec;
-    spec.dims = s.dims;
-    spec.type = s.rawType;  // rawTypeInfo takes the scene's names too
-    spec.bigEndian = s.bigEndian;
-    spec.headerOffset = s.headerOffset;
-    spec.spacing = s.spacing;
-    spec.origin = s.origin;
-    return plain(readRawFile(s.path, spec, progress), "raw");
-  }
-  if (s.format == "dicom") {
-    if (s.series.empty()) return loadedFromDicom(readDicom(s.path, progress));
-    const auto part = [&](double lo, double hi) -> Progress {
-      if (!progress) return {};
-      return [=](double f) { return progress(lo + (hi - lo) * f); };
-    };
-    const DicomScan scan = scanDicom(s.path, part(0.0, 0.1));
-    for (const DicomSeries& series : scan.series) {
-      if (series.uid != s.series) continue;
-      LoadedVolume l = loadedFromDicom(readDicomSeries(series, part(0.1, 1.0)));
-      l.warnings.insert(l.warnings.begin(), scan.warnings.begin(), scan.warnings.end());
-      return l;
+  switch (s.format) {
+    case io::VolumeFormat::Nrrd: {
+      std::string encoding;
+      volume::Volume v = readNrrdAnyEncoding(s.path, progress, &encoding);
+      return plain(std::move(v), "nrrd (" + encoding + ")");
     }
-    if (const auto skipped = scan.skippedSeries.find(s.series); skipped != scan.skippedSeries.end())
-      throw util::Error(s.path.string(), "series",
-                        "the series with Series Instance UID " + s.series + " is not a volume: " + skipped->second);
-    throw util::Error(s.path.string(), "series",
-                      "no series with Series Instance UID " + s.series + " (" + std::to_string(scan.series.size()) +
-                          " series found there)");
+    case io::VolumeFormat::Nifti: return plain(readNifti(s.path, progress), "nifti");
+    case io::VolumeFormat::MetaImage: return plain(readMetaImage(s.path, progress), "metaimage");
+    case io::VolumeFormat::Stack: return plain(readImageStack(s.path, s.spacing, progress), "stack");
+    case io::VolumeFormat::Raw: {
+      RawSpec spec;
+      spec.dims = s.dims;
+      spec.type = s.rawType;  // rawTypeInfo takes the scene's names too
+      spec.bigEndian = s.bigEndian;
+      spec.headerOffset = s.headerOffset;
+      spec.spacing = s.spacing;
+      spec.origin = s.origin;
+      return plain(readRawFile(s.path, spec, progress), "raw");
+    }
+    case io::VolumeFormat::Dicom: return readDicomSource(s, progress);
+    case io::VolumeFormat::Fixture: return plain(volume::makeFixture(s.fixture), "fixture");
   }
-  throw util::Error(s.path.string(), "format", "Tessera has no reader for format '" + s.format + "'");
+  throw util::Error(s.path.string(), "format", "Tessera has no reader for this format");
+}
+
+}  // namespace
+
+LoadedVolume loadVolumeFile(const fs::path& path, const Progress& progress) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw util::Error(path.string(), "", "no such file or folder");
+  const std::optional<io::VolumeFormat> format = io::detectFormat(path);
+  if (!format)
+    throw util::Error(path.string(), "",
+                      "unknown file type '" + lower(path.extension().string()) + "' (Tessera loads " + io::nameFilters() +
+                          " and DICOM folders here, or any file whose first bytes are DICOM, NRRD, NIfTI-1 or "
+                          "MetaImage; raw files and image stacks need their dimensions or spacing)");
+  if (!io::formatInfo(*format).byNameAlone)
+    throw util::Error(path.string(), "",
+                      std::string(io::formatInfo(*format).description) +
+                          " files need their dimensions or spacing: open them as raw data or as an image stack");
+  io::VolumeSource source;
+  source.path = path;
+  source.format = *format;
+  return readVolumeSource(source, progress);
+}
+
+LoadedVolume readVolumeSource(const io::VolumeSource& s, const Progress& progress) {
+  LoadedVolume l = readOne(s, progress);
+  l.kind = s.format;
+  return l;
 }
 
 }  // namespace tessera::loaders

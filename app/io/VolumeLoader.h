@@ -3,12 +3,14 @@
 // tessera::loaders - application-level volume loaders: the formats and encodings that need libraries
 // core/ may not link (zlib here; VTK readers and a DICOM toolkit to come, issue 4).
 //
-// loadVolumeFile picks the reader from the file name:
+// loadVolumeFile picks the reader through the registry (core/io/VolumeFormat.h: the name's ending, a
+// folder, or the file's first bytes):
 //   .nrrd / .nhdr   NRRD with raw (core's reader) or gzip encoding (zlib, streamed with progress)
 //   .nii / .nii.gz  NIfTI-1 through VTK's reader: sform or qform to LPS, rescale slope / intercept
 //   .mha / .mhd     MetaImage (own header parser; raw or zlib-compressed voxels)
 //   a folder, DICOMDIR, .dcm or any file with the DICOM preamble: DICOM (GDCM; Dicom.h), the
 //                   default series (the largest CT / MR)
+//   files without a known ending by their magic (NRRD, NIfTI-1, MetaImage)
 // readVolumeSource reads what a scene file names (every format above, raw files and image stacks).
 // Every failure is a util::Error naming the file and the reason (what was expected, what was found);
 // nothing is returned half-loaded, and a cancelled load throws util::Error("cancelled").
@@ -36,7 +38,8 @@ struct WindowPreset {
 
 struct LoadedVolume {
   std::shared_ptr<volume::Volume> volume;
-  std::string format;  // "nrrd (raw)", "nrrd (gzip)", "nifti", "metaimage", "dicom (JPEG 2000 lossless)"
+  io::VolumeFormat kind = io::VolumeFormat::Nrrd;  // the reader's format
+  std::string format;  // for people: "nrrd (raw)", "nrrd (gzip)", "nifti", "metaimage", "dicom (JPEG 2000 lossless)"
   std::vector<std::pair<std::string, std::string>> details;  // what a viewer shows: ("Patient", "Doe^J"), ...
   std::vector<WindowPreset> windows;                          // presets the file suggests
   std::string units;                                          // "HU", ...; "" when unknown

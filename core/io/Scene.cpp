@@ -28,6 +28,9 @@ namespace fs = std::filesystem;
 constexpr std::uintmax_t kMaxSceneBytes = 16u << 20;
 constexpr long long kMaxExactInteger = 1LL << 53;
 
+// The words a key may take.
+using Words = std::vector<std::string_view>;
+
 const std::initializer_list<std::string_view> kFixtureNames = {"sphere", "ramp", "marschner-lobb",
                                                                "single-voxel", "constant"};
 const std::initializer_list<std::string_view> kViewNames = {"anterior", "posterior", "left",
@@ -59,7 +62,7 @@ std::size_t editDistance(std::string_view a0, std::string_view b0) {
 }
 
 // " (did you mean 'x'?)" when a known word is close to the given one, else "".
-std::string suggestion(std::string_view given, std::initializer_list<std::string_view> known) {
+std::string suggestion(std::string_view given, const Words& known) {
   if (given.size() > 64) return "";
   std::string_view best;
   std::size_t bestDistance = SIZE_MAX;
@@ -75,7 +78,7 @@ std::string suggestion(std::string_view given, std::initializer_list<std::string
   return "";
 }
 
-std::string listOf(std::initializer_list<std::string_view> words) {
+std::string listOf(const Words& words) {
   std::string out;
   std::size_t i = 0;
   for (const std::string_view w : words) {
@@ -88,7 +91,7 @@ std::string listOf(std::initializer_list<std::string_view> words) {
   return out;
 }
 
-bool contains(std::initializer_list<std::string_view> words, std::string_view w) {
+bool contains(const Words& words, std::string_view w) {
   return std::find(words.begin(), words.end(), w) != words.end();
 }
 
@@ -120,7 +123,7 @@ class Reader {
   }
 
   void checkKeys(const Json& obj, const std::string& path,
-                 std::initializer_list<std::string_view> known) const {
+                 const Words& known) const {
     requireObject(obj, path);
     for (const auto& [key, value] : obj.asObject())
       if (!contains(known, key)) fail(join(path, key), "unknown key" + suggestion(key, known));
@@ -156,7 +159,7 @@ class Reader {
 
   // A string that must be one of `allowed`.
   const std::string& word(const Json& v, const std::string& path,
-                          std::initializer_list<std::string_view> allowed) const {
+                          const Words& allowed) const {
     const std::string& s = string(v, path);
     if (!contains(allowed, s))
       fail(path, "expected " + listOf(allowed) + ", found '" + s + "'" + suggestion(s, allowed));
@@ -223,7 +226,7 @@ void parseFixture(const Reader& r, const Json& v, VolumeSource& out) {
   for (const std::string_view key : {"format", "endian", "offset"})
     if (v.find(key))
       r.fail(join(path, key), "only for volumes read from a file (\"path\"), not for fixtures");
-  out.format = "fixture";
+  out.format = VolumeFormat::Fixture;
   volume::FixtureSpec& f = out.fixture;
   f.name = r.word(*v.find("fixture"), "volume.fixture", kFixtureNames);
   optional(v, path, "dims", [&](const Json& x, const std::string& p) { f.dims = r.ivec3(x, p); });
@@ -249,21 +252,19 @@ void parseFixture(const Reader& r, const Json& v, VolumeSource& out) {
 
 // The file formats of a scene's volume; core reads nrrd (raw encoding) and raw itself, the others
 // need the application's loaders (loadSceneVolume's reader).
-const std::initializer_list<std::string_view> kFileFormats = {"nrrd", "raw", "nifti", "metaimage", "dicom", "stack"};
+// The formats a file volume may name (VolumeFormat.h's registry, fixtures aside).
+const Words& fileFormatWords() {
+  static const Words words = [] {
+    Words w;
+    for (const VolumeFormatInfo& f : volumeFormats())
+      if (f.format != VolumeFormat::Fixture) w.push_back(f.name);
+    return w;
+  }();
+  return words;
+}
 // Raw voxel types: the engine's four and those the application's raw reader converts.
 const std::initializer_list<std::string_view> kRawTypes = {"uint8", "int8",  "uint16",  "int16",
                                                  "uint32", "int32", "float32", "float64"};
-
-std::string formatFromName(const fs::path& p, bool isDirectory) {
-  if (isDirectory) return "dicom";
-  const std::string name = lower(p.filename().string()), ext = lower(p.extension().string());
-  if (ext == ".nrrd" || ext == ".nhdr") return "nrrd";
-  if (ext == ".raw") return "raw";
-  if (ext == ".nii" || (name.size() > 7 && name.compare(name.size() - 7, 7, ".nii.gz") == 0)) return "nifti";
-  if (ext == ".mha" || ext == ".mhd") return "metaimage";
-  if (ext == ".dcm" || name == "dicomdir") return "dicom";
-  return {};
-}
 
 void parseFile(const Reader& r, const Json& v, const fs::path& baseDir, VolumeSource& out) {
   const std::string path = "volume";
@@ -282,16 +283,21 @@ void parseFile(const Reader& r, const Json& v, const fs::path& baseDir, VolumeSo
   if (!fs::exists(status)) r.fail("volume.path", "file not found: " + absolute.string());
 
   if (const Json* f = v.find("format")) {
-    out.format = r.word(*f, "volume.format", kFileFormats);
+    out.format = *formatNamed(r.word(*f, "volume.format", fileFormatWords()));
   } else {
-    out.format = formatFromName(absolute, fs::is_directory(status));
-    if (out.format.empty())
-      r.fail("volume.format", "missing, and the extension of '" + name +
-                                  "' does not tell the format (add \"format\": \"nrrd\", \"raw\", \"nifti\", "
-                                  "\"metaimage\", \"dicom\" or \"stack\")");
+    const std::optional<VolumeFormat> detected = detectFormat(absolute);
+    if (!detected) {
+      std::string words;
+      for (std::size_t i = 0; i < fileFormatWords().size(); ++i)
+        words += std::string(i == 0 ? "" : i + 1 == fileFormatWords().size() ? " or " : ", ") + "\"" +
+                 std::string(fileFormatWords()[i]) + "\"";
+      r.fail("volume.format", "missing, and neither the name nor the first bytes of '" + name +
+                                  "' tell the format (add \"format\": " + words + ")");
+    }
+    out.format = *detected;
   }
   // A DICOM series and an image stack may be folders; everything else is one file.
-  const bool folderAllowed = out.format == "dicom" || out.format == "stack";
+  const bool folderAllowed = formatInfo(out.format).folder;
   if (!fs::is_regular_file(status) && !(folderAllowed && fs::is_directory(status)))
     r.fail("volume.path", std::string(folderAllowed ? "not a file or folder: " : "not a regular file: ") +
                               absolute.string());
@@ -299,16 +305,17 @@ void parseFile(const Reader& r, const Json& v, const fs::path& baseDir, VolumeSo
 
   // The keys each format takes; the others are errors naming the format that does take them.
   const auto only = [&](std::string_view key, std::string_view formats) {
-    if (v.find(key)) r.fail(join(path, key), "only for " + std::string(formats) + "; not for \"" + out.format + "\"");
+    if (v.find(key))
+      r.fail(join(path, key), "only for " + std::string(formats) + "; not for \"" + std::string(formatName(out.format)) + "\"");
   };
-  if (out.format != "raw")
+  if (out.format != VolumeFormat::Raw)
     for (const std::string_view key : {"dims", "type", "endian", "offset", "origin"})
       only(key, "raw volumes (\"format\": \"raw\"); a header or the files give it");
-  if (out.format != "raw" && out.format != "stack")
+  if (out.format != VolumeFormat::Raw && out.format != VolumeFormat::Stack)
     only("spacing", "raw volumes and image stacks; a header or the files give it");
-  if (out.format != "dicom") only("series", "DICOM (\"format\": \"dicom\")");
+  if (out.format != VolumeFormat::Dicom) only("series", "DICOM (\"format\": \"dicom\")");
 
-  if (out.format == "raw") {
+  if (out.format == VolumeFormat::Raw) {
     out.dims = r.ivec3(required(r, v, path, "dims"), "volume.dims");
     checkedVoxelCount(out.dims, r.source(), "volume.dims");
     optional(v, path, "type", [&](const Json& x, const std::string& p) {
@@ -323,8 +330,8 @@ void parseFile(const Reader& r, const Json& v, const fs::path& baseDir, VolumeSo
     });
     optional(v, path, "origin", [&](const Json& x, const std::string& p) { out.origin = r.vec3(x, p); });
   }
-  if (out.format == "raw" || out.format == "stack") {
-    if (out.format == "stack") required(r, v, path, "spacing");
+  if (out.format == VolumeFormat::Raw || out.format == VolumeFormat::Stack) {
+    if (out.format == VolumeFormat::Stack) required(r, v, path, "spacing");
     optional(v, path, "spacing", [&](const Json& x, const std::string& p) { out.spacing = r.vec3(x, p); });
     requirePositive(r, out.spacing, "volume.spacing");
   }
@@ -661,11 +668,11 @@ Scene loadScene(const fs::path& file) {
 volume::Volume loadSceneVolume(Scene& scene, const VolumeFileReader& fileReader) {
   const VolumeSource& src = scene.volume;
   volume::Volume vol;
-  if (src.format != "fixture" && fileReader) {
+  if (src.format != VolumeFormat::Fixture && fileReader) {
     vol = fileReader(src);
-  } else if (src.format == "nrrd") {
+  } else if (src.format == VolumeFormat::Nrrd) {
     vol = readNrrd(src.path);
-  } else if (src.format == "raw") {
+  } else if (src.format == VolumeFormat::Raw) {
     if (!volume::voxelTypeFromName(src.rawType))
       throw util::Error(src.path.string(), "type",
                         "raw type " + src.rawType + " needs the application's raw reader (core reads uint8, int16, "
@@ -675,11 +682,11 @@ volume::Volume loadSceneVolume(Scene& scene, const VolumeFileReader& fileReader)
     g.spacing = src.spacing;
     g.origin = src.origin;
     vol = readRaw(src.path, src.type, g, src.bigEndian, src.headerOffset);
-  } else if (src.format == "fixture") {
+  } else if (src.format == VolumeFormat::Fixture) {
     vol = volume::makeFixture(src.fixture);
   } else {
     throw util::Error(src.path.string(), "volume.format",
-                      "format '" + src.format + "' needs the application's loaders (core reads nrrd, raw and fixtures)");
+                      "format '" + std::string(formatName(src.format)) + "' needs the application's loaders (core reads nrrd, raw and fixtures)");
   }
   // Only now, so that a failed load leaves the scene as it was.
   if (scene.cameraFit) {

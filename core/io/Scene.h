@@ -12,6 +12,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/io/VolumeFormat.h"
 #include "core/render/RenderSettings.h"
 #include "core/transfer/TransferFunction.h"
 #include "core/volume/Fixtures.h"
@@ -22,10 +23,10 @@ namespace tessera::io {
 // Where the volume comes from: a file or folder, or a procedural fixture.
 struct VolumeSource {
   std::filesystem::path path;  // absolute after parsing
-  // "nrrd", "raw", "nifti", "metaimage", "dicom" (file, DICOMDIR or folder), "stack" (folder or
-  // multi-page TIFF) or "fixture". Core reads nrrd (raw encoding), raw (its four types) and fixtures;
+  // VolumeFormat.h: nrrd, raw, nifti, metaimage, dicom (file, DICOMDIR or folder), stack (folder or
+  // multi-page TIFF) or a fixture. Core reads nrrd (raw encoding), raw (its four types) and fixtures;
   // the others need the application's loaders (a VolumeFileReader).
-  std::string format;
+  VolumeFormat format = VolumeFormat::Nrrd;
   // raw files only
   glm::ivec3 dims{0};
   std::string rawType = "int16";  // uint8, int8, uint16, int16, uint32, int32, float32, float64

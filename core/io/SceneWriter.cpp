@@ -26,7 +26,7 @@ std::string writeScene(const Scene& s) {
 
   Json vol = Json::object();
   const VolumeSource& src = s.volume;
-  if (src.format == "fixture") {
+  if (src.format == VolumeFormat::Fixture) {
     const volume::FixtureSpec& f = src.fixture;
     vol.set("fixture", f.name);
     vol.set("dims", ivec3Json(f.dims));
@@ -38,8 +38,8 @@ std::string writeScene(const Scene& s) {
     vol.set("params", std::move(params));
   } else {
     vol.set("path", src.path.string());
-    vol.set("format", src.format);
-    if (src.format == "raw") {
+    vol.set("format", std::string(formatName(src.format)));
+    if (src.format == VolumeFormat::Raw) {
       vol.set("dims", ivec3Json(src.dims));
       vol.set("type", src.rawType);
       vol.set("endian", src.bigEndian ? "big" : "little");
@@ -47,8 +47,8 @@ std::string writeScene(const Scene& s) {
       vol.set("spacing", vec3Json(src.spacing));
       vol.set("origin", vec3Json(src.origin));
     }
-    if (src.format == "stack") vol.set("spacing", vec3Json(src.spacing));
-    if (src.format == "dicom" && !src.series.empty()) vol.set("series", src.series);
+    if (src.format == VolumeFormat::Stack) vol.set("spacing", vec3Json(src.spacing));
+    if (src.format == VolumeFormat::Dicom && !src.series.empty()) vol.set("series", src.series);
   }
   root.set("volume", std::move(vol));
 

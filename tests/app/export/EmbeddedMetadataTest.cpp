@@ -103,7 +103,7 @@ struct PatientCase {
   PatientCase() {
     t.scene.volume = io::VolumeSource{};
     t.scene.volume.path = "/pacs/export/Doe^Jane/1.2.840.113619.2.55.3/Doe_Jane_CT.nrrd";
-    t.scene.volume.format = "nrrd";
+    t.scene.volume.format = io::VolumeFormat::Nrrd;
     t.scene.volume.series = "1.2.840.113619.2.55.3.604688119.868.1249334545.111";
   }
 };

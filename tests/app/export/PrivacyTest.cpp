@@ -31,17 +31,17 @@ TEST(Privacy, VolumeNameKeepsOnlyTheLastComponent) {
 TEST(Privacy, SceneKeepsTheFormatAndDropsTheSeries) {
   io::Scene scene;
   scene.volume.path = "/pacs/Doe^Jane/study/Doe.nrrd";
-  scene.volume.format = "dicom";
+  scene.volume.format = io::VolumeFormat::Dicom;
   scene.volume.series = "1.2.3.4.5";
   const io::Scene out = embeddableScene(scene, &kIds);
   EXPECT_EQ(out.volume.path, "***.nrrd");
   EXPECT_TRUE(out.volume.path.is_relative());
-  EXPECT_EQ(out.volume.format, "dicom");
+  EXPECT_EQ(out.volume.format, io::VolumeFormat::Dicom);
   EXPECT_TRUE(out.volume.series.empty());
   EXPECT_EQ(writeScene(out).find("Doe"), std::string::npos);
 
   io::Scene fixture;
-  fixture.volume.format = "fixture";
+  fixture.volume.format = io::VolumeFormat::Fixture;
   fixture.volume.fixture.name = "torus-ish";
   EXPECT_EQ(embeddableScene(fixture, &kIds).volume.fixture.name, "torus-ish");
 }

@@ -23,7 +23,7 @@ io::Scene sceneWithVolumeFile(const fs::path& path) {
   io::Scene scene = makeTestScene().scene;
   scene.volume = io::VolumeSource{};
   scene.volume.path = path;
-  scene.volume.format = "nrrd";
+  scene.volume.format = io::VolumeFormat::Nrrd;
   return scene;
 }
 
@@ -39,7 +39,7 @@ TEST(SceneRestore, WithoutTheVolumeFileTheViewStillComesBack) {
   ASSERT_TRUE(restored);
   EXPECT_FALSE(restored->volumeResolved);
   EXPECT_EQ(restored->scene.volume.path, dir / "head.nrrd") << "the name, looked for beside the image";
-  EXPECT_EQ(restored->scene.volume.format, "nrrd");
+  EXPECT_EQ(restored->scene.volume.format, io::VolumeFormat::Nrrd);
   EXPECT_EQ(restored->scene.transfer, scene.transfer);
   EXPECT_EQ(restored->scene.view.camera.position, scene.view.camera.position);
   EXPECT_EQ(restored->scene.view.camera.viewUp, scene.view.camera.viewUp);

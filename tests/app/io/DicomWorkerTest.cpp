@@ -178,7 +178,7 @@ TEST_F(DicomWorkerTest, ALocalizerChosenByItsUidSaysItIsALocalizer) {
   testing::writeSeries(dir_ / "scout", scout);
   io::VolumeSource source;
   source.path = dir_;
-  source.format = "dicom";
+  source.format = io::VolumeFormat::Dicom;
   source.series = scout.seriesUid;
   expectRefused(dir_, "is not a volume: a localizer", [&](const fs::path&) { return readVolumeSource(source); });
 }

@@ -169,7 +169,7 @@ const char* kFullScene = R"({
 
 TEST_F(SceneFile, Defaults_fromTheStructs) {
   const Scene s = parse(std::string("{") + kFixture + "}");
-  EXPECT_EQ(s.volume.format, "fixture");
+  EXPECT_EQ(s.volume.format, io::VolumeFormat::Fixture);
   EXPECT_EQ(s.volume.fixture.name, "sphere");
   EXPECT_EQ(s.volume.fixture.dims, glm::ivec3(64));
   EXPECT_TRUE(s.transfer.opacity.empty());
@@ -362,7 +362,7 @@ TEST_F(SceneFile, Paths_resolveAgainstTheSceneFolder) {
       write("scenes/a.json", R"({"volume": {"path": "../data/ct.raw", "dims": [2, 2, 2], "type": "uint8"}})");
   const Scene s = loadScene(sceneFile);
   EXPECT_EQ(s.volume.path, (dir_ / "data" / "ct.raw").lexically_normal());
-  EXPECT_EQ(s.volume.format, "raw");  // from the extension
+  EXPECT_EQ(s.volume.format, io::VolumeFormat::Raw);  // from the extension
   // parseScene resolves against baseDir; an absolute path is kept.
   EXPECT_EQ(
       parseScene(R"({"volume": {"path": "ct.raw", "dims": [2, 2, 2]}})", "x", dir_ / "data").volume.path,
@@ -493,10 +493,10 @@ TEST_F(SceneFile, ApplicationFormatsParseAndRoundTrip) {
   write("brain.nii.gz", "x");
   write("head.mha", "x");
   const io::Scene dicom = parse(R"({"volume": {"path": "ct", "series": "1.2.3"}})");
-  EXPECT_EQ(dicom.volume.format, "dicom");  // a folder is a DICOM series unless "format" says "stack"
+  EXPECT_EQ(dicom.volume.format, io::VolumeFormat::Dicom);  // a folder is a DICOM series unless "format" says "stack"
   EXPECT_EQ(dicom.volume.series, "1.2.3");
-  EXPECT_EQ(parse(R"({"volume": {"path": "brain.nii.gz"}})").volume.format, "nifti");
-  EXPECT_EQ(parse(R"({"volume": {"path": "head.mha"}})").volume.format, "metaimage");
+  EXPECT_EQ(parse(R"({"volume": {"path": "brain.nii.gz"}})").volume.format, io::VolumeFormat::Nifti);
+  EXPECT_EQ(parse(R"({"volume": {"path": "head.mha"}})").volume.format, io::VolumeFormat::MetaImage);
   const io::Scene stack = parse(R"({"volume": {"path": "ct", "format": "stack", "spacing": [0.5, 0.5, 2]}})");
   EXPECT_EQ(stack.volume.spacing, glm::dvec3(0.5, 0.5, 2.0));
   const io::Scene raw = parse(R"({"volume": {"path": "vol.raw", "dims": [4, 3, 2], "type": "float64"}})");
@@ -685,7 +685,7 @@ TEST_F(SceneFile, Load_nrrd) {
   const volume::Volume ramp = volume::makeFixture(spec);
   writeNrrd(dir_ / "ramp.nrrd", ramp);
   Scene s = parse(R"({"volume": {"path": "ramp.nrrd"}, "camera": {"fit": "inferior", "zoom": 2}})");
-  EXPECT_EQ(s.volume.format, "nrrd");
+  EXPECT_EQ(s.volume.format, io::VolumeFormat::Nrrd);
   const volume::Volume v = loadSceneVolume(s);
   EXPECT_EQ(v.dims(), spec.dims);
   EXPECT_EQ(v.value(4, 5, 6), ramp.value(4, 5, 6));

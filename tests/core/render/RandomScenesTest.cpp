@@ -64,7 +64,7 @@ RandomScene makeScene(std::uint64_t seed) {
   f.origin = {uni(-500, 500), uni(-500, 500), uni(-500, 500)};
   if (f.name == "ramp") f.params["axis"] = pick(3);
   if (f.name == "sphere") f.params["radius"] = uni(0.2, 0.9);
-  s.volume.format = "fixture";
+  s.volume.format = io::VolumeFormat::Fixture;
   s.volume.fixture = f;
   r.volume = std::make_shared<volume::Volume>(volume::makeFixture(f));
 
