@@ -201,45 +201,23 @@ Preset PresetLibrary::parse(const QByteArray& text, const QString& sourceName) {
   const Json* transfer = root.find("transfer");
   if (!transfer) throw util::Error(source, "transfer", "missing: a preset is a transfer function");
 
-  // The scene parser checks the rest, with the same messages and JSON paths as in a scene file.
-  Json scene = Json::object();
-  scene.set("volume",
-            Json(Json::Object{{"fixture", Json("constant")}, {"dims", Json(Json::Array{2, 2, 2})}}));
-  scene.set("transfer", *transfer);
-  const Json* shading = root.find("shading");
-  if (shading) scene.set("shading", *shading);
-  const Json* blend = root.find("blend");
-  if (blend) scene.set("blend", blend->isString() && blend->asString() == "mip" ? Json("maximum") : *blend);
-  const io::Scene parsed = io::parseScene(scene.dump(), source, ".");
-  p.transfer = parsed.transfer;
-  if (shading) p.shading = parsed.appearance.shading;
-  if (blend) p.blend = parsed.appearance.blend;
+  // The scene file's section readers: the same checks, messages and JSON paths as in a scene file.
+  p.transfer = io::transferFromJson(*transfer, source);
+  if (const Json* shading = root.find("shading")) p.shading = io::shadingFromJson(*shading, source);
+  if (const Json* blend = root.find("blend"))
+    p.blend = io::blendFromJson(blend->isString() && blend->asString() == "mip" ? Json("maximum") : *blend, source);
   return p;
 }
 
 QByteArray PresetLibrary::serialise(const Preset& preset) {
   preset.transfer.validate();
-  // The scene writer formats the transfer function, shading and blend mode; the preset takes those.
-  io::Scene s;
-  s.volume.format = io::VolumeFormat::Fixture;
-  s.transfer = preset.transfer;
-  if (preset.shading) s.appearance.shading = *preset.shading;
-  if (preset.blend) s.appearance.blend = *preset.blend;
-  const Json scene = Json::parse(io::writeScene(s), "<preset>");
-  Json transfer = *scene.find("transfer");
-  if (preset.transfer.gradientOpacity.empty()) {
-    Json::Object& members = transfer.asObject();
-    members.erase(std::remove_if(members.begin(), members.end(),
-                                 [](const Json::Member& m) { return m.first == "gradientOpacity"; }),
-                  members.end());
-  }
   Json out = Json::object();
   out.set("name", preset.name.trimmed().toStdString());
   if (!preset.modality.isEmpty()) out.set("modality", preset.modality.toStdString());
   if (!preset.description.isEmpty()) out.set("description", preset.description.toStdString());
-  out.set("transfer", std::move(transfer));
-  if (preset.shading) out.set("shading", *scene.find("shading"));
-  if (preset.blend) out.set("blend", *scene.find("blend"));
+  out.set("transfer", io::transferToJson(preset.transfer));
+  if (preset.shading) out.set("shading", io::shadingToJson(*preset.shading));
+  if (preset.blend) out.set("blend", io::blendToJson(*preset.blend));
   const std::string text = out.dump() + "\n";
   // What is written must read back as the same preset.
   parse(QByteArray::fromStdString(text), QStringLiteral("<preset %1>").arg(preset.name));

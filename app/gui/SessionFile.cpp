@@ -46,7 +46,7 @@ QByteArray sessionJson(const SessionState& s) {
   Json root = Json::object();
   root.set("tessera", "session");
   root.set("version", 1);
-  root.set("scene", Json::parse(io::writeScene(s.scene)));
+  root.set("scene", io::sceneToJson(s.scene));
   Json ui = Json::object();
   ui.set("layout", s.layout.toStdString());
   ui.set("window", s.window);
@@ -73,7 +73,7 @@ SessionState parseSession(const QByteArray& text, const QString& sourceName, con
   const Json* scene = root.find("scene");
   if (!scene) throw util::Error(source, "scene", "missing");
   SessionState s;
-  s.scene = io::parseScene(scene->dump(), source, baseDir.toStdString());
+  s.scene = io::sceneFromJson(*scene, source, baseDir.toStdString());
   const Json empty = Json::object();
   const Json* uiPtr = root.find("ui");
   const Json& ui = uiPtr ? *uiPtr : empty;

@@ -532,11 +532,49 @@ std::string viewPath(const util::Error& e) {
   return e.where();
 }
 
+render::BlendMode parseBlend(const Reader& r, const Json& x, const std::string& p) {
+  const std::string& b = r.word(x, p, Words(std::begin(render::kBlendModeNames), std::end(render::kBlendModeNames)));
+  return render::BlendMode(std::find(std::begin(render::kBlendModeNames), std::end(render::kBlendModeNames), b) -
+                           std::begin(render::kBlendModeNames));
+}
 
 }  // namespace
 
 Scene parseScene(std::string_view text, const std::string& sourceName, const fs::path& baseDir) {
-  const Json root = Json::parse(text, sourceName);
+  return sceneFromJson(Json::parse(text, sourceName), sourceName, baseDir);
+}
+
+transfer::TransferFunction transferFromJson(const Json& v, const std::string& sourceName) {
+  const Reader r(sourceName);
+  r.requireObject(v, "transfer");
+  transfer::TransferFunction tf;
+  parseTransfer(r, v, tf);
+  try {
+    tf.validate();
+  } catch (const util::Error& e) {
+    r.fail("transfer." + e.where(), e.reason());
+  }
+  return tf;
+}
+
+render::Shading shadingFromJson(const Json& v, const std::string& sourceName) {
+  const Reader r(sourceName);
+  r.requireObject(v, "shading");
+  render::Appearance a;
+  parseShading(r, v, a.shading);
+  try {
+    a.validate();
+  } catch (const util::Error& e) {
+    r.fail(appearancePath(e.where()), e.reason());
+  }
+  return a.shading;
+}
+
+render::BlendMode blendFromJson(const Json& v, const std::string& sourceName) {
+  return parseBlend(Reader(sourceName), v, "blend");
+}
+
+Scene sceneFromJson(const Json& root, const std::string& sourceName, const fs::path& baseDir) {
   const Reader r(sourceName);
   if (!root.isObject()) r.fail("", "expected an object at the top level, found " + describeValue(root));
   r.checkKeys(root, "",
@@ -559,12 +597,7 @@ Scene parseScene(std::string_view text, const std::string& sourceName, const fs:
                                      ? render::Interpolation::Linear
                                      : render::Interpolation::Nearest;
   });
-  optional(root, "", "blend", [&](const Json& x, const std::string& p) {
-    const std::string& b = r.word(x, p, {render::kBlendModeNames[0], render::kBlendModeNames[1], render::kBlendModeNames[2], render::kBlendModeNames[3],
-                                         render::kBlendModeNames[4], render::kBlendModeNames[5], render::kBlendModeNames[6]});
-    s.appearance.blend = render::BlendMode(std::find(std::begin(render::kBlendModeNames), std::end(render::kBlendModeNames), b) -
-                                           std::begin(render::kBlendModeNames));
-  });
+  optional(root, "", "blend", [&](const Json& x, const std::string& p) { s.appearance.blend = parseBlend(r, x, p); });
   optional(root, "", "isoValues", [&](const Json& x, const std::string& p) {
     if (!x.isArray()) r.fail(p, "expected an array of numbers (the isosurface values), found " + describeValue(x));
     s.appearance.isoValues = r.numbers(x, p, x.asArray().size(), "(the isosurface values)");

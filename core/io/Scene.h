@@ -15,6 +15,7 @@
 #include "core/io/VolumeFormat.h"
 #include "core/render/RenderSettings.h"
 #include "core/transfer/TransferFunction.h"
+#include "core/util/Json.h"
 #include "core/volume/Fixtures.h"
 #include "core/volume/Volume.h"
 
@@ -62,6 +63,18 @@ struct Scene {
 
 // Parses scene text; sourceName names it in errors, baseDir resolves relative paths.
 Scene parseScene(std::string_view text, const std::string& sourceName, const std::filesystem::path& baseDir);
+// The same from a JSON value (a session holds its scene as one).
+Scene sceneFromJson(const util::Json& root, const std::string& sourceName, const std::filesystem::path& baseDir);
+util::Json sceneToJson(const Scene& scene);
+
+// The sections that presets and sessions share with scene files, one reader and one writer each, with
+// the scene file's keys, checks and messages (paths "transfer.opacity[2]", "shading.power", "blend").
+transfer::TransferFunction transferFromJson(const util::Json& v, const std::string& sourceName);
+util::Json transferToJson(const transfer::TransferFunction& tf);  // no "gradientOpacity" when it has none
+render::Shading shadingFromJson(const util::Json& v, const std::string& sourceName);
+util::Json shadingToJson(const render::Shading& s);
+render::BlendMode blendFromJson(const util::Json& v, const std::string& sourceName);
+util::Json blendToJson(render::BlendMode b);
 // Reads and parses a scene file.
 Scene loadScene(const std::filesystem::path& file);
 // Serialises a scene (explicit camera; a fitted camera is written as the fit). parseScene(writeScene(s))

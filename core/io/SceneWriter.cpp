@@ -20,7 +20,37 @@ Json ivec3Json(const glm::ivec3& v) {
 
 }  // namespace
 
+Json transferToJson(const transfer::TransferFunction& t) {
+  Json tf = Json::object();
+  Json color = Json::array(), opacity = Json::array(), gradient = Json::array();
+  for (const auto& p : t.color) color.push(Json(Json::Array{p.x, p.rgb[0], p.rgb[1], p.rgb[2]}));
+  for (const auto& p : t.opacity) opacity.push(Json(Json::Array{p.x, p.alpha}));
+  for (const auto& p : t.gradientOpacity) gradient.push(Json(Json::Array{p.x, p.alpha}));
+  tf.set("color", std::move(color));
+  tf.set("opacity", std::move(opacity));
+  if (t.usesGradientOpacity()) tf.set("gradientOpacity", std::move(gradient));
+  return tf;
+}
+
+Json shadingToJson(const render::Shading& s) {
+  Json shading = Json::object();
+  shading.set("enabled", s.enabled);
+  shading.set("ambient", s.ambient);
+  shading.set("diffuse", s.diffuse);
+  shading.set("specular", s.specular);
+  shading.set("power", s.specularPower);
+  return shading;
+}
+
+Json blendToJson(render::BlendMode b) {
+  return Json(std::string(render::kBlendModeNames[int(b)]));
+}
+
 std::string writeScene(const Scene& s) {
+  return sceneToJson(s).dump();
+}
+
+Json sceneToJson(const Scene& s) {
   Json root = Json::object();
   root.set("version", 1);
 
@@ -52,26 +82,11 @@ std::string writeScene(const Scene& s) {
   }
   root.set("volume", std::move(vol));
 
-  Json tf = Json::object();
-  Json color = Json::array(), opacity = Json::array(), gradient = Json::array();
-  for (const auto& p : s.transfer.color) color.push(Json(Json::Array{p.x, p.rgb[0], p.rgb[1], p.rgb[2]}));
-  for (const auto& p : s.transfer.opacity) opacity.push(Json(Json::Array{p.x, p.alpha}));
-  for (const auto& p : s.transfer.gradientOpacity) gradient.push(Json(Json::Array{p.x, p.alpha}));
-  tf.set("color", std::move(color));
-  tf.set("opacity", std::move(opacity));
-  tf.set("gradientOpacity", std::move(gradient));
-  root.set("transfer", std::move(tf));
-
+  root.set("transfer", transferToJson(s.transfer));
   const render::Appearance& a = s.appearance;
-  Json shading = Json::object();
-  shading.set("enabled", a.shading.enabled);
-  shading.set("ambient", a.shading.ambient);
-  shading.set("diffuse", a.shading.diffuse);
-  shading.set("specular", a.shading.specular);
-  shading.set("power", a.shading.specularPower);
-  root.set("shading", std::move(shading));
+  root.set("shading", shadingToJson(a.shading));
   root.set("interpolation", a.interpolation == render::Interpolation::Linear ? "linear" : "nearest");
-  root.set("blend", std::string(render::kBlendModeNames[int(a.blend)]));
+  root.set("blend", blendToJson(a.blend));
   if (!a.isoValues.empty()) {
     Json iso = Json::array();
     for (double v : a.isoValues) iso.push(Json(v));
@@ -172,7 +187,7 @@ std::string writeScene(const Scene& s) {
   engine.set("subsample", e.subsample);
   if (e.isa != render::Isa::Auto) engine.set("isa", std::string(render::isaName(e.isa)));
   root.set("engine", std::move(engine));
-  return root.dump();
+  return root;
 }
 
 }  // namespace tessera::io

@@ -697,5 +697,47 @@ TEST_F(SceneFile, Load_nrrd) {
   EXPECT_THROW(loadSceneVolume(b), util::Error);
 }
 
+// The sections presets and sessions share with scene files: one reader and one writer each, the same
+// keys and messages; a scene as a JSON value is the scene as text.
+TEST_F(SceneFile, Sections_readAndWriteTheSceneFilesKeys) {
+  transfer::TransferFunction tf;
+  tf.color = {{0.0, {0.1, 0.2, 0.3}}, {100.0, {1.0, 0.5, 0.25}}};
+  tf.opacity = {{0.0, 0.0}, {100.0, 0.75}};
+  const util::Json plain = transferToJson(tf);
+  EXPECT_EQ(plain.find("gradientOpacity"), nullptr) << "none written when there is none";
+  const transfer::TransferFunction back = transferFromJson(plain, "p.json");
+  EXPECT_EQ(back.color.size(), 2u);
+  EXPECT_EQ(back.opacity[1].alpha, 0.75);
+  tf.gradientOpacity = {{0.0, 0.0}, {40.0, 1.0}};
+  EXPECT_EQ(transferFromJson(transferToJson(tf), "p.json").gradientOpacity.size(), 2u);
+
+  render::Shading sh;
+  sh.enabled = true;
+  sh.specularPower = 33.0;
+  const util::Json shading = shadingToJson(sh);
+  ASSERT_NE(shading.find("power"), nullptr) << "the scene file's key, not the struct's";
+  EXPECT_EQ(shadingFromJson(shading, "p.json").specularPower, 33.0);
+  EXPECT_EQ(blendFromJson(blendToJson(render::BlendMode::Minimum), "p.json"), render::BlendMode::Minimum);
+
+  auto error = [](auto read) {
+    try {
+      read();
+    } catch (const util::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error([] { shadingFromJson(util::Json::parse(R"({"power": 0.5})"), "p.json"); }).find("shading.power: must lie in [1, 128]"),
+            std::string::npos);
+  EXPECT_NE(error([] { shadingFromJson(util::Json::parse(R"({"powr": 5})"), "p.json"); }).find("'power'"), std::string::npos);
+  EXPECT_NE(error([] { transferFromJson(util::Json::parse(R"({"opacity": [[0, 2]]})"), "p.json"); }).find("transfer.opacity"),
+            std::string::npos);
+  EXPECT_NE(error([] { blendFromJson(util::Json("maximun"), "p.json"); }).find("'maximum'"), std::string::npos);
+
+  const Scene sc = parseScene(withFixture(R"("transfer": {"opacity": [[0, 0], [1, 1]]})"), "s.json", dir_);
+  EXPECT_EQ(sceneToJson(sc).dump(), writeScene(sc));
+  expectSameScene(sceneFromJson(sceneToJson(sc), "s.json", dir_), sc);
+}
+
 }  // namespace
 }  // namespace tessera::io
