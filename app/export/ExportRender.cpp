@@ -106,7 +106,10 @@ render::EngineOptions exportEngineOptions(const render::EngineOptions& options) 
 
 ScopedExportSetup::ScopedExportSetup(render::Raycaster& raycaster, const io::Scene& scene)
     : raycaster_(raycaster), saved_(raycaster.options()) {
-  raycaster.setOptions(exportEngineOptions(scene.engine));
+  // The raycaster's own brick size: it holds the volume bricked already, and no pixel depends on it.
+  render::EngineOptions options = exportEngineOptions(scene.engine);
+  options.brickSize = saved_.brickSize;
+  raycaster.setOptions(options);
   raycaster.setTransferFunction(scene.transfer);
 }
 
@@ -131,6 +134,16 @@ std::unique_ptr<render::Raycaster> exportRaycaster(const volume::Volume& volume,
   const std::shared_ptr<const volume::Volume> unowned(std::shared_ptr<void>(), &volume);
   if (progress && !progress(0.0)) cancelled();
   raycaster->setVolume(unowned, [&](double) { return !progress || progress(0.0); });
+  return raycaster;
+}
+
+std::unique_ptr<render::Raycaster> exportRaycaster(const std::shared_ptr<const render::PreparedVolume>& bricks,
+                                                   const std::shared_ptr<const volume::Volume>& volume,
+                                                   const io::Scene& scene) {
+  render::EngineOptions options = exportEngineOptions(scene.engine);
+  options.brickSize = bricks->brickSize;
+  auto raycaster = std::make_unique<render::Raycaster>(options);
+  raycaster->setVolume(bricks, volume);
   return raycaster;
 }
 

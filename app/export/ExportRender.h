@@ -24,6 +24,7 @@
 #include <memory>
 
 #include "core/io/Scene.h"
+#include "core/render/PreparedVolume.h"
 #include "core/render/Raycaster.h"
 #include "core/util/Progress.h"
 #include "core/volume/Volume.h"
@@ -55,7 +56,8 @@ render::Image renderTiled(render::Raycaster& raycaster, const render::Appearance
 // The scene's engine options as an export uses them (subsample 1).
 render::EngineOptions exportEngineOptions(const render::EngineOptions& options);
 
-// Gives a raycaster the export's engine options and the scene's transfer function for a scope, and
+// Gives a raycaster the export's engine options (with its own brick size: it holds the volume bricked
+// already) and the scene's transfer function for a scope, and
 // its previous options back at the end (also when an export throws).
 class ScopedExportSetup {
  public:
@@ -82,5 +84,10 @@ render::Image renderForExport(const volume::Volume& volume, const io::Scene& sce
 // progress(0.0) for a cancel (util::Error "cancelled"); the export's fraction starts after it.
 std::unique_ptr<render::Raycaster> exportRaycaster(const volume::Volume& volume, const io::Scene& scene,
                                                    const Progress& progress = {});
+// The same from bricks prepared for the volume's voxels: nothing is bricked (the engine options take
+// the bricks' size, which changes no pixel: images are the same at every brick size).
+std::unique_ptr<render::Raycaster> exportRaycaster(const std::shared_ptr<const render::PreparedVolume>& bricks,
+                                                   const std::shared_ptr<const volume::Volume>& volume,
+                                                   const io::Scene& scene);
 
 }  // namespace tessera::exporting

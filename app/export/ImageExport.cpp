@@ -120,6 +120,21 @@ std::vector<fs::path> exportImages(render::Raycaster& raycaster, const volume::V
   return staged.commit();  // its errors name the file already
 }
 
+std::vector<fs::path> exportImages(const std::shared_ptr<const render::PreparedVolume>& bricks,
+                                   const std::shared_ptr<const volume::Volume>& volume, const io::Scene& scene,
+                                   const ExportRequest& request, const PatientIdentifiers* patient,
+                                   const Progress& progress) {
+  if (!bricks) return exportImages(*volume, scene, request, patient, progress);
+  validateRequest(request, scene.view);
+  std::unique_ptr<render::Raycaster> raycaster;
+  try {
+    raycaster = exportRaycaster(bricks, volume, scene);
+  } catch (const util::Error& e) {
+    rethrowFor(frameFile(request, 0), e);
+  }
+  return exportImages(*raycaster, *volume, scene, request, patient, progress);
+}
+
 std::vector<fs::path> exportImages(const volume::Volume& volume, const io::Scene& scene,
                                    const ExportRequest& request, const PatientIdentifiers* patient,
                                    const Progress& progress) {

@@ -62,4 +62,13 @@ std::vector<std::filesystem::path> exportImages(render::Raycaster& raycaster, co
                                                 const PatientIdentifiers* patient = nullptr,
                                                 const Progress& progress = {});
 
+// The same from bricks prepared for these voxels (render::PreparedVolume, possibly placed otherwise:
+// the GUI bricks the volume as its VTK view sees it): nothing is bricked again; `bricks` null: the first
+// overload.
+std::vector<std::filesystem::path> exportImages(const std::shared_ptr<const render::PreparedVolume>& bricks,
+                                                const std::shared_ptr<const volume::Volume>& volume,
+                                                const io::Scene& scene, const ExportRequest& request,
+                                                const PatientIdentifiers* patient = nullptr,
+                                                const Progress& progress = {});
+
 }  // namespace tessera::exporting

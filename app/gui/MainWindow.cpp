@@ -405,8 +405,8 @@ void MainWindow::onLoaded(const loaders::LoadedVolume& v, const io::VolumeSource
                           std::shared_ptr<const render::PreparedVolume> prepared) {
   const bool first = !doc_->hasVolume();
   for (QAction* a : volumeActions_) a->setEnabled(true);
-  view3d_->mapper()->SetPreparedVolume(std::move(prepared));  // the first frame shows it without bricking
-  doc_->setVolume(v, source, title);
+  view3d_->mapper()->SetPreparedVolume(prepared);  // the first frame shows it without bricking
+  doc_->setVolume(v, source, title, std::move(prepared));  // and export renders from the same bricks
   setWindowTitle(tr("%1 - Tessera").arg(doc_->displayTitle()));
   addRecent(QString::fromStdString(source.path.string()));
   rebuildWindowMenu();
@@ -660,7 +660,8 @@ QStringList MainWindow::exportTo(const exporting::ExportRequest& request) {
   std::vector<std::filesystem::path> written;
   const TaskResult r = runWithProgress(this, tr("Exporting %1").arg(QString::fromStdString(request.path.filename().string())),
                                        [&](const util::Progress& progress) {
-                                         written = exporting::exportImages(*volume, scene, request, &patient, progress);
+                                         written = exporting::exportImages(doc_->bricks(), volume, scene, request, &patient,
+                                                                           progress);
                                        });
   if (!r.ok) {
     if (!r.cancelled) onFailed(r.error);

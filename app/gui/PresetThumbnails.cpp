@@ -17,21 +17,22 @@
 
 namespace tessera::gui {
 
-// One volume as the jobs see it: the downsampled copy is made by the first job that asks.
+// One volume as the jobs see it: the downsampled copy, bricked once, is made by the first job that asks;
+// every thumbnail of the volume renders from those bricks.
 struct PresetThumbnails::Source {
   quint64 serial = 0;
   bool phantom = false;
   std::weak_ptr<const volume::Volume> identity;  // what setVolume was given
   std::shared_ptr<const volume::Volume> original;
   std::once_flag once;
-  std::shared_ptr<const volume::Volume> small;
+  std::shared_ptr<const render::PreparedVolume> bricks;
 
-  std::shared_ptr<const volume::Volume> get() {
+  std::shared_ptr<const render::PreparedVolume> get() {
     std::call_once(once, [this] {
-      small = phantom ? tfPhantom() : downsample(original);
+      bricks = prepare(phantom ? tfPhantom() : downsample(original));
       original.reset();  // the caller keeps the full volume alive as long as it needs it
     });
-    return small;
+    return bricks;
   }
 };
 
@@ -145,14 +146,20 @@ void PresetThumbnails::waitForDone() {
   pool_.waitForDone();
 }
 
-QImage PresetThumbnails::render(const volume::Volume& volume, const Preset& preset, int size,
+std::shared_ptr<const render::PreparedVolume> PresetThumbnails::prepare(std::shared_ptr<const volume::Volume> volume) {
+  return render::prepareVolume(std::move(volume), render::EngineOptions().brickSize, 1);
+}
+
+QImage PresetThumbnails::render(const render::PreparedVolume& bricks, const Preset& preset, int size,
                                 const std::atomic<bool>* cancel) {
   render::EngineOptions options;
   options.threads = 1;
+  options.brickSize = bricks.brickSize;
   render::Raycaster raycaster(options);
-  // Not owned: the caller keeps the volume alive for this synchronous call.
-  raycaster.setVolume(std::shared_ptr<const volume::Volume>(&volume, [](const volume::Volume*) {}));
+  // Not owned: the caller keeps the bricks alive for this synchronous call.
+  raycaster.setVolume(std::shared_ptr<const render::PreparedVolume>(&bricks, [](const render::PreparedVolume*) {}));
   raycaster.setTransferFunction(preset.transfer);
+  const volume::Volume& volume = *bricks.volume;
 
   render::Appearance appearance;
   if (preset.shading)

@@ -22,6 +22,7 @@
 #include <memory>
 
 #include "app/gui/PresetLibrary.h"
+#include "core/render/PreparedVolume.h"
 #include "core/volume/Volume.h"
 
 namespace tessera::gui {
@@ -44,8 +45,9 @@ class PresetThumbnails : public QObject {
   // Blocks until every queued job is done (tests).
   void waitForDone();
 
-  // The rendering itself, synchronous: usable from any thread.
-  static QImage render(const volume::Volume& volume, const Preset& preset, int size,
+  // The rendering itself, synchronous, from bricks made once per volume (prepare): usable from any thread.
+  static std::shared_ptr<const render::PreparedVolume> prepare(std::shared_ptr<const volume::Volume> volume);
+  static QImage render(const render::PreparedVolume& bricks, const Preset& preset, int size,
                        const std::atomic<bool>* cancel = nullptr);
   // The box-filtered copy thumbnails are rendered from (the volume itself when it is already small).
   static std::shared_ptr<const volume::Volume> downsample(std::shared_ptr<const volume::Volume> volume,

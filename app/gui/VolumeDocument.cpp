@@ -91,10 +91,12 @@ VolumeDocument::VolumeDocument(QObject* parent) : QObject(parent) {
 
 VolumeDocument::~VolumeDocument() = default;
 
-void VolumeDocument::setVolume(loaders::LoadedVolume loaded, const io::VolumeSource& source, const QString& title) {
+void VolumeDocument::setVolume(loaders::LoadedVolume loaded, const io::VolumeSource& source, const QString& title,
+                               std::shared_ptr<const render::PreparedVolume> bricks) {
   vtkSmartPointer<vtkImageData> image = plugin::imageFromVolume(loaded.volume, false);
   vtkSmartPointer<vtkMatrix4x4> matrix = plugin::patientMatrix(loaded.volume->geometry());
   loaded_ = std::move(loaded);
+  bricks_ = std::move(bricks);
   source_ = source;
   title_ = title;
   image_ = image;

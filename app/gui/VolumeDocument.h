@@ -15,6 +15,7 @@
 
 #include "app/export/Privacy.h"
 #include "app/io/VolumeLoader.h"
+#include "core/render/PreparedVolume.h"
 #include "core/io/Scene.h"
 #include "core/render/RenderSettings.h"
 #include "core/transfer/TransferFunction.h"
@@ -31,10 +32,14 @@ class VolumeDocument : public QObject {
   ~VolumeDocument() override;
 
   // -- the volume
-  void setVolume(loaders::LoadedVolume loaded, const io::VolumeSource& source, const QString& title);
+  // `bricks`: the volume bricked once for everyone who renders it (the 3D view, export, ...); nullptr
+  // when not bricked ahead of time.
+  void setVolume(loaders::LoadedVolume loaded, const io::VolumeSource& source, const QString& title,
+                 std::shared_ptr<const render::PreparedVolume> bricks = nullptr);
   bool hasVolume() const { return loaded_.volume != nullptr; }
   std::shared_ptr<const volume::Volume> volume() const { return loaded_.volume; }
   const loaders::LoadedVolume& loaded() const { return loaded_; }
+  const std::shared_ptr<const render::PreparedVolume>& bricks() const { return bricks_; }
   const io::VolumeSource& source() const { return source_; }
   const QString& title() const { return title_; }
   vtkImageData* image() const { return image_; }
@@ -107,6 +112,7 @@ class VolumeDocument : public QObject {
 
  private:
   loaders::LoadedVolume loaded_;
+  std::shared_ptr<const render::PreparedVolume> bricks_;
   io::VolumeSource source_;
   QString title_;
   bool identifiersShown_ = false;

@@ -16,6 +16,10 @@ bool PreparedVolume::holds(const volume::Volume& v) const {
          a.origin == b.origin && a.direction == b.direction;
 }
 
+bool PreparedVolume::sharesVoxels(const volume::Volume& v) const {
+  return volume && volume->bytes() == v.bytes() && volume->type() == v.type() && volume->dims() == v.dims();
+}
+
 std::shared_ptr<const PreparedVolume> prepareVolume(std::shared_ptr<const volume::Volume> volume, int brickSize,
                                                     int threads, const util::Progress& progress) {
   if (!volume) throw util::Error("<engine>", "volume", "no volume given");

@@ -23,6 +23,9 @@ struct PreparedVolume {
   // True when `v` is this volume's voxels - the same memory, type, dims and geometry - so that these
   // bricks are exactly what bricking `v` would build.
   bool holds(const volume::Volume& v) const;
+  // True when `v` has these voxels (the same memory, type and dims) whatever its placement: the bricks
+  // serve it (bricks hold values, not positions).
+  bool sharesVoxels(const volume::Volume& v) const;
 };
 
 // Bricks `volume` at `brickSize` (a power of two, as EngineOptions::brickSize) on a pool of `threads`

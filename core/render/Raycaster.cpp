@@ -225,14 +225,17 @@ void Raycaster::setVolume(std::shared_ptr<const volume::Volume> volume, const ut
   impl_->rebrick(volume, progress);
 }
 
-void Raycaster::setVolume(std::shared_ptr<const PreparedVolume> prepared) {
+void Raycaster::setVolume(std::shared_ptr<const PreparedVolume> prepared, std::shared_ptr<const volume::Volume> placed) {
   if (!prepared || !prepared->volume || !prepared->bricked)
     throw util::Error("<engine>", "volume", "no prepared volume given");
+  if (placed && !prepared->sharesVoxels(*placed))
+    throw util::Error("<engine>", "volume", "the prepared bricks hold other voxels than the volume given");
+  const std::shared_ptr<const volume::Volume> v = placed ? std::move(placed) : prepared->volume;
   if (prepared->brickSize != impl_->options.brickSize) {
-    impl_->rebrick(prepared->volume, {});
+    impl_->rebrick(v, {});
     return;
   }
-  impl_->commit(prepared->volume, prepared->bricked, prepared->brickingMs);
+  impl_->commit(v, prepared->bricked, prepared->brickingMs);
 }
 
 void Raycaster::setTransferFunction(const transfer::TransferFunction& tf) {
@@ -286,7 +289,8 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   const double dt = ap.sampleDistance;
   table->setStep(dt / ap.opacityUnitDistance);
 
-  const volume::Geometry geo = placedGeometry(bricked->geometry(), view.volumeToWorld);
+  // The volume's own placement: bricks prepared for the same voxels placed elsewhere serve it too.
+  const volume::Geometry geo = placedGeometry(volume->geometry(), view.volumeToWorld);
   const volume::BrickLayout& layout = bricked->layout();
   const int rw = (view.width + k - 1) / k, rh = (view.height + k - 1) / k;
   const std::size_t pixels = std::size_t(rw) * rh;

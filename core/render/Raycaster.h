@@ -56,8 +56,11 @@ class Raycaster {
 
   void setVolume(std::shared_ptr<const volume::Volume> volume, const util::Progress& progress = {});
   // A volume bricked ahead of time (PreparedVolume.h): no bricking here when its brick size is this
-  // engine's (otherwise it is rebricked from prepared->volume, as setVolume above).
-  void setVolume(std::shared_ptr<const PreparedVolume> prepared);
+  // engine's (otherwise it is rebricked, as setVolume above). `placed`, when given, is what to render:
+  // the same voxels (PreparedVolume::sharesVoxels; util::Error otherwise) with their own placement -
+  // the GUI bricks the volume as its VTK view sees it (spacing only) and exports it placed in the
+  // patient's space from the same bricks.
+  void setVolume(std::shared_ptr<const PreparedVolume> prepared, std::shared_ptr<const volume::Volume> placed = nullptr);
   void setTransferFunction(const transfer::TransferFunction& tf);
 
   Image render(const Appearance& appearance, const View& view, const AbortCheck& abort = {});

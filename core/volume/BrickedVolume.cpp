@@ -133,10 +133,17 @@ void brickOne(const Volume& src, const BrickLayout& layout, const ValueBins& bin
   octree.buildInnerLevels(brick);
 }
 
+std::atomic<std::uint64_t> builds{0};
+
 }  // namespace
+
+std::uint64_t BrickedVolume::buildCount() {
+  return builds.load();
+}
 
 BrickedVolume::BrickedVolume(const Volume& src, int brickSize, util::ThreadPool& pool, const util::Progress& progress)
     : layout_(src.dims(), brickSize), geometry_(src.geometry()), type_(src.type()) {
+  builds.fetch_add(1);
   min_ = src.minValue();
   max_ = src.maxValue();
   bins_ = ValueBins::forRange(type_, min_, max_);

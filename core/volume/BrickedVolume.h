@@ -36,6 +36,10 @@ class BrickedVolume {
   BrickedVolume() = default;
   BrickedVolume(const Volume& source, int brickSize, util::ThreadPool& pool, const util::Progress& progress = {});
 
+  // How many bricked volumes this process has built (started), for tests and statistics: whoever
+  // renders a volume that is bricked already must not brick it again.
+  static std::uint64_t buildCount();
+
   const BrickLayout& layout() const { return layout_; }
   const Geometry& geometry() const { return geometry_; }
   VoxelType type() const { return type_; }

@@ -8,7 +8,10 @@
 #include <cmath>
 
 #include "app/export/EmbeddedMetadata.h"
+#include "core/render/CameraFit.h"
+#include "core/render/PreparedVolume.h"
 #include "core/util/Error.h"
+#include "core/volume/BrickedVolume.h"
 #include "tests/app/export/ExportTestScene.h"
 
 namespace tessera::exporting {
@@ -79,6 +82,36 @@ TEST(ImageExport, ExrHoldsTheRenderedValuesExactly) {
   const testing::ReadImage img = readImage(request.path);
   ASSERT_EQ(img.pixels.size(), rendered.rgba.size());
   EXPECT_EQ(img.pixels, rendered.rgba) << "premultiplied float32, unchanged";
+}
+
+// The GUI bricks the volume once, as its VTK view sees it (spacing only); a 4x export of the placed
+// volume renders from those bricks: nothing is bricked again, and the image is the one the volume
+// alone gives. Bricks of other voxels are refused.
+TEST(ImageExport, FromTheViewsBricksNothingIsBrickedAgain) {
+  testing::TestScene t = makeTestScene();
+  volume::Geometry placed = t.volume->geometry();
+  placed.origin = {-30.0, 12.0, 5.0};
+  placed.direction = glm::dmat3(glm::dvec3(0.0, 1.0, 0.0), glm::dvec3(-1.0, 0.0, 0.0), glm::dvec3(0.0, 0.0, 1.0));
+  const auto volume = std::make_shared<const volume::Volume>(volume::Volume::placedAs(t.volume, placed));
+  volume::Geometry local;
+  local.dims = volume->dims();
+  local.spacing = volume->geometry().spacing;
+  const auto unplaced = std::make_shared<const volume::Volume>(volume::Volume::placedAs(volume, local));
+  const auto bricks = render::prepareVolume(unplaced, 16);
+  t.scene.view.camera = render::fitCamera(placed, "anterior", 1.3, 20.0, 10.0, false, 30.0);
+  ExportRequest request;
+  request.path = scratchFolder("shared-bricks") / "frame.exr";
+  request.multiplier = 4;
+  const std::uint64_t before = volume::BrickedVolume::buildCount();
+  exportImages(bricks, volume, t.scene, request);
+  EXPECT_EQ(volume::BrickedVolume::buildCount(), before) << "the view's bricks served the export";
+  const render::Image alone = renderForExport(*volume, t.scene, 4);
+  EXPECT_GT(volume::BrickedVolume::buildCount(), before);
+  const testing::ReadImage img = readImage(request.path);
+  ASSERT_EQ(img.pixels.size(), alone.rgba.size());
+  EXPECT_EQ(img.pixels, alone.rgba) << "the same pixels as bricking the placed volume";
+  const auto other = std::make_shared<const volume::Volume>(*t.volume);  // a copy: other voxels
+  EXPECT_THROW(exportImages(bricks, other, t.scene, request), util::Error);
 }
 
 TEST(ImageExport, OrbitWritesNumberedFramesThatDiffer) {

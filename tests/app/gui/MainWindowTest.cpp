@@ -34,6 +34,7 @@
 #include "app/gui/View3D.h"
 #include "app/gui/ViewGrid.h"
 #include "app/gui/VolumeDocument.h"
+#include "core/volume/BrickedVolume.h"
 #include "tests/app/gui/GuiTestSupport.h"
 #include "plugins/RenderingTessera/vtkTesseraVolumeMapper.h"
 #include "vtkCamera.h"
@@ -565,8 +566,10 @@ class MainWindowTest : public QObject {
       r.path = dir_.filePath(c.name).toStdString();
       r.multiplier = 2;
       r.transparent = c.transparent;
+      const std::uint64_t bricked = tessera::volume::BrickedVolume::buildCount();
       const QStringList files = window_->exportTo(r);
       QCOMPARE(files.size(), 1);
+      QCOMPARE(tessera::volume::BrickedVolume::buildCount(), bricked);  // the 3D view's bricks served it
       auto in = OIIO::ImageInput::open(files.front().toStdString());
       QVERIFY2(in, c.name);
       const OIIO::ImageSpec& spec = in->spec();

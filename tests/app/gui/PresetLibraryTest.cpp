@@ -13,6 +13,7 @@
 
 #include "app/gui/PresetLibrary.h"
 #include "app/gui/PresetThumbnails.h"
+#include "core/volume/BrickedVolume.h"
 #include "app/gui/TfPhantom.h"
 #include "core/util/Error.h"
 
@@ -229,6 +230,21 @@ class PresetLibraryTest : public QObject {
     QVERIFY(ready.wait(20000));
     thumbs.setVolume(nullptr);
     QCOMPARE(thumbs.thumbnail(bone), image);
+  }
+
+  // Every preset's thumbnail of one volume renders from one bricking of its downsampled copy.
+  void thumbnailsOfAVolumeBrickItOnce() {
+    QTemporaryDir user;
+    const PresetLibrary lib(kBuiltIn, user.path());
+    QVERIFY(lib.presets().size() >= 5);
+    gui::PresetThumbnails thumbs;
+    thumbs.setVolume(std::make_shared<volume::Volume>(*gui::tfPhantom()));
+    const std::uint64_t before = volume::BrickedVolume::buildCount();
+    for (const Preset& p : lib.presets()) thumbs.thumbnail(p);
+    thumbs.waitForDone();
+    QCoreApplication::processEvents();
+    for (const Preset& p : lib.presets()) QVERIFY2(!thumbs.thumbnail(p).isNull(), qPrintable(p.name));
+    QCOMPARE(volume::BrickedVolume::buildCount() - before, std::uint64_t(1));
   }
 
   void downsampleKeepsTheWorldBox() {
