@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "core/render/BlockOrder.h"
+#include "core/render/Classification.h"
 #include "core/render/EntryPointBuffer.h"
 #include "core/render/PacketKernel.h"
 #include "core/render/PreparedVolume.h"
@@ -70,9 +71,7 @@ struct Raycaster::Impl {
   std::shared_ptr<const volume::Volume> volume;
   std::shared_ptr<const volume::BrickedVolume> bricked;  // shared with a PreparedVolume it came from
   transfer::TransferFunction tf;
-  std::unique_ptr<transfer::TransferTable> table;
-  std::vector<std::uint8_t> brickClass;
-  std::vector<std::uint8_t> leafClass;  // per brick, per octree leaf (BrickClass.h)
+  std::unique_ptr<Classification> classes;  // of `bricked` under `tf`; made on the first frame after a change
   CellCache cells;
   std::vector<WorkerState> workers;
   std::vector<RayState, util::HugePageAllocator<RayState>> rays;
@@ -143,53 +142,13 @@ struct Raycaster::Impl {
     cells.reset(bricked->layout().brickCount(), options.brickSize);
     queues.assign(bricked->layout().brickCount() * workers.size(), {});
     order = BlockOrder();
-    table.reset();
+    classes.reset();
   }
 
   void classify() {
-    util::Timer t;
-    table = std::make_unique<transfer::TransferTable>(tf, bricked->bins());
-    const auto& oct = bricked->octree();
-    brickClass.resize(bricked->layout().brickCount());
-    for (std::size_t b = 0; b < brickClass.size(); ++b)
-      brickClass[b] = table->transparent(oct.root(b).lo, oct.root(b).hi)   ? kBrickTransparent
-                      : table->allVisible(oct.root(b).lo, oct.root(b).hi) ? kBrickVisible
-                                                                          : kBrickMixed;
-    classifyLeaves();
+    classes = std::make_unique<Classification>(*bricked, tf);
     cells.invalidate();
-    classificationMs = t.ms();
-  }
-
-  // Leaf classes with the level of the largest transparent node holding each leaf; only mixed bricks
-  // need lookups (a transparent brick's leaves are transparent at level 0, a visible one's visible).
-  void classifyLeaves() {
-    const volume::MinMaxOctree& oct = bricked->octree();
-    const int leafLevel = oct.levels() - 1, side = 1 << leafLevel, leaves = side * side * side;
-    leafClass.resize(brickClass.size() * std::size_t(leaves) + 4);  // + 4: read as 32-bit words
-    for (std::size_t b = 0; b < brickClass.size(); ++b) {
-      std::uint8_t* out = leafClass.data() + b * std::size_t(leaves);
-      if (brickClass[b] != kBrickMixed) {
-        std::fill_n(out, leaves, brickClass[b] == kBrickVisible ? kLeafVisible : kLeafTransparent);
-        continue;
-      }
-      auto transparent = [&](int level, const glm::ivec3& c) {
-        const volume::BinRange& r = oct.node(b, oct.nodeIndex(level, c.x, c.y, c.z));
-        return table->transparent(r.lo, r.hi);
-      };
-      for (int z = 0; z < side; ++z)
-        for (int y = 0; y < side; ++y)
-          for (int x = 0; x < side; ++x) {
-            const glm::ivec3 c(x, y, z);
-            const volume::BinRange& r = oct.node(b, oct.nodeIndex(leafLevel, x, y, z));
-            std::uint8_t cls = table->allVisible(r.lo, r.hi) ? kLeafVisible : kLeafMixed;
-            if (table->transparent(r.lo, r.hi)) {
-              int level = leafLevel;
-              while (level > 0 && transparent(level - 1, c >> (leafLevel - level + 1))) --level;
-              cls = std::uint8_t(kLeafTransparent + level);
-            }
-            out[x + side * (y + side * z)] = cls;
-          }
-    }
+    classificationMs = classes->ms();
   }
 
   const float* specularTable(double power) {
@@ -241,7 +200,7 @@ void Raycaster::setVolume(std::shared_ptr<const PreparedVolume> prepared, std::s
 void Raycaster::setTransferFunction(const transfer::TransferFunction& tf) {
   tf.validate();
   impl_->tf = tf;
-  impl_->table.reset();
+  impl_->classes.reset();
   if (impl_->bricked) impl_->classify();
 }
 
@@ -261,7 +220,7 @@ MemoryStats Raycaster::memory() const {
   if (I.volume) m.volumeBytes = I.volume->byteSize();
   if (I.bricked) {
     m.brickBytes = I.bricked->byteSize();
-    m.octreeBytes = I.bricked->octree().byteSize() + I.brickClass.size() + I.leafClass.size() +
+    m.octreeBytes = I.bricked->octree().byteSize() + (I.classes ? I.classes->byteSize() : 0) +
                     2 * I.bricked->brickMin().size() * sizeof(float);
   }
   m.cellCacheBytes = I.cells.byteSize();
@@ -285,7 +244,9 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   stats.threads = pool->size();
   const int k = options.subsample;
   stats.subsample = k;
-  if (!table) classify();
+  if (!classes) classify();
+  transfer::TransferTable* table = &classes->table();
+  const std::vector<std::uint8_t>& brickClass = classes->brickClasses();
   const double dt = ap.sampleDistance;
   table->setStep(dt / ap.opacityUnitDistance);
 
@@ -308,7 +269,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
     std::sort(isoValues.begin(), isoValues.end());
     isoValues.erase(std::unique(isoValues.begin(), isoValues.end()), isoValues.end());
     KernelParams probe;
-    probe.table = table.get();
+    probe.table = table;
     probe.bins = bricked->bins();
     isoValues.erase(std::remove_if(isoValues.begin(), isoValues.end(),
                                    [&](float v) { return !(kernel::classify(probe, v, true).a > 0.0f); }),
@@ -325,7 +286,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   P.mask = layout.mask();
   P.brickSize = layout.brickSize();
   P.brickVoxels = layout.brickVoxels();
-  P.table = table.get();
+  P.table = table;
   P.bins = bricked->bins();
   P.stepOverUnit = float(dt / ap.opacityUnitDistance);
   P.sampleDistance = dt;
@@ -366,10 +327,10 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   P.brickMin = bricked->brickMin().data();
   P.brickMax = bricked->brickMax().data();
   P.octree = &bricked->octree();
-  P.leafClass = leafClass.data();
+  P.leafClass = classes->leafClasses().data();
   P.leafShift = 0;
   while ((1 << P.leafShift) < bricked->octree().leafCells()) ++P.leafShift;
-  P.leafSide = 1 << (bricked->octree().levels() - 1);
+  P.leafSide = classes->leafSide();
   P.cells = &cells;
   P.queues = queues.data();
   P.workers = int(workers.size());
