@@ -35,6 +35,7 @@
 #include "core/render/GradientCache.h"
 #include "core/render/GradientGrid.h"
 #include "core/render/RenderContract.h"
+#include "core/util/Inline.h"
 #include "core/render/RenderSettings.h"
 #include "core/transfer/TransferTable.h"
 #include "core/util/Check.h"
@@ -164,17 +165,19 @@ namespace kernel {
 
 inline float lerp(float a, float b, float f) { return a + f * (b - a); }
 
-inline glm::vec3 samplePosition(const KernelParams& P, const RayState& r, std::int64_t n) {
+TESSERA_ALWAYS_INLINE glm::vec3 samplePosition(const KernelParams& P, const RayState& r, std::int64_t n) {
   const float k = float(n);
-  glm::vec3 p(r.origin.x + k * r.step.x, r.origin.y + k * r.step.y, r.origin.z + k * r.step.z);
-  return glm::clamp(p, glm::vec3(0.0f), P.maxPosition);
+  // glm::clamp's order (max with 0, then min with the top), written out: GCC left glm's call out of line.
+  return {std::min(std::max(r.origin.x + k * r.step.x, 0.0f), P.maxPosition.x),
+          std::min(std::max(r.origin.y + k * r.step.y, 0.0f), P.maxPosition.y),
+          std::min(std::max(r.origin.z + k * r.step.z, 0.0f), P.maxPosition.z)};
 }
 
-inline glm::ivec3 cellBase(const KernelParams& P, const glm::vec3& p) {
+TESSERA_ALWAYS_INLINE glm::ivec3 cellBase(const KernelParams& P, const glm::vec3& p) {
   return glm::min(glm::ivec3(p), P.cellMax);  // p >= 0, so the conversion is floor
 }
 
-inline std::size_t brickOf(const KernelParams& P, const glm::ivec3& base) {
+TESSERA_ALWAYS_INLINE std::size_t brickOf(const KernelParams& P, const glm::ivec3& base) {
   return P.layout->brickIndex(base.x >> P.shift, base.y >> P.shift, base.z >> P.shift);
 }
 
