@@ -37,6 +37,8 @@ RestoredScene parseEmbeddedScene(std::string_view json, const std::string& sourc
   if (path->isString()) source.path = (baseDir / path->asString()).lexically_normal();
   // The format the scene names, else what the file's name says (the file is not here to read).
   const std::optional<io::VolumeFormat> named = format && format->isString() ? io::formatNamed(format->asString()) : std::nullopt;
+  if (format && format->isString() && !named)
+    throw util::Error(sourceName, "volume.format", "unknown format '" + format->asString() + "'");
   const std::optional<io::VolumeFormat> guessed = named ? named : io::detectFormat(source.path);
   if (guessed) source.format = *guessed;
   root.set("volume", placeholderVolume());

@@ -656,11 +656,12 @@ QStringList MainWindow::exportTo(const exporting::ExportRequest& request) {
   if (!doc_->hasVolume()) return {};
   io::Scene scene = currentState().scene;
   const auto volume = doc_->volume();
+  const auto bricks = doc_->bricks();  // read here, on this thread: a load may replace them meanwhile
   const exporting::PatientIdentifiers patient = doc_->patientIdentifiers();
   std::vector<std::filesystem::path> written;
   const TaskResult r = runWithProgress(this, tr("Exporting %1").arg(QString::fromStdString(request.path.filename().string())),
                                        [&](const util::Progress& progress) {
-                                         written = exporting::exportImages(doc_->bricks(), volume, scene, request, &patient,
+                                         written = exporting::exportImages(bricks, volume, scene, request, &patient,
                                                                            progress);
                                        });
   if (!r.ok) {

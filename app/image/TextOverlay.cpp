@@ -108,7 +108,8 @@ class Typeface {
         FT_Vector k;
         if (FT_Get_Kerning(face_, previous, index, FT_KERNING_DEFAULT, &k) == 0) pen += k.x;
       }
-      if (FT_Load_Glyph(face_, index, FT_LOAD_DEFAULT) != 0 ||
+      // Outlines only: a font's embedded bitmap strikes may be 1-bit (MONO) rows, not the 8-bit coverage read below.
+      if (FT_Load_Glyph(face_, index, FT_LOAD_DEFAULT | FT_LOAD_NO_BITMAP) != 0 ||
           (draw && FT_Render_Glyph(face_->glyph, FT_RENDER_MODE_NORMAL) != 0))
         throw util::Error(path_, "", "cannot draw the character U+" + hex(cp));
       const FT_GlyphSlot g = face_->glyph;
@@ -116,7 +117,8 @@ class Typeface {
       const int w = draw ? int(g->bitmap.width) : int((g->metrics.width + 63) >> 6);
       left = std::min(left, x);
       right = std::max({right, x + w, int((pen + g->advance.x) >> 6)});
-      if (draw && g->bitmap.width > 0 && g->bitmap.rows > 0) {
+      if (draw && g->bitmap.width > 0 && g->bitmap.rows > 0 && g->bitmap.pixel_mode == FT_PIXEL_MODE_GRAY &&
+          g->bitmap.pitch >= int(g->bitmap.width)) {
         Placed p{x, ascent - g->bitmap_top, int(g->bitmap.width), int(g->bitmap.rows), g->bitmap.pitch, {}};
         const unsigned char* src = g->bitmap.buffer;
         for (int r = 0; r < p.h; ++r) p.pixels.insert(p.pixels.end(), src + r * p.pitch, src + r * p.pitch + p.w);

@@ -65,6 +65,8 @@ std::optional<VolumeFormat> detectFormat(const std::filesystem::path& path) {
   for (const VolumeFormatInfo& f : volumeFormats())
     for (std::string_view s : f.suffixes)
       if (s.front() == '.' ? endsWith(name, s) : name == s) return f.format;
+  // Only a regular file is read (a FIFO or a device could block or never end).
+  if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
   const std::string bytes = head(path);
   if (bytes.size() >= 132 && bytes.compare(128, 4, "DICM") == 0) return VolumeFormat::Dicom;
   if (bytes.rfind("NRRD000", 0) == 0) return VolumeFormat::Nrrd;

@@ -64,6 +64,9 @@ class Builder {
   Builder(std::string_view text, const std::string& source) : text_(text), source_(source) {}
 
   Json parse() {
+    // nlohmann's lexer takes a NUL byte for the end of the input; JSON has none outside escapes.
+    if (const std::size_t nul = text_.find('\0'); nul != std::string_view::npos)
+      fail(nul, "a NUL byte (JSON text has none; inside strings it is written \\u0000)");
     const CountingIterator first(text_.data(), text_.data(), &consumed_);
     const CountingIterator last(text_.data() + text_.size(), text_.data(), &consumed_);
     nlohmann::json::sax_parse(first, last, this, nlohmann::json::input_format_t::json, /*strict=*/true,
@@ -164,11 +167,20 @@ class Builder {
     if (detail.rfind("invalid literal", 0) == 0) {
       // A word that is no value ("nul", "NaN", "'a'", "//"): the run of characters around the last read.
       auto delimiter = [](char c) { return std::isspace(static_cast<unsigned char>(c)) || std::strchr("[]{},:\"", c); };
-      start = end > 0 ? end - 1 : 0;
+      // The last character read may be the delimiter that showed the word to be wrong ("nul]").
+      std::size_t last = end > 0 ? end - 1 : 0;
+      if (last > 0 && delimiter(text_[last])) --last;
+      start = last;
       while (start > 0 && !delimiter(text_[start - 1])) --start;
-      std::size_t stop = end;
+      std::size_t stop = last + 1;
       while (stop < text_.size() && !delimiter(text_[stop])) ++stop;
       found = inQuotes(text_.substr(start, std::max(stop, start + 1) - start));
+      // After the value, text that is no value: "{} x". But "truex" is one wrong word, not true and x.
+      const std::string_view word = text_.substr(start, stop - start);
+      const bool glued = word.size() > 4 && (word.rfind("true", 0) == 0 || word.rfind("null", 0) == 0 ||
+                                             (word.size() > 5 && word.rfind("false", 0) == 0));
+      if (!glued && detail.find("; expected end of input") != std::string::npos)
+        fail(start, "expected the end of the input after the top-level value, found " + found);
       fail(start, (context == "object key" ? "expected a string key in double quotes, found " : "expected a value, found ") + found);
     }
     const std::string unexpected = detail.substr(11, detail.find(';') == std::string::npos ? std::string::npos : detail.find(';') - 11);

@@ -61,6 +61,13 @@ TEST(SceneRestore, OtherErrorsAreReported) {
   EXPECT_THROW(
       parseEmbeddedScene(R"({"volume": {"path": "x.nrrd"}, "camera": {"viewAngle": 500}})", "<test>", "."),
       util::Error);
+  // A missing volume of a format this program does not know: refused naming it, not taken for NRRD.
+  try {
+    parseEmbeddedScene(R"({"volume": {"path": "x.vti", "format": "vtk"}})", "<test>", ".");
+    ADD_FAILURE() << "no exception";
+  } catch (const util::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown format 'vtk'"), std::string::npos) << e.what();
+  }
   const fs::path dir = scratchFolder("restore-none");
   render::Image img(2, 2);
   app::writeImage(dir / "plain.exr", img);

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <fstream>
 #include <random>
 
@@ -75,6 +77,10 @@ TEST_F(VolumeFormatFiles, FoldersAndFirstBytes) {
   EXPECT_EQ(detectFormat(write("empty", "")), std::nullopt);
   EXPECT_EQ(detectFormat(write("short-dicom", std::string(100, '\0'))), std::nullopt);
   EXPECT_EQ(detectFormat(dir_ / "missing"), std::nullopt);
+  // A FIFO is never opened (that would block): not a file to read.
+  const fs::path fifo = dir_ / "pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(detectFormat(fifo), std::nullopt);
 }
 
 TEST(VolumeFormat, DialogFiltersHoldWhatOpensByNameAlone) {

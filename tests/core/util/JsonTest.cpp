@@ -94,6 +94,13 @@ TEST(Json, Errors_giveLineColumnAndExpectation) {
   EXPECT_NE(parseError(R"({"a":1 "b"})").find(R"(1:8: expected ',' or '}' in an object, found '"b"')"),
             std::string::npos);
   EXPECT_NE(parseError("[00]").find("leading zeros"), std::string::npos);
+  EXPECT_NE(parseError("[nul]").find("1:2: expected a value, found 'nul'"), std::string::npos) << parseError("[nul]");
+  EXPECT_NE(parseError("{} x").find("1:4: expected the end of the input after the top-level value, found 'x'"),
+            std::string::npos)
+      << parseError("{} x");
+  // nlohmann's lexer stops at a NUL byte; it is refused where it stands, trailing or inside.
+  EXPECT_NE(parseError(std::string_view("{\"a\":1}\0junk", 12)).find("1:8: a NUL byte"), std::string::npos);
+  EXPECT_NE(parseError(std::string_view("[1,\0 2]", 7)).find("1:4: a NUL byte"), std::string::npos);
 }
 
 TEST(Json, Numbers_strictGrammar) {
