@@ -130,10 +130,17 @@ TEST(vtkTesseraVolumeMapperState, InteractiveFramesFitTheAllottedTime) {
   VtkScene vs(mapper, s.volume, s.tf, s.ap, s.view);
   vs.window->SetDesiredUpdateRate(0.0001);  // still: full quality
   vs.window->Render();
-  vs.window->Render();
-  EXPECT_EQ(mapper->GetLastImageSubsampling(), 1);
-  const double fullMs = mapper->GetLastFrameMs();
-  const double budgetMs = std::max(fullMs / 4.0, 5.0);
+  // The full frame's cost: the fastest of three, so that one frame slowed by another process (CI runs
+  // tests two at a time) does not set a budget the full-quality frames already meet.
+  double fullMs = 1e300;
+  for (int i = 0; i < 3; ++i) {
+    vs.window->Render();
+    EXPECT_EQ(mapper->GetLastImageSubsampling(), 1);
+    fullMs = std::min(fullMs, mapper->GetLastFrameMs());
+  }
+  // A sixteenth: coarser steps alone (the interactive frames take about an eighth) do not meet it, so the
+  // image subsampling must come in.
+  const double budgetMs = std::max(fullMs / 16.0, 5.0);
   vs.window->SetDesiredUpdateRate(1000.0 / budgetMs);
   std::vector<double> frames;
   int maxFactor = 1;
