@@ -30,6 +30,7 @@
 
 #include "core/render/BrickClass.h"
 #include "core/render/CellCache.h"
+#include "core/render/ColourComponents.h"
 #include "core/render/FrameStats.h"
 #include "core/render/GradientEstimator.h"
 #include "core/render/GradientCache.h"
@@ -66,7 +67,10 @@ struct alignas(64) RayState {
     Extremes acc;                  // every other blend mode (all zero bits to start: 0, 0, 0.0)
   };
   float depth = std::numeric_limits<float>::infinity();
-  float previous = std::numeric_limits<float>::quiet_NaN();  // isosurface: the last sample's scalar (NaN: none yet)
+  union {
+    float previous = std::numeric_limits<float>::quiet_NaN();  // isosurface: the last sample's scalar (NaN: none yet)
+    std::int32_t extremeSample;  // maximum / minimum: the extreme's sample n (the scalar kernel's colour components)
+  };
 };
 static_assert(sizeof(RayState) == 64, "a ray's state is one cache line");
 
@@ -121,6 +125,13 @@ struct KernelParams {
   float averageLow = -std::numeric_limits<float>::infinity(), averageHigh = std::numeric_limits<float>::infinity();
   const float* isoValues = nullptr;  // isosurface: the values with non-zero opacity, ascending
   int isoCount = 0;
+  // Colour from components (ColourComponents.h; the scalar kernel only): the components' bricks (the
+  // layout of `data`), MappedComponent's colour table over component 0's bins, DirectRgb's channel maps.
+  ColourSource colourSource = ColourSource::TransferFunction;
+  const void* colourData[3] = {nullptr, nullptr, nullptr};
+  const transfer::TransferTable* colourTable = nullptr;
+  volume::ValueBins colourBins;
+  float rgbScale[3] = {0.0f, 0.0f, 0.0f}, rgbOffset[3] = {0.0f, 0.0f, 0.0f};
   bool cropRegions = false;  // cropping by regions other than the sub-volume: a test per sample
   std::uint32_t cropFlags = 0;
   glm::vec3 cropMin{0.0f}, cropMax{0.0f};
@@ -373,6 +384,46 @@ inline Classified classify(const KernelParams& P, float s, bool rawOpacity) {
   return c;
 }
 
+// Colour from components (RenderContract.h): the colour components' corners of the loaded cell
+// (the same addresses in their bricks) reconstructed with the scalar's weights, then the colour
+// function at component 0 (MappedComponent, the colour table read as classify reads its own) or the
+// three channels (DirectRgb).
+template <typename T, bool Linear>
+inline void componentColour(const KernelParams& P, std::size_t cellAddress, const std::array<std::ptrdiff_t, 8>& off,
+                            const glm::vec3& f, float rgb[3]) {
+  float channel[3];
+  const int channels = P.colourSource == ColourSource::DirectRgb ? 3 : 1;
+  for (int k = 0; k < channels; ++k) {
+    const T* data = static_cast<const T*>(P.colourData[k]);
+    float v[8];
+    for (int c = 0; c < 8; ++c) v[c] = float(data[cellAddress + off[c]]);
+    int nearest = 0;
+    channel[k] = reconstruct<Linear>(v, f, nearest);
+  }
+  if (P.colourSource == ColourSource::DirectRgb) {
+    for (int k = 0; k < 3; ++k) rgb[k] = rgbChannel(channel[k], P.rgbScale[k], P.rgbOffset[k]);
+    return;
+  }
+  const float x = P.colourBins.position(channel[0]);
+  const int i = int(x), i1 = std::min(i + 1, P.colourBins.count - 1);
+  const float w = x - float(i);
+  const transfer::TableEntry &e0 = P.colourTable->entries()[i], &e1 = P.colourTable->entries()[i1];
+  rgb[0] = lerp(e0.r, e1.r, w);
+  rgb[1] = lerp(e0.g, e1.g, w);
+  rgb[2] = lerp(e0.b, e1.b, w);
+}
+// The same at sample n of ray r, addressed from scratch (the finish pass: a maximum's colour).
+template <typename T, bool Linear>
+inline void colourAtSample(const KernelParams& P, const RayState& r, std::int64_t n, float rgb[3]) {
+  const glm::vec3 p = samplePosition(P, r, n);
+  const glm::ivec3 base = cellBase(P, p);
+  const glm::ivec3 local = base & P.mask;
+  const std::size_t cellAddress =
+      brickOf(P, base) * P.brickVoxels + std::size_t(local.x + P.brickSize * (local.y + P.brickSize * local.z));
+  const auto& off = P.layout->cellOffsets(volume::BrickLayout::cellCase(local.x, local.y, local.z, P.mask));
+  componentColour<T, Linear>(P, cellAddress, off, p - glm::vec3(base), rgb);
+}
+
 // The exact invisibility test of a cell whose 8 corner values span [lo, hi]: zero opacity over the
 // widened bin interval (ValueBins), or - for a constant cell (lo == hi), every sample of which is
 // exactly lo, since trilinear interpolation of equal values returns the value - zero opacity at the
@@ -472,6 +523,7 @@ inline void extreme(const KernelParams& P, RayState& r, std::int64_t n, float s)
   if (r.acc.count == 0 || better) {
     r.acc.extreme = s;
     r.depth = depthOf(P, r, n);
+    r.extremeSample = std::int32_t(n);
   }
   r.acc.count = 1;
 }
@@ -685,6 +737,7 @@ void marchBrick(const KernelParams& P, WorkerState& W, const BrickVisit& visit, 
           bool haveGradient = false;
           glm::vec3 gw(0.0f);
           const bool ended = isosurface(P, r, n, s, [&](Classified& c) {
+            if (P.colourSource != ColourSource::TransferFunction) componentColour<T, Linear>(P, cellAddress, *off, f, c.rgb);
             if constexpr (Gradient) {
               if (!haveGradient) {
                 gw = sampleGradient();
@@ -702,6 +755,7 @@ void marchBrick(const KernelParams& P, WorkerState& W, const BrickVisit& visit, 
         } else {
           Classified c = classify(P, s, Gradient && P.gradientOpacity);
           if (!(c.a > 0.0f)) continue;
+          if (P.colourSource != ColourSource::TransferFunction) componentColour<T, Linear>(P, cellAddress, *off, f, c.rgb);
           if constexpr (Gradient) {
             ++W.counters.samplesShaded;
             if (!gradientStage(P, light, sampleGradient(), c, position)) continue;

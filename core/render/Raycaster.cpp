@@ -71,6 +71,9 @@ struct Raycaster::Impl {
   std::shared_ptr<const volume::Volume> volume;
   std::shared_ptr<const volume::BrickedVolume> bricked;  // shared with a PreparedVolume it came from
   transfer::TransferFunction tf;
+  ColourComponents colour;                                          // the source and its volumes
+  std::vector<std::shared_ptr<const volume::BrickedVolume>> colourBricks;  // bricked like `bricked`
+  std::unique_ptr<transfer::TransferTable> colourTable;             // MappedComponent: tf over component 0's bins
   std::unique_ptr<Classification> classes;  // of `bricked` under `tf`; made on the first frame after a change
   CellCache cells;
   std::vector<WorkerState> workers;
@@ -136,6 +139,11 @@ struct Raycaster::Impl {
 
   void commit(const std::shared_ptr<const volume::Volume>& v, std::shared_ptr<const volume::BrickedVolume> b,
               double ms) {
+    if (v != volume) {  // a new volume: the previous one's colour components do not belong to it
+      colour = ColourComponents();
+      colourBricks.clear();
+      colourTable.reset();
+    }
     bricked = std::move(b);
     volume = v;
     brickingMs = ms;
@@ -145,7 +153,23 @@ struct Raycaster::Impl {
     classes.reset();
   }
 
+  // Bricks `c`'s volumes at this engine's brick size; commits only when every one is built.
+  void brickColour(const ColourComponents& c, const util::Progress& progress) {
+    std::vector<std::shared_ptr<const volume::BrickedVolume>> built;
+    for (std::size_t i = 0; i < c.volumes.size(); ++i) {
+      const double n = double(c.volumes.size());
+      built.push_back(std::make_shared<const volume::BrickedVolume>(
+          *c.volumes[i], options.brickSize, *pool,
+          progress ? util::Progress([&](double p) { return progress((double(i) + p) / n); }) : util::Progress()));
+    }
+    colour = c;
+    colourBricks = std::move(built);
+    colourTable.reset();
+  }
+
   void classify() {
+    if (colour.source == ColourSource::MappedComponent)
+      colourTable = std::make_unique<transfer::TransferTable>(tf, colourBricks[0]->bins());
     classes = std::make_unique<Classification>(*bricked, tf);
     cells.invalidate();
     classificationMs = classes->ms();
@@ -173,7 +197,11 @@ void Raycaster::setOptions(const EngineOptions& options) {
   impl_->options = options;
   impl_->ensurePool();
   if (impl_->volume && (rebrick || impl_->queues.size() != impl_->bricked->layout().brickCount() * impl_->workers.size())) {
-    if (rebrick) impl_->rebrick(impl_->volume, {});
+    if (rebrick) {
+      const ColourComponents colour = impl_->colour;
+      impl_->rebrick(impl_->volume, {});
+      if (colour.active()) impl_->brickColour(colour, {});
+    }
     impl_->queues.assign(impl_->bricked->layout().brickCount() * impl_->workers.size(), {});
   }
 }
@@ -204,6 +232,13 @@ void Raycaster::setTransferFunction(const transfer::TransferFunction& tf) {
   if (impl_->bricked) impl_->classify();
 }
 
+void Raycaster::setColourComponents(const ColourComponents& colour, const util::Progress& progress) {
+  if (!impl_->volume) throw util::Error("<engine>", "colour components", "no volume set");
+  colour.validate(*impl_->volume);
+  impl_->brickColour(colour, progress);
+  impl_->classes.reset();
+}
+
 const FrameStats& Raycaster::lastStats() const { return impl_->stats; }
 double Raycaster::lastBrickingMs() const { return impl_->brickingMs; }
 double Raycaster::lastClassificationMs() const { return impl_->classificationMs; }
@@ -220,6 +255,7 @@ MemoryStats Raycaster::memory() const {
   if (I.volume) m.volumeBytes = I.volume->byteSize();
   if (I.bricked) {
     m.brickBytes = I.bricked->byteSize();
+    for (const auto& c : I.colourBricks) m.brickBytes += c->byteSize();
     m.octreeBytes = I.bricked->octree().byteSize() + (I.classes ? I.classes->byteSize() : 0) +
                     2 * I.bricked->brickMin().size() * sizeof(float);
   }
@@ -323,6 +359,19 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
     P.cropMin[a] = toFloatRange(view.crop.min[a]);
     P.cropMax[a] = toFloatRange(view.crop.max[a]);
   }
+  P.colourSource = colour.source;
+  for (std::size_t c = 0; c < colourBricks.size(); ++c) {
+    P.colourData[c] = colourBricks[c]->data<std::uint8_t>();
+    double scale = 0.0, offset = 0.0;
+    rgbChannelMapping(colourBricks[c]->type() == volume::VoxelType::UInt8, colourBricks[c]->minValue(),
+                      colourBricks[c]->maxValue(), scale, offset);
+    P.rgbScale[c] = float(scale);
+    P.rgbOffset[c] = float(offset);
+  }
+  if (colourTable) {
+    P.colourTable = colourTable.get();
+    P.colourBins = colourBricks[0]->bins();
+  }
   P.brickClass = brickClass.data();
   P.brickMin = bricked->brickMin().data();
   P.brickMax = bricked->brickMax().data();
@@ -339,7 +388,8 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   const bool linear = ap.interpolation == Interpolation::Linear;
   // Cropping by regions runs the scalar kernel (its per-sample test has no packet form), as does
   // shading by other lights than one directional light of a grey colour.
-  const MarchFn packet = isa == Isa::Scalar || P.cropRegions || (gradient && P.shading && !greyLight)
+  // So do colour components (no packet form).
+  const MarchFn packet = isa == Isa::Scalar || P.cropRegions || colour.active() || (gradient && P.shading && !greyLight)
                              ? nullptr
                              : packetKernel(isa, bricked->type(), linear, ap.blend, gradient, layout);
   const MarchFn march = packet ? packet : selectKernel(bricked->type(), linear, ap.blend, gradient);
@@ -530,6 +580,15 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
       } else if (r.acc.count > 0) {
         const float s = ap.blend == BlendMode::Average ? float(r.acc.sum / double(r.acc.count)) : r.acc.extreme;
         kernel::classifyOnce(P, s, px);
+        if (colour.active() && ap.blend != BlendMode::Average) {  // the extreme's sample's colour
+          float rgb[3];
+          volume::dispatchVoxelType(bricked->type(), [&](auto t) {
+            using T = decltype(t);
+            linear ? kernel::colourAtSample<T, true>(P, r, r.extremeSample, rgb)
+                   : kernel::colourAtSample<T, false>(P, r, r.extremeSample, rgb);
+          });
+          for (int c = 0; c < 3; ++c) px[c] = rgb[c] * px[3];
+        }
       }
       low.depth[j * rw + i] = r.depth;
     }

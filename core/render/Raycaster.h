@@ -14,6 +14,7 @@
 #include <functional>
 #include <memory>
 
+#include "core/render/ColourComponents.h"
 #include "core/render/FrameStats.h"
 #include "core/util/Progress.h"
 #include "core/render/Image.h"
@@ -62,6 +63,11 @@ class Raycaster {
   // patient's space from the same bricks.
   void setVolume(std::shared_ptr<const PreparedVolume> prepared, std::shared_ptr<const volume::Volume> placed = nullptr);
   void setTransferFunction(const transfer::TransferFunction& tf);
+  // Colour from other components of the volume (ColourComponents.h): bricks them here (progress and
+  // cancel as setVolume; a failure keeps the previous ones). A setVolume with another volume drops them; an inactive
+  // source (the default) renders the transfer function's colour again. Rendering with colour
+  // components runs the scalar kernel on every ISA (FrameStats::isa says so).
+  void setColourComponents(const ColourComponents& colour, const util::Progress& progress = {});
 
   Image render(const Appearance& appearance, const View& view, const AbortCheck& abort = {});
 

@@ -52,6 +52,14 @@
 //    meets them (ascending when b > a), with the colour and opacity at v (no opacity correction: a
 //    surface's opacity does not depend on the step) shaded with the gradient at sample n; early
 //    termination and depth as in compositing. Values with zero opacity draw nothing and are dropped.
+//  * Colour from components (ColourComponents.h; VTK's dependent components): the colour components
+//    are reconstructed at the sample's position like the scalar (the same cell, weights, nearest voxel;
+//    non-finite voxels sanitised with each component's own range) and replace the transfer function's
+//    colour - MappedComponent: colour(c0), the colour function at component 0's value; DirectRgb: rgb =
+//    rgbChannel of components 0, 1, 2. Opacity, gradient opacity, gradient and shading stay the opacity
+//    component's. Composite takes them at every drawn sample, isosurface at sample n (where it shades),
+//    maximum / minimum at the extreme's sample (the first occurrence); the average, opacity-weighted
+//    average and additive modes read the opacity component only.
 //  * A ray takes at most kMaxSamplesPerRay samples (the first ones); a finer sample distance is clamped
 //    to that budget per ray rather than hanging the program.
 #include <glm/glm.hpp>
@@ -87,6 +95,24 @@ inline double unshadedGradient(double scalarRange, double minSpacing) {
 template <typename Real>
 inline Real normalisedScalar(Real s, Real lo, Real hi) {
   return hi > lo ? (s - lo) / (hi - lo) : Real(0);
+}
+
+// A DirectRgb colour channel's value v as a colour in [0, 1]: clamp((v - offset) * scale, 0, 1) with
+// rgbChannelMapping's scale and offset - 8-bit channels v / 255 (as vtkFixedPointVolumeRayCastMapper
+// reads RGBA bytes), other types normalised over the channel's own value range [lo, hi] (as
+// vtkGPUVolumeRayCastMapper scales its texture); a constant channel of another type reads 0.
+template <typename Real>
+inline Real rgbChannel(Real v, Real scale, Real offset) {
+  return std::clamp((v - offset) * scale, Real(0), Real(1));
+}
+inline void rgbChannelMapping(bool eightBit, double lo, double hi, double& scale, double& offset) {
+  if (eightBit) {
+    scale = 1.0 / 255.0;
+    offset = 0.0;
+  } else {
+    scale = hi > lo ? 1.0 / (hi - lo) : 0.0;
+    offset = lo;
+  }
 }
 
 // Whether the scalar crosses iso value v between consecutive samples a and b.

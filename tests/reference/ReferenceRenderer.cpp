@@ -115,6 +115,10 @@ class Sampler {
                              [&](int i, int j, int k) { return field_.at(i, j, k); });
   }
 
+  // The colour components' samplers (ColourComponents.h), reconstructed the same way.
+  void setChannels(const std::vector<Sampler<T>>* channels) { channels_ = channels; }
+  double channel(int k, const dvec3& p) const { return (*channels_)[std::size_t(k)].scalar(p); }
+
   // Trilinear blend of the cell's 8 grid-point gradients (nearest: the nearest grid point's).
   dvec3 gradient(const dvec3& p) const {
     if (!linear_) {
@@ -128,6 +132,7 @@ class Sampler {
  private:
   const ScalarField<T>& field_;
   bool linear_;
+  const std::vector<Sampler<T>>* channels_ = nullptr;
 };
 
 // What is the same for every ray of the frame.
@@ -150,6 +155,8 @@ struct Frame {
   double stepOverUnit = 1.0;        // dt / opacity unit distance
   double rangeLo = 0.0, rangeHi = 0.0;  // the volume's value range (normalisedScalar)
   std::vector<double> isoValues;    // isosurface: the values with non-zero opacity, ascending
+  render::ColourSource colourSource = render::ColourSource::TransferFunction;
+  double rgbScale[3] = {0.0, 0.0, 0.0}, rgbOffset[3] = {0.0, 0.0, 0.0};  // DirectRgb's channel maps
 
   // Whether the crop keeps index-space point p (cropping by regions; the sub-volume is the box).
   bool kept(const dvec3& p) const {
@@ -192,6 +199,22 @@ void shade(const Frame& f, double rgb[3], const dvec3& g, double gLength, const 
   render::shadeColor(rgb, diffuse, specular);
 }
 
+// The colour of a sample at p with scalar s: the transfer function's at s, or from the colour
+// components (RenderContract.h, "colour from components").
+template <typename T>
+std::array<double, 3> colourAt(const Frame& f, const Sampler<T>& sampler, const dvec3& p, double s) {
+  switch (f.colourSource) {
+    case render::ColourSource::TransferFunction: break;
+    case render::ColourSource::MappedComponent: return f.tf->evalColor(sampler.channel(0, p));
+    case render::ColourSource::DirectRgb: {
+      std::array<double, 3> rgb;
+      for (int k = 0; k < 3; ++k) rgb[std::size_t(k)] = render::rgbChannel(sampler.channel(k, p), f.rgbScale[k], f.rgbOffset[k]);
+      return rgb;
+    }
+  }
+  return f.tf->evalColor(s);
+}
+
 struct Pixel {
   double rgba[4] = {0.0, 0.0, 0.0, 0.0};
   double depth = kInfinity;
@@ -218,7 +241,7 @@ void composite(const Frame& f, const Sampler<T>& sampler, const render::Ray& ray
     double a = f.tf->evalOpacity(s);
     if (f.tf->usesGradientOpacity()) a *= f.tf->evalGradientOpacity(gLength);
     const double ac = render::correctOpacity(a, f.stepOverUnit);
-    const std::array<double, 3> c = f.tf->evalColor(s);
+    const std::array<double, 3> c = colourAt(f, sampler, p, s);
     double rgb[3] = {c[0], c[1], c[2]};
     if (sh.enabled && gLength >= f.unshaded) shade(f, rgb, g, gLength, ray.origin + t * ray.direction, ray.direction);
     if (ac > 0.0 && px.depth == kInfinity) px.depth = t;
@@ -242,6 +265,7 @@ void projection(const Frame& f, const Sampler<T>& sampler, const dvec3& o, const
   const double dt = f.appearance->sampleDistance;
   double best = 0.0, sum = 0.0;
   double tBest = kInfinity, tFirstCounted = kInfinity;
+  dvec3 pBest(0.0);
   std::int64_t counted = 0;
   bool any = false;
   for (std::int64_t n = first; n <= last; ++n) {
@@ -256,6 +280,7 @@ void projection(const Frame& f, const Sampler<T>& sampler, const dvec3& o, const
     if (!any || (blend == render::BlendMode::Maximum && s > best) || (blend == render::BlendMode::Minimum && s < best)) {
       best = s;
       tBest = t;
+      pBest = p;
     }
     any = true;
   }
@@ -266,7 +291,8 @@ void projection(const Frame& f, const Sampler<T>& sampler, const dvec3& o, const
     tBest = tFirstCounted;
   }
   const double a = f.tf->evalOpacity(best);
-  const std::array<double, 3> c = f.tf->evalColor(best);
+  // The average's colour is its mean's; an extreme's, with colour components, its sample's.
+  const std::array<double, 3> c = blend == render::BlendMode::Average ? f.tf->evalColor(best) : colourAt(f, sampler, pBest, best);
   px.rgba[0] = c[0] * a;
   px.rgba[1] = c[1] * a;
   px.rgba[2] = c[2] * a;
@@ -332,7 +358,8 @@ void isosurfaces(const Frame& f, const Sampler<T>& sampler, const render::Ray& r
     const double gLength = glm::length(g);
     for (double v : crossed) {
       const double a = f.tf->evalOpacity(v);
-      const std::array<double, 3> c = f.tf->evalColor(v);
+      const std::array<double, 3> c = f.colourSource == render::ColourSource::TransferFunction ? f.tf->evalColor(v)
+                                                                                             : colourAt(f, sampler, p, v);
       double rgb[3] = {c[0], c[1], c[2]};
       if (sh.enabled && gLength >= f.unshaded) shade(f, rgb, g, gLength, ray.origin + t * ray.direction, ray.direction);
       if (px.depth == kInfinity) px.depth = t;
@@ -389,9 +416,12 @@ Pixel renderPixel(const Frame& f, const Sampler<T>& sampler, int x, int y) {
 }
 
 template <typename T>
-void renderRows(const Frame& f, const ScalarField<T>& field, render::Image& image, int firstRow,
-                int rowStep) {
-  const Sampler<T> sampler(field, f.appearance->interpolation);
+void renderRows(const Frame& f, const ScalarField<T>& field, const std::vector<ScalarField<T>>& channelFields,
+                render::Image& image, int firstRow, int rowStep) {
+  Sampler<T> sampler(field, f.appearance->interpolation);
+  std::vector<Sampler<T>> channels;
+  for (const ScalarField<T>& c : channelFields) channels.emplace_back(c, f.appearance->interpolation);
+  sampler.setChannels(&channels);
   for (int y = firstRow; y < image.height; y += rowStep) {
     for (int x = 0; x < image.width; ++x) {
       const Pixel px = renderPixel(f, sampler, x, y);
@@ -406,6 +436,12 @@ void renderRows(const Frame& f, const ScalarField<T>& field, render::Image& imag
 
 render::Image renderReference(const volume::Volume& volume, const transfer::TransferFunction& tf,
                               const render::Appearance& appearance, const render::View& view, int threads) {
+  return renderReference(volume, render::ColourComponents(), tf, appearance, view, threads);
+}
+
+render::Image renderReference(const volume::Volume& volume, const render::ColourComponents& colour,
+                              const transfer::TransferFunction& tf, const render::Appearance& appearance,
+                              const render::View& view, int threads) {
   appearance.validate();
   view.validate();
   tf.validate();
@@ -435,20 +471,28 @@ render::Image renderReference(const volume::Volume& volume, const transfer::Tran
   std::sort(f.isoValues.begin(), f.isoValues.end());
   f.isoValues.erase(std::unique(f.isoValues.begin(), f.isoValues.end()), f.isoValues.end());
 
+  colour.validate(volume);
+  f.colourSource = colour.source;
+  for (std::size_t c = 0; c < colour.volumes.size(); ++c)
+    render::rgbChannelMapping(colour.volumes[c]->type() == volume::VoxelType::UInt8, colour.volumes[c]->minValue(),
+                              colour.volumes[c]->maxValue(), f.rgbScale[c], f.rgbOffset[c]);
+
   render::Image image(view.width, view.height);
   int workers = threads > 0 ? threads : int(std::thread::hardware_concurrency());
   workers = std::clamp(workers, 1, view.height);
   volume::dispatchVoxelType(volume.type(), [&](auto tag) {
     using T = decltype(tag);
     const ScalarField<T> field(volume);
+    std::vector<ScalarField<T>> channels;
+    for (const auto& c : colour.volumes) channels.emplace_back(*c);
     if (workers == 1) {
-      renderRows(f, field, image, 0, 1);
+      renderRows(f, field, channels, image, 0, 1);
       return;
     }
     // Row y goes to worker y % workers: each pixel is written by exactly one thread.
     std::vector<std::thread> pool;
     pool.reserve(std::size_t(workers));
-    for (int w = 0; w < workers; ++w) pool.emplace_back([&, w] { renderRows(f, field, image, w, workers); });
+    for (int w = 0; w < workers; ++w) pool.emplace_back([&, w] { renderRows(f, field, channels, image, w, workers); });
     for (std::thread& t : pool) t.join();
   });
   return image;

@@ -25,6 +25,7 @@
 // Limits: slow by design (tens of gradient voxel reads per shaded sample); the volume's scalar range
 // (Volume::minValue / maxValue, used to map non-finite voxels) must be current (Volume::updateRange).
 // Throws util::Error for invalid settings, transfer function or an unallocated volume.
+#include "core/render/ColourComponents.h"
 #include "core/render/Image.h"
 #include "core/render/RenderSettings.h"
 #include "core/transfer/TransferFunction.h"
@@ -36,5 +37,10 @@ namespace tessera::reference {
 render::Image renderReference(const volume::Volume& volume, const transfer::TransferFunction& tf,
                               const render::Appearance& appearance, const render::View& view,
                               int threads = 0);
+// With colour from other components (ColourComponents.h; validated against `volume`, the opacity
+// component): read voxel by voxel as the scalar is.
+render::Image renderReference(const volume::Volume& volume, const render::ColourComponents& colour,
+                              const transfer::TransferFunction& tf, const render::Appearance& appearance,
+                              const render::View& view, int threads = 0);
 
 }  // namespace tessera::reference

@@ -1,0 +1,191 @@
+// SPDX-License-Identifier: MIT
+// Colour from other components (ColourComponents.h; VTK's dependent components): the engine against
+// the reference renderer, every acceleration, thread count and ISA request bit-identical, the colour
+// really taken from the components, and the errors for components that do not fit.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+
+#include "core/render/ColourComponents.h"
+#include "core/render/Raycaster.h"
+#include "core/util/Error.h"
+#include "core/volume/Fixtures.h"
+#include "tests/reference/ImageMetrics.h"
+#include "tests/reference/ReferenceRenderer.h"
+#include "tests/support/EngineChecks.h"
+#include "tests/support/TestScenes.h"
+
+namespace tessera {
+namespace {
+
+using render::BlendMode;
+using render::ColourComponents;
+using render::ColourSource;
+using render::Image;
+
+constexpr glm::ivec3 kDims{30, 26, 22};
+
+std::shared_ptr<const volume::Volume> ramp(int axis, volume::VoxelType type) {
+  volume::FixtureSpec s;
+  s.name = "ramp";
+  s.dims = kDims;
+  s.type = type;
+  s.params["axis"] = axis;
+  return std::make_shared<volume::Volume>(volume::makeFixture(s));
+}
+
+ColourComponents components(ColourSource source, volume::VoxelType type) {
+  ColourComponents c;
+  c.source = source;
+  if (source == ColourSource::MappedComponent) c.volumes = {ramp(0, type)};
+  if (source == ColourSource::DirectRgb) c.volumes = {ramp(0, type), ramp(1, type), ramp(2, type)};
+  return c;
+}
+
+// The shaded sphere shell, with the colour function spanning component 0's range red to blue.
+testing::EngineCase shell(volume::VoxelType type) {
+  testing::EngineCase c = testing::sphereCase(kDims, glm::dvec3(1.0, 1.1, 1.3), type);
+  const double top = volume::fixtureValueScale(type);
+  c.tf.color = {{0.0, {1.0, 0.0, 0.0}}, {top, {0.0, 0.2, 1.0}}};
+  return c;
+}
+
+Image renderWith(const testing::EngineCase& c, const ColourComponents& colour, const render::EngineOptions& options) {
+  render::Raycaster r(options);
+  r.setVolume(c.volume);
+  r.setColourComponents(colour);
+  r.setTransferFunction(c.tf);
+  return r.render(c.appearance, c.view);
+}
+
+struct Mode {
+  const char* name;
+  BlendMode blend;
+  bool shaded;
+  render::Interpolation interpolation;
+};
+
+const Mode kModes[] = {
+    {"composite shaded", BlendMode::Composite, true, render::Interpolation::Linear},
+    {"composite unshaded nearest", BlendMode::Composite, false, render::Interpolation::Nearest},
+    {"maximum", BlendMode::Maximum, false, render::Interpolation::Linear},
+    {"minimum", BlendMode::Minimum, false, render::Interpolation::Linear},
+    {"isosurface shaded", BlendMode::Isosurface, true, render::Interpolation::Linear},
+};
+
+TEST(ColourComponents, EngineMatchesTheReferenceAndEveryPathIsIdentical) {
+  for (volume::VoxelType type : {volume::VoxelType::UInt8, volume::VoxelType::Int16, volume::VoxelType::Float32})
+    for (ColourSource source : {ColourSource::MappedComponent, ColourSource::DirectRgb})
+      for (const Mode& m : kModes) {
+        testing::EngineCase c = shell(type);
+        c.appearance.blend = m.blend;
+        c.appearance.shading.enabled = m.shaded;
+        c.appearance.interpolation = m.interpolation;
+        const double top = volume::fixtureValueScale(type);
+        if (m.blend == BlendMode::Isosurface) c.appearance.isoValues = {0.3 * top, 0.6 * top};
+        if (m.blend == BlendMode::Minimum) c.tf.opacity = {{0.0, 0.8}, {top, 0.2}};  // the minimum is 0 around the shell
+        const ColourComponents colour = components(source, type);
+        const std::string what = std::string(volume::voxelTypeName(type)) + ", " +
+                                 (source == ColourSource::DirectRgb ? "RGB" : "mapped") + ", " + m.name;
+        const Image fast = renderWith(c, colour, testing::checkOptions(true));
+        testing::expectIdentical(fast, renderWith(c, colour, testing::checkOptions(false)), what + ": accelerations off");
+        render::EngineOptions one = testing::checkOptions(true);
+        one.threads = 1;
+        one.isa = render::Isa::Avx512;  // asked for; colour components run the scalar kernel on any ISA
+        testing::expectIdentical(fast, renderWith(c, colour, one), what + ": one thread, AVX-512 asked for");
+        const Image ref = reference::renderReference(*c.volume, colour, c.tf, c.appearance, c.view);
+        EXPECT_LT(reference::rmse(fast, ref), 2e-3) << what;
+        if (std::getenv("TESSERA_PRINT_ERRORS")) std::printf("%s: rmse %.3g\n", what.c_str(), reference::rmse(fast, ref));
+        EXPECT_LT(reference::maxAbs(fast, ref), 0.05) << what;
+        // The components' colour, not the function's at the opacity scalar.
+        const Image plain = testing::renderEngine(c, testing::checkOptions(true));
+        EXPECT_GT(reference::rmse(fast, plain), 0.01) << what << ": the colour components change nothing";
+        EXPECT_GT(testing::totalAlpha(fast), 10.0) << what;
+      }
+}
+
+// Analytic: RGB components that are (255, 0, 0) everywhere draw, unshaded, pure red premultiplied by
+// the opacity component's alpha - exactly the opacity of the image without them.
+TEST(ColourComponents, ConstantRgbChannelsGiveThatColourTimesTheOpacity) {
+  testing::EngineCase c = shell(volume::VoxelType::UInt8);
+  c.appearance.shading.enabled = false;
+  ColourComponents colour;
+  colour.source = ColourSource::DirectRgb;
+  for (double value : {255.0, 0.0, 0.0}) {
+    volume::FixtureSpec s;
+    s.name = "constant";
+    s.dims = kDims;
+    s.params["value"] = value / 255.0;
+    colour.volumes.push_back(std::make_shared<volume::Volume>(volume::makeFixture(s)));
+  }
+  const Image red = renderWith(c, colour, testing::checkOptions(true));
+  const Image plain = testing::renderEngine(c, testing::checkOptions(true));
+  double alpha = 0.0;
+  for (int y = 0; y < red.height; ++y)
+    for (int x = 0; x < red.width; ++x) {
+      const float* p = red.pixel(x, y);
+      ASSERT_EQ(p[3], plain.pixel(x, y)[3]) << x << "," << y;
+      ASSERT_EQ(p[1], 0.0f);
+      ASSERT_EQ(p[2], 0.0f);
+      ASSERT_NEAR(p[0], p[3], 1e-6);
+      alpha += p[3];
+    }
+  EXPECT_GT(alpha, 10.0);
+}
+
+TEST(ColourComponents, ANewVolumeDropsThemAndBadOnesAreRefused) {
+  testing::EngineCase c = shell(volume::VoxelType::UInt8);
+  render::Raycaster r(testing::checkOptions(true));
+  EXPECT_THROW(r.setColourComponents(components(ColourSource::MappedComponent, volume::VoxelType::UInt8)), util::Error);
+  r.setVolume(c.volume);
+  r.setTransferFunction(c.tf);
+  const Image plain = r.render(c.appearance, c.view);
+  r.setColourComponents(components(ColourSource::DirectRgb, volume::VoxelType::UInt8));
+  const Image coloured = r.render(c.appearance, c.view);
+  EXPECT_GT(reference::rmse(coloured, plain), 0.01);
+  EXPECT_EQ(r.lastStats().isa, "scalar");
+  // A component of another type, other dims, or the wrong count: refused, the previous ones kept.
+  ColourComponents wrongType = components(ColourSource::MappedComponent, volume::VoxelType::Int16);
+  ColourComponents wrongCount = components(ColourSource::DirectRgb, volume::VoxelType::UInt8);
+  wrongCount.volumes.pop_back();
+  ColourComponents wrongDims;
+  wrongDims.source = ColourSource::MappedComponent;
+  wrongDims.volumes = {testing::fixture("ramp", kDims + 1, volume::VoxelType::UInt8)};
+  for (const ColourComponents* bad : {&wrongType, &wrongCount, &wrongDims}) {
+    try {
+      r.setColourComponents(*bad);
+      ADD_FAILURE() << "accepted";
+    } catch (const util::Error& e) {
+      EXPECT_NE(std::string(e.what()).find("colour components"), std::string::npos) << e.what();
+    }
+  }
+  testing::expectIdentical(r.render(c.appearance, c.view), coloured, "after refused components");
+  // Another volume: the transfer function's colour again.
+  r.setVolume(std::make_shared<volume::Volume>(*c.volume));
+  testing::expectIdentical(r.render(c.appearance, c.view), plain, "after a new volume");
+  // An inactive source switches them off too.
+  r.setVolume(c.volume);
+  r.setColourComponents(components(ColourSource::DirectRgb, volume::VoxelType::UInt8));
+  r.setColourComponents(ColourComponents());
+  testing::expectIdentical(r.render(c.appearance, c.view), plain, "after an inactive source");
+}
+
+TEST(ColourComponents, ABrickSizeChangeRebricksThem) {
+  testing::EngineCase c = shell(volume::VoxelType::UInt8);
+  const ColourComponents colour = components(ColourSource::MappedComponent, volume::VoxelType::UInt8);
+  const Image eight = renderWith(c, colour, testing::checkOptions(true));
+  render::Raycaster r(testing::checkOptions(true));
+  r.setVolume(c.volume);
+  r.setColourComponents(colour);
+  r.setTransferFunction(c.tf);
+  render::EngineOptions o = testing::checkOptions(true);
+  o.brickSize = 16;
+  r.setOptions(o);
+  testing::expectIdentical(r.render(c.appearance, c.view), eight, "16-voxel bricks");
+}
+
+}  // namespace
+}  // namespace tessera
