@@ -130,20 +130,29 @@ struct Raycaster::Impl {
     workers.resize(pool->size());
   }
 
-  void rebrick(const std::shared_ptr<const volume::Volume>& v, const util::Progress& progress) {
+  // Bricks the volume and its colour components, each with its share of the progress; commits only
+  // when all are built, so a failed or cancelled build keeps the previous volume whole.
+  void rebrick(const std::shared_ptr<const volume::Volume>& v, const ColourComponents& c, const util::Progress& progress) {
     util::Timer t;
-    auto b = std::make_shared<const volume::BrickedVolume>(*v, options.brickSize, *pool, progress);
-    // Commit only after success: a failed or cancelled build keeps the previous volume.
+    const double parts = double(1 + c.volumes.size());
+    auto share = [&](std::size_t i) {
+      return progress ? util::Progress([&progress, i, parts](double p) { return progress((double(i) + p) / parts); })
+                      : util::Progress();
+    };
+    auto b = std::make_shared<const volume::BrickedVolume>(*v, options.brickSize, *pool, share(0));
+    std::vector<std::shared_ptr<const volume::BrickedVolume>> built;
+    for (std::size_t i = 0; i < c.volumes.size(); ++i)
+      built.push_back(std::make_shared<const volume::BrickedVolume>(*c.volumes[i], options.brickSize, *pool, share(i + 1)));
     commit(v, std::move(b), t.ms());
+    colour = c;
+    colourBricks = std::move(built);
   }
 
   void commit(const std::shared_ptr<const volume::Volume>& v, std::shared_ptr<const volume::BrickedVolume> b,
               double ms) {
-    if (v != volume) {  // a new volume: the previous one's colour components do not belong to it
-      colour = ColourComponents();
-      colourBricks.clear();
-      colourTable.reset();
-    }
+    colour = ColourComponents();
+    colourBricks.clear();
+    colourTable.reset();
     bricked = std::move(b);
     volume = v;
     brickingMs = ms;
@@ -151,20 +160,6 @@ struct Raycaster::Impl {
     queues.assign(bricked->layout().brickCount() * workers.size(), {});
     order = BlockOrder();
     classes.reset();
-  }
-
-  // Bricks `c`'s volumes at this engine's brick size; commits only when every one is built.
-  void brickColour(const ColourComponents& c, const util::Progress& progress) {
-    std::vector<std::shared_ptr<const volume::BrickedVolume>> built;
-    for (std::size_t i = 0; i < c.volumes.size(); ++i) {
-      const double n = double(c.volumes.size());
-      built.push_back(std::make_shared<const volume::BrickedVolume>(
-          *c.volumes[i], options.brickSize, *pool,
-          progress ? util::Progress([&](double p) { return progress((double(i) + p) / n); }) : util::Progress()));
-    }
-    colour = c;
-    colourBricks = std::move(built);
-    colourTable.reset();
   }
 
   void classify() {
@@ -197,11 +192,7 @@ void Raycaster::setOptions(const EngineOptions& options) {
   impl_->options = options;
   impl_->ensurePool();
   if (impl_->volume && (rebrick || impl_->queues.size() != impl_->bricked->layout().brickCount() * impl_->workers.size())) {
-    if (rebrick) {
-      const ColourComponents colour = impl_->colour;
-      impl_->rebrick(impl_->volume, {});
-      if (colour.active()) impl_->brickColour(colour, {});
-    }
+    if (rebrick) impl_->rebrick(impl_->volume, ColourComponents(impl_->colour), {});
     impl_->queues.assign(impl_->bricked->layout().brickCount() * impl_->workers.size(), {});
   }
 }
@@ -209,7 +200,14 @@ const EngineOptions& Raycaster::options() const { return impl_->options; }
 
 void Raycaster::setVolume(std::shared_ptr<const volume::Volume> volume, const util::Progress& progress) {
   if (!volume) throw util::Error("<engine>", "volume", "no volume given");
-  impl_->rebrick(volume, progress);
+  impl_->rebrick(volume, {}, progress);
+}
+
+void Raycaster::setVolume(std::shared_ptr<const volume::Volume> volume, const ColourComponents& colour,
+                          const util::Progress& progress) {
+  if (!volume) throw util::Error("<engine>", "volume", "no volume given");
+  colour.validate(*volume);
+  impl_->rebrick(volume, colour, progress);
 }
 
 void Raycaster::setVolume(std::shared_ptr<const PreparedVolume> prepared, std::shared_ptr<const volume::Volume> placed) {
@@ -219,7 +217,7 @@ void Raycaster::setVolume(std::shared_ptr<const PreparedVolume> prepared, std::s
     throw util::Error("<engine>", "volume", "the prepared bricks hold other voxels than the volume given");
   const std::shared_ptr<const volume::Volume> v = placed ? std::move(placed) : prepared->volume;
   if (prepared->brickSize != impl_->options.brickSize) {
-    impl_->rebrick(v, {});
+    impl_->rebrick(v, {}, {});
     return;
   }
   impl_->commit(v, prepared->bricked, prepared->brickingMs);
@@ -230,13 +228,6 @@ void Raycaster::setTransferFunction(const transfer::TransferFunction& tf) {
   impl_->tf = tf;
   impl_->classes.reset();
   if (impl_->bricked) impl_->classify();
-}
-
-void Raycaster::setColourComponents(const ColourComponents& colour, const util::Progress& progress) {
-  if (!impl_->volume) throw util::Error("<engine>", "colour components", "no volume set");
-  colour.validate(*impl_->volume);
-  impl_->brickColour(colour, progress);
-  impl_->classes.reset();
 }
 
 const FrameStats& Raycaster::lastStats() const { return impl_->stats; }

@@ -56,6 +56,12 @@ class Raycaster {
   const EngineOptions& options() const;
 
   void setVolume(std::shared_ptr<const volume::Volume> volume, const util::Progress& progress = {});
+  // A volume whose colour comes from other components (ColourComponents.h, validated against it):
+  // bricks the volume and the components (progress over all of them; a failure or cancel keeps the
+  // previous volume whole). Every other setVolume renders the transfer function's colour. With colour
+  // components the scalar kernel runs on every ISA (FrameStats::isa says so).
+  void setVolume(std::shared_ptr<const volume::Volume> volume, const ColourComponents& colour,
+                 const util::Progress& progress = {});
   // A volume bricked ahead of time (PreparedVolume.h): no bricking here when its brick size is this
   // engine's (otherwise it is rebricked, as setVolume above). `placed`, when given, is what to render:
   // the same voxels (PreparedVolume::sharesVoxels; util::Error otherwise) with their own placement -
@@ -63,11 +69,6 @@ class Raycaster {
   // patient's space from the same bricks.
   void setVolume(std::shared_ptr<const PreparedVolume> prepared, std::shared_ptr<const volume::Volume> placed = nullptr);
   void setTransferFunction(const transfer::TransferFunction& tf);
-  // Colour from other components of the volume (ColourComponents.h): bricks them here (progress and
-  // cancel as setVolume; a failure keeps the previous ones). A setVolume with another volume drops them; an inactive
-  // source (the default) renders the transfer function's colour again. Rendering with colour
-  // components runs the scalar kernel on every ISA (FrameStats::isa says so).
-  void setColourComponents(const ColourComponents& colour, const util::Progress& progress = {});
 
   Image render(const Appearance& appearance, const View& view, const AbortCheck& abort = {});
 

@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "core/render/Camera.h"
+#include "core/render/ColourComponents.h"
 #include "core/render/RenderSettings.h"
 #include "core/transfer/TransferFunction.h"
 #include "core/volume/Volume.h"
@@ -47,6 +48,19 @@ TESSERAVTK_EXPORT volume::VoxelType voxelTypeFor(int vtkType);
 // the volume rendered is the box of cell centres.
 TESSERAVTK_EXPORT std::shared_ptr<volume::Volume> volumeFromImage(vtkImageData* image, vtkDataArray* scalars,
                                                                   bool cellScalars = false);
+
+// Several components as VTK's dependent components render them (vtkVolumeProperty::IndependentComponents
+// off; render::ColourComponents): two - component 1 the opacity volume, component 0 the colour through
+// the colour function; four - component 3 the opacity volume, components 0-2 its RGB (8-bit: / 255).
+// Each component is copied into a volume of its own (converted as volumeFromImage converts). One
+// component: volumeFromImage's volume and no colour components. Throws util::Error for independent
+// components of more than one (not rendered yet) and for other dependent counts (3: as VTK's GPU mapper).
+struct ComponentVolumes {
+  std::shared_ptr<volume::Volume> opacity;
+  render::ColourComponents colour;
+};
+TESSERAVTK_EXPORT ComponentVolumes componentsFromImage(vtkImageData* image, vtkDataArray* scalars, bool cellScalars,
+                                                       bool independent);
 
 // Colour (RGB or grey), scalar opacity and gradient opacity of component 0. Functions whose nodes are
 // all linear (midpoint 0.5, sharpness 0, RGB space, linear scale) are copied node by node; others are

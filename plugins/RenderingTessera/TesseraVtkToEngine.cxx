@@ -148,12 +148,12 @@ volume::VoxelType voxelTypeFor(int vtkType) {
   }
 }
 
-std::shared_ptr<volume::Volume> volumeFromImage(vtkImageData* image, vtkDataArray* scalars, bool cellScalars) {
+namespace {
+
+// The image's geometry as the engine places its voxels (volumeFromImage's rules).
+volume::Geometry geometryFrom(vtkImageData* image, vtkDataArray* scalars, bool cellScalars) {
   if (!image) fail("input", "no vtkImageData input");
   if (!scalars) fail("input", "the image has no scalars");
-  if (scalars->GetNumberOfComponents() != 1)
-    fail("input", "the scalars have " + std::to_string(scalars->GetNumberOfComponents()) +
-                      " components; the mapper renders one-component volumes");
   int ext[6];
   image->GetExtent(ext);
   volume::Geometry g;
@@ -179,6 +179,43 @@ std::shared_ptr<volume::Volume> volumeFromImage(vtkImageData* image, vtkDataArra
   }
   if (!(std::abs(glm::determinant(g.direction)) > 1e-12)) fail("input", "the image's direction matrix is singular");
   image->TransformContinuousIndexToPhysicalPoint(first.x, first.y, first.z, &g.origin[0]);
+  return g;
+}
+
+template <typename Src, typename Dst>
+void copyComponent(const Src* src, int components, int c, Dst* dst, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) dst[i] = Dst(src[i * std::size_t(components) + std::size_t(c)]);
+}
+
+// Component c of interleaved scalars as a volume of its own (a copy, converted as volumeFromImage
+// converts).
+std::shared_ptr<volume::Volume> componentVolume(vtkDataArray* scalars, int c, const volume::Geometry& g) {
+  const volume::VoxelType type = voxelTypeFor(scalars->GetDataType());
+  auto v = std::make_shared<volume::Volume>(type, g, volume::Volume::Uninitialized{});
+  const int nc = scalars->GetNumberOfComponents();
+  const std::size_t n = v->voxelCount();
+  volume::dispatchVoxelType(type, [&](auto tag) {
+    using Dst = decltype(tag);
+    Dst* dst = v->data<Dst>();
+    if (scalars->HasStandardMemoryLayout()) {
+      switch (scalars->GetDataType()) {
+        vtkTemplateMacro(copyComponent(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)), nc, c, dst, n));
+      }
+    } else {
+      for (std::size_t i = 0; i < n; ++i) dst[i] = Dst(scalars->GetComponent(vtkIdType(i), c));
+    }
+  });
+  v->updateRange();
+  return v;
+}
+
+}  // namespace
+
+std::shared_ptr<volume::Volume> volumeFromImage(vtkImageData* image, vtkDataArray* scalars, bool cellScalars) {
+  if (scalars && scalars->GetNumberOfComponents() != 1)
+    fail("input", "the scalars have " + std::to_string(scalars->GetNumberOfComponents()) +
+                      " components; this reads one-component volumes (componentsFromImage reads more)");
+  const volume::Geometry g = geometryFrom(image, scalars, cellScalars);
   const volume::VoxelType type = voxelTypeFor(scalars->GetDataType());
   std::shared_ptr<volume::Volume> v;
   if (wrappable(scalars, type)) {
@@ -192,6 +229,29 @@ std::shared_ptr<volume::Volume> volumeFromImage(vtkImageData* image, vtkDataArra
   }
   v->updateRange();
   return v;
+}
+
+ComponentVolumes componentsFromImage(vtkImageData* image, vtkDataArray* scalars, bool cellScalars, bool independent) {
+  const int nc = scalars ? scalars->GetNumberOfComponents() : 1;
+  ComponentVolumes out;
+  if (nc == 1) {
+    out.opacity = volumeFromImage(image, scalars, cellScalars);
+    return out;
+  }
+  if (independent)
+    fail("input", "the scalars have " + std::to_string(nc) +
+                      " independent components (vtkVolumeProperty::IndependentComponents on, VTK's default), which "
+                      "this mapper does not render yet; with IndependentComponentsOff two components render as colour "
+                      "(component 0 through the colour function) and opacity (component 1), four as RGB and opacity");
+  if (nc != 2 && nc != 4)
+    fail("input", "the scalars have " + std::to_string(nc) +
+                      " dependent components; dependent components are two (colour, opacity) or four (RGB, opacity), "
+                      "as VTK's mappers render them");
+  const volume::Geometry g = geometryFrom(image, scalars, cellScalars);
+  out.opacity = componentVolume(scalars, nc - 1, g);
+  out.colour.source = nc == 2 ? render::ColourSource::MappedComponent : render::ColourSource::DirectRgb;
+  for (int c = 0; c + 1 < nc; ++c) out.colour.volumes.push_back(componentVolume(scalars, c, g));
+  return out;
 }
 
 transfer::TransferFunction transferFunctionFrom(vtkVolumeProperty* p) {

@@ -78,11 +78,13 @@ struct vtkTesseraVolumeMapper::Internals {
   vtkImageData* builtInput = nullptr;
   vtkDataArray* builtScalars = nullptr;
   vtkMTimeType builtTime = 0;
+  bool builtIndependent = true;  // the property's IndependentComponents the components were read with
   vtkMTimeType propertyTime = 0;
   // The data whose build last failed or was cancelled: not retried until it changes again.
   vtkImageData* failedInput = nullptr;
   vtkDataArray* failedScalars = nullptr;
   vtkMTimeType failedTime = 0;
+  bool failedIndependent = true;
   std::string failedReason;
   vtkVolumeProperty* classifiedProperty = nullptr;
   transfer::TransferFunction tf;
@@ -289,29 +291,37 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
   if (scalars && cellFlag == 2) return failed("the scalars are field data; the mapper renders point or cell scalars");
   const bool cellScalars = scalars && cellFlag == 1;  // rendered at the cell centres, as the GPU mapper does
   const vtkMTimeType dataTime = std::max(input->GetMTime(), scalars ? scalars->GetMTime() : 0);
+  // Which component gives opacity (and colour) depends on the property's IndependentComponents.
+  vtkVolumeProperty* property = vol->GetProperty();
+  const bool independent = !property || property->GetIndependentComponents() != 0;
+  const bool multiComponent = scalars && scalars->GetNumberOfComponents() > 1;
   bool rebuilt = false;
-  const bool changed = !I.volume || input != I.builtInput || scalars != I.builtScalars || dataTime != I.builtTime;
-  const bool failedBefore = input == I.failedInput && scalars == I.failedScalars && dataTime == I.failedTime;
+  const bool changed = !I.volume || input != I.builtInput || scalars != I.builtScalars || dataTime != I.builtTime ||
+                       (multiComponent && independent != I.builtIndependent);
+  const bool failedBefore = input == I.failedInput && scalars == I.failedScalars && dataTime == I.failedTime &&
+                            (!multiComponent || independent == I.failedIndependent);
   if (changed && failedBefore) {
     if (!I.volume) return failed(I.failedReason);
     I.lastError = I.failedReason;
   } else if (changed) {
     try {
       const double convertStart = nowMs();
-      auto v = plugin::volumeFromImage(input, scalars, cellScalars);
+      plugin::ComponentVolumes components = plugin::componentsFromImage(input, scalars, cellScalars, independent);
+      std::shared_ptr<volume::Volume> v = std::move(components.opacity);
       this->LastConversionMs = nowMs() - convertStart;
       const auto prepared = std::move(I.prepared);
-      const bool adopt = prepared && prepared->brickSize == I.options.brickSize && prepared->holds(*v);
+      const bool adopt = !components.colour.active() && prepared && prepared->brickSize == I.options.brickSize && prepared->holds(*v);
       if (adopt) {
         I.engine.setVolume(prepared);
         this->LastBrickingMs = 0.0;
       } else {
         this->AbortBuild = false;
         this->InvokeEvent(vtkCommand::StartEvent, nullptr);
-        I.engine.setVolume(v, [this](double p) {
+        const auto progress = [this](double p) {
           this->UpdateProgress(p);
           return !this->AbortBuild;
-        });
+        };
+        I.engine.setVolume(v, components.colour, progress);
         this->InvokeEvent(vtkCommand::EndEvent, nullptr);
         this->LastBrickingMs = I.engine.lastBrickingMs();
       }
@@ -319,6 +329,7 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
       I.builtInput = input;
       I.builtScalars = scalars;
       I.builtTime = dataTime;
+      I.builtIndependent = independent;
       I.haveTf = false;
       I.controller.reset();
       ++(adopt ? this->AdoptedVolumeCount : this->BrickBuildCount);
@@ -328,6 +339,7 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
       I.failedInput = input;
       I.failedScalars = scalars;
       I.failedTime = dataTime;
+      I.failedIndependent = independent;
       I.failedReason = e.what();
       // A cancelled or failed build keeps the previous volume (if any) on screen.
       if (!I.volume) return failed(e.what());
@@ -338,7 +350,6 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
   I.prepared.reset();  // used above or not, a prepared volume lives until the next Render only
 
   // 2. Classification: only when the transfer functions really changed.
-  vtkVolumeProperty* property = vol->GetProperty();
   if (property && property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D)
     return failed("two-dimensional transfer functions (TransferFunctionMode TF_2D) are not supported; use TF_1D "
                   "with a scalar opacity and a gradient opacity function");

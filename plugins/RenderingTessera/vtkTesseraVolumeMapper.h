@@ -10,10 +10,18 @@
  * TesseraImageDisplay.h for why not vtkRayCastImageDisplayHelper).
  *
  * What it honours:
- * - Input: one-component point scalars (the selected array) of unsigned char, short, unsigned short or
+ * - Input: point or cell scalars (the selected array) of unsigned char, short, unsigned short or
  *   float, used as they are; signed char / char become short, other types are converted to float. Spacing,
  *   origin, extent and direction matrix; the vtkVolume's matrix (user matrix, position, orientation,
  *   scale). A data change (input or array Modified) rebricks; a property change only reclassifies.
+ * - Dependent components (vtkVolumeProperty::IndependentComponentsOff), as the fixed-point mapper
+ *   renders them: two components - colour from component 0 through the colour function, opacity from
+ *   component 1 through the scalar opacity - and four - RGB from components 0-2 (unsigned char / 255,
+ *   other types over each component's range, as the GPU mapper scales them), opacity from component 3.
+ *   The gradient (shading, gradient opacity) is the opacity component's (FP's choice; the GPU mapper
+ *   takes component 0's). Colour components run the engine's scalar kernel. Independent components of
+ *   more than one component (VTK's default) are refused with one error saying to switch them off.
+ *   Each component is copied into a volume of its own (one-component arrays are used in place).
  * - vtkVolumeProperty: colour (RGB or grey) and scalar opacity functions (exactly when their nodes are
  *   linear in RGB, resampled finely otherwise), gradient opacity (over the world-space gradient
  *   magnitude, data units per world unit), shade, ambient / diffuse / specular / specular power,

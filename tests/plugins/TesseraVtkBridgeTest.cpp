@@ -8,6 +8,7 @@
 
 #include <cstring>
 
+#include "core/util/Error.h"
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -74,6 +75,43 @@ TEST(TesseraVtkBridge, VolumesRoundTripWithoutACopy) {
     m->MultiplyPoint(local4, placedPoint);
     for (int a = 0; a < 3; ++a) EXPECT_NEAR(placedPoint[a], world[a], 1e-12);
   }
+}
+
+// Interleaved components become one volume each, placed as the image is: the last one gives opacity.
+TEST(TesseraVtkBridge, DependentComponentsSplitIntoVolumes) {
+  auto image = imageFromVolume(oblique(volume::VoxelType::Int16), true);
+  for (int count : {2, 4}) {
+    auto scalars = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(VTK_SHORT));
+    scalars->SetNumberOfComponents(count);
+    scalars->SetNumberOfTuples(image->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
+      for (int c = 0; c < count; ++c) scalars->SetComponent(i, c, double(i * 10 + c - 300));
+    const ComponentVolumes v = componentsFromImage(image, scalars, false, false);
+    ASSERT_TRUE(v.opacity);
+    EXPECT_EQ(v.colour.source, count == 2 ? render::ColourSource::MappedComponent : render::ColourSource::DirectRgb);
+    ASSERT_EQ(v.colour.volumes.size(), std::size_t(count - 1));
+    const volume::Volume placed = *volumeFromImage(image, image->GetPointData()->GetScalars());
+    EXPECT_EQ(v.opacity->geometry().origin, placed.geometry().origin);
+    EXPECT_EQ(v.opacity->geometry().direction, placed.geometry().direction);
+    EXPECT_EQ(v.opacity->type(), volume::VoxelType::Int16);
+    for (int i = 0; i < 5; ++i) {
+      const std::size_t n = std::size_t(i) + 5 * 7;
+      EXPECT_EQ(v.opacity->data<std::int16_t>()[n], std::int16_t(n * 10 + count - 1 - 300));
+      for (int c = 0; c + 1 < count; ++c) EXPECT_EQ(v.colour.volumes[std::size_t(c)]->data<std::int16_t>()[n], std::int16_t(n * 10 + c - 300));
+    }
+    EXPECT_EQ(v.opacity->minValue(), double(count - 1 - 300));
+    EXPECT_NO_THROW(v.colour.validate(*v.opacity));
+    // Independent components are not rendered; three dependent ones are no VTK mode.
+    EXPECT_THROW(componentsFromImage(image, scalars, false, true), util::Error);
+  }
+  auto three = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(VTK_UNSIGNED_CHAR));
+  three->SetNumberOfComponents(3);
+  three->SetNumberOfTuples(image->GetNumberOfPoints());
+  EXPECT_THROW(componentsFromImage(image, three, false, false), util::Error);
+  // One component: the volume as volumeFromImage reads it, no colour components.
+  const ComponentVolumes one = componentsFromImage(image, image->GetPointData()->GetScalars(), false, true);
+  EXPECT_FALSE(one.colour.active());
+  EXPECT_TRUE(one.opacity->wrapsExternalMemory());
 }
 
 TEST(TesseraVtkBridge, TheImageKeepsTheVolumeAlive) {

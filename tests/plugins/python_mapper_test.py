@@ -113,4 +113,23 @@ red, green = red_and_green()
 print(f"headlight: red / green {white_red / max(white_green, 1):.2f}; red scene light: {red / max(green, 1):.2f}, "
       f"error '{mapper.GetLastError()}'")
 ok = ok and red / max(green, 1) > 1.3 * white_red / max(white_green, 1) and mapper.GetLastError() == ""
+
+# Four dependent components from Python (RGBA, IndependentComponentsOff): the colour comes from the data -
+# a pure-green RGB with the ellipsoid as opacity draws green, not the colour function's warm tone.
+from vtkmodules.vtkCommonCore import VTK_UNSIGNED_CHAR
+renderer.RemoveAllLights()
+rgba = vtkImageData()
+rgba.SetDimensions(64, 64, 64)
+rgba.AllocateScalars(VTK_UNSIGNED_CHAR, 4)
+source.Update()
+shape = source.GetOutput().GetPointData().GetScalars()
+values = rgba.GetPointData().GetScalars()
+for i in range(64 * 64 * 64):
+    values.SetTuple4(i, 0, 255, 0, shape.GetValue(i))
+mapper.SetInputData(rgba)
+prop.IndependentComponentsOff()
+red, green = red_and_green()
+print(f"RGBA components: red / green {red / max(green, 1):.3f}, green sum {green}, error '{mapper.GetLastError()}'")
+ok = (ok and green > 96 * 96 // 20 * 50 and red < green / 10 and  # red: the white specular only
+     mapper.GetLastError() == "")
 sys.exit(0 if ok else 1)

@@ -476,7 +476,7 @@ TEST(vtkTesseraVolumeMapperState, BadInputIsRefusedWithAMessage) {
   rgb->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
   vs.mapper->SetInputData(rgb);
   vs.window->Render();
-  EXPECT_NE(std::string(mapperOf(vs)->GetLastError()).find("3 components"), std::string::npos)
+  EXPECT_NE(std::string(mapperOf(vs)->GetLastError()).find("3 independent components"), std::string::npos)
       << mapperOf(vs)->GetLastError();
 
   vs.mapper->SetInputData(toVtkImage(*s.volume));

@@ -55,8 +55,7 @@ testing::EngineCase shell(volume::VoxelType type) {
 
 Image renderWith(const testing::EngineCase& c, const ColourComponents& colour, const render::EngineOptions& options) {
   render::Raycaster r(options);
-  r.setVolume(c.volume);
-  r.setColourComponents(colour);
+  r.setVolume(c.volume, colour);
   r.setTransferFunction(c.tf);
   return r.render(c.appearance, c.view);
 }
@@ -136,18 +135,17 @@ TEST(ColourComponents, ConstantRgbChannelsGiveThatColourTimesTheOpacity) {
   EXPECT_GT(alpha, 10.0);
 }
 
-TEST(ColourComponents, ANewVolumeDropsThemAndBadOnesAreRefused) {
+TEST(ColourComponents, AnotherVolumeDropsThemAndBadOnesAreRefused) {
   testing::EngineCase c = shell(volume::VoxelType::UInt8);
   render::Raycaster r(testing::checkOptions(true));
-  EXPECT_THROW(r.setColourComponents(components(ColourSource::MappedComponent, volume::VoxelType::UInt8)), util::Error);
   r.setVolume(c.volume);
   r.setTransferFunction(c.tf);
   const Image plain = r.render(c.appearance, c.view);
-  r.setColourComponents(components(ColourSource::DirectRgb, volume::VoxelType::UInt8));
+  r.setVolume(c.volume, components(ColourSource::DirectRgb, volume::VoxelType::UInt8));
   const Image coloured = r.render(c.appearance, c.view);
   EXPECT_GT(reference::rmse(coloured, plain), 0.01);
   EXPECT_EQ(r.lastStats().isa, "scalar");
-  // A component of another type, other dims, or the wrong count: refused, the previous ones kept.
+  // A component of another type, other dims, or the wrong count: refused, the previous volume kept whole.
   ColourComponents wrongType = components(ColourSource::MappedComponent, volume::VoxelType::Int16);
   ColourComponents wrongCount = components(ColourSource::DirectRgb, volume::VoxelType::UInt8);
   wrongCount.volumes.pop_back();
@@ -156,20 +154,23 @@ TEST(ColourComponents, ANewVolumeDropsThemAndBadOnesAreRefused) {
   wrongDims.volumes = {testing::fixture("ramp", kDims + 1, volume::VoxelType::UInt8)};
   for (const ColourComponents* bad : {&wrongType, &wrongCount, &wrongDims}) {
     try {
-      r.setColourComponents(*bad);
+      r.setVolume(c.volume, *bad);
       ADD_FAILURE() << "accepted";
     } catch (const util::Error& e) {
       EXPECT_NE(std::string(e.what()).find("colour components"), std::string::npos) << e.what();
     }
   }
   testing::expectIdentical(r.render(c.appearance, c.view), coloured, "after refused components");
-  // Another volume: the transfer function's colour again.
+  // A cancelled build keeps the volume and its components.
+  EXPECT_THROW(r.setVolume(c.volume, components(ColourSource::MappedComponent, volume::VoxelType::UInt8),
+                           [](double p) { return p < 0.6; }),
+               util::Error);
+  testing::expectIdentical(r.render(c.appearance, c.view), coloured, "after a cancelled build");
+  // Another setVolume: the transfer function's colour again.
   r.setVolume(std::make_shared<volume::Volume>(*c.volume));
   testing::expectIdentical(r.render(c.appearance, c.view), plain, "after a new volume");
-  // An inactive source switches them off too.
-  r.setVolume(c.volume);
-  r.setColourComponents(components(ColourSource::DirectRgb, volume::VoxelType::UInt8));
-  r.setColourComponents(ColourComponents());
+  r.setVolume(c.volume, components(ColourSource::DirectRgb, volume::VoxelType::UInt8));
+  r.setVolume(c.volume, ColourComponents());
   testing::expectIdentical(r.render(c.appearance, c.view), plain, "after an inactive source");
 }
 
@@ -178,8 +179,7 @@ TEST(ColourComponents, ABrickSizeChangeRebricksThem) {
   const ColourComponents colour = components(ColourSource::MappedComponent, volume::VoxelType::UInt8);
   const Image eight = renderWith(c, colour, testing::checkOptions(true));
   render::Raycaster r(testing::checkOptions(true));
-  r.setVolume(c.volume);
-  r.setColourComponents(colour);
+  r.setVolume(c.volume, colour);
   r.setTransferFunction(c.tf);
   render::EngineOptions o = testing::checkOptions(true);
   o.brickSize = 16;
