@@ -12,7 +12,7 @@
 #include <glm/glm.hpp>
 
 #include "core/render/CellCache.h"
-#include "core/render/ColourComponents.h"
+#include "core/render/Components.h"
 #include "core/render/FrameStats.h"
 #include "core/render/GradientCache.h"
 #include "core/render/GradientGrid.h"
@@ -103,13 +103,19 @@ struct KernelParams {
   float averageLow = -std::numeric_limits<float>::infinity(), averageHigh = std::numeric_limits<float>::infinity();
   const float* isoValues = nullptr;  // isosurface: the values with non-zero opacity, ascending
   int isoCount = 0;
-  // Colour from components (ColourComponents.h; the scalar kernel only): the components' bricks (the
+  // Colour from components (Components.h; the scalar kernel only): the components' bricks (the
   // layout of `data`), MappedComponent's colour table over component 0's bins, DirectRgb's channel maps.
-  ColourSource colourSource = ColourSource::TransferFunction;
+  ComponentMode componentMode = ComponentMode::Single;
   const void* colourData[3] = {nullptr, nullptr, nullptr};
   const transfer::TransferTable* colourTable = nullptr;
   volume::ValueBins colourBins;
   float rgbScale[3] = {0.0f, 0.0f, 0.0f}, rgbOffset[3] = {0.0f, 0.0f, 0.0f};
+  // Independent components (Components.h; the scalar kernel only): components 1, 2, ... as views of
+  // their own (voxels, table, bins, range; otherwise this frame's), and every component's weight.
+  const KernelParams* independent = nullptr;
+  int independentCount = 0;
+  float weights[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+  bool anyGradientOpacity = false;  // some independent component uses gradient opacity
   bool cropRegions = false;  // cropping by regions other than the sub-volume: a test per sample
   std::uint32_t cropFlags = 0;
   glm::vec3 cropMin{0.0f}, cropMax{0.0f};

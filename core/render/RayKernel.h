@@ -257,7 +257,7 @@ template <typename T, bool Linear>
 inline void componentColour(const KernelParams& P, std::size_t cellAddress, const std::array<std::ptrdiff_t, 8>& off,
                             const glm::vec3& f, float rgb[3]) {
   float channel[3];
-  const int channels = P.colourSource == ColourSource::DirectRgb ? 3 : 1;
+  const int channels = P.componentMode == ComponentMode::DirectRgb ? 3 : 1;
   for (int k = 0; k < channels; ++k) {
     const T* data = static_cast<const T*>(P.colourData[k]);
     float v[8];
@@ -265,7 +265,7 @@ inline void componentColour(const KernelParams& P, std::size_t cellAddress, cons
     int nearest = 0;
     channel[k] = reconstruct<Linear>(v, f, nearest);
   }
-  if (P.colourSource == ColourSource::DirectRgb) {
+  if (P.componentMode == ComponentMode::DirectRgb) {
     for (int k = 0; k < 3; ++k) rgb[k] = rgbChannel(channel[k], P.rgbScale[k], P.rgbOffset[k]);
     return;
   }
@@ -382,6 +382,65 @@ inline bool composite(const KernelParams& P, RayState& r, std::int64_t n, const 
   if (r.depth == std::numeric_limits<float>::infinity()) r.depth = depthOf(P, r, n);
   return r.rgba[3] >= P.terminationThreshold;
 }
+// Composites a sample given as premultiplied colour and opacity (independent components).
+inline bool compositePremultiplied(const KernelParams& P, RayState& r, std::int64_t n, const float c[4]) {
+  const float t = 1.0f - r.rgba[3];
+  r.rgba[0] += t * c[0];
+  r.rgba[1] += t * c[1];
+  r.rgba[2] += t * c[2];
+  r.rgba[3] += t * c[3];
+  if (r.depth == std::numeric_limits<float>::infinity()) r.depth = depthOf(P, r, n);
+  return r.rgba[3] >= P.terminationThreshold;
+}
+// Independent components (RenderContract.h): each weighted component reconstructed from its own bricks
+// at the loaded cell (component 0 is the sample's s, with its cached gradient), classified, gradient-
+// opacity weighted and shaded with its own table and gradient (the stages above on its KernelParams),
+// then combined (combineIndependent). False when nothing is to be composited.
+template <typename T, bool Linear, bool Gradient, typename Estimator, typename FirstGradient, typename Position>
+inline bool independentSample(const KernelParams& P, WorkerState& W, const RayLight& light, float s,
+                              FirstGradient firstGradient, std::size_t cellAddress,
+                              const std::array<std::ptrdiff_t, 8>& off, const glm::ivec3& base, const glm::ivec3& local,
+                              const glm::vec3& f, Position position, float out[4]) {
+  float a[4], c[4][3];
+  int count = 0;
+  for (int i = 0; i <= P.independentCount; ++i) {
+    const float weight = P.weights[i];
+    if (!(weight > 0.0f)) continue;
+    const KernelParams& C = i == 0 ? P : P.independent[i - 1];
+    const T* data = static_cast<const T*>(C.data);
+    float si = s;
+    int nearest = 0;
+    if (i > 0) {
+      float v[8];
+      for (int k = 0; k < 8; ++k) v[k] = float(data[cellAddress + off[k]]);
+      si = reconstruct<Linear>(v, f, nearest);
+    }
+    Classified k = classify(C, si, Gradient && C.gradientOpacity);
+    if (!(k.a > 0.0f)) continue;
+    if constexpr (Gradient) {
+      glm::vec3 gw;
+      if (i == 0) {
+        gw = firstGradient();
+      } else {
+        glm::vec3 gi;
+        if constexpr (Linear) {
+          glm::vec3 g[8];
+          cellGradients<Estimator>(C, W, data, cellAddress, off, base, local, g);
+          gi = trilinearBlend(g, f);
+        } else {
+          gi = cornerGradient<Estimator>(C, W, data, cellAddress, off, base, local, nearest);
+        }
+        gw = toWorld(C.gradientToWorld, gi);
+      }
+      ++W.counters.samplesShaded;
+      if (!gradientStage(C, light, gw, k, position)) continue;
+    }
+    a[count] = weight * k.a;
+    for (int ch = 0; ch < 3; ++ch) c[count][ch] = k.rgb[ch];
+    ++count;
+  }
+  return combineIndependent(count, a, c, out);
+}
 template <BlendMode Mode>
 inline void extreme(const KernelParams& P, RayState& r, std::int64_t n, float s) {
   const bool better = Mode == BlendMode::Maximum ? s > r.acc.extreme : s < r.acc.extreme;
@@ -455,7 +514,8 @@ void marchBrick(const KernelParams& P, WorkerState& W, const BrickVisit& visit, 
   // Transparent bricks are only visited with skipping off; fully visible ones need no tests at all.
   // Composite and additive skip what is transparent: a zero-opacity sample adds nothing to either.
   constexpr bool skipsTransparent = Mode == BlendMode::Composite || Mode == BlendMode::Additive;
-  const bool nodeSkipping = skipsTransparent && P.brickSkipping && P.brickClass[b] == kBrickMixed;
+  // (Independent components: the octree leaves are component 0's, so only whole bricks are skipped.)
+  const bool nodeSkipping = skipsTransparent && P.brickSkipping && P.independentCount == 0 && P.brickClass[b] == kBrickMixed;
   const bool cellTests = skipsTransparent && P.cellCache && P.brickClass[b] != kBrickVisible;
   const bool cellOrNodeTests = nodeSkipping || cellTests;
   const std::uint8_t* leafClass = P.leafClass + b * std::size_t(P.leafSide * P.leafSide * P.leafSide);
@@ -602,7 +662,7 @@ void marchBrick(const KernelParams& P, WorkerState& W, const BrickVisit& visit, 
           bool haveGradient = false;
           glm::vec3 gw(0.0f);
           const bool ended = isosurface(P, r, n, s, [&](Classified& c) {
-            if (P.colourSource != ColourSource::TransferFunction) componentColour<T, Linear>(P, cellAddress, *off, f, c.rgb);
+            if (P.componentMode != ComponentMode::Single) componentColour<T, Linear>(P, cellAddress, *off, f, c.rgb);
             if constexpr (Gradient) {
               if (!haveGradient) {
                 gw = sampleGradient();
@@ -617,10 +677,20 @@ void marchBrick(const KernelParams& P, WorkerState& W, const BrickVisit& visit, 
             ++W.counters.raysTerminatedEarly;
             break;
           }
+        } else if (P.independentCount > 0) {
+          float rgba[4];
+          if (!independentSample<T, Linear, Gradient, Estimator>(P, W, light, s, sampleGradient, cellAddress, *off, base,
+                                                                 local, f, position, rgba))
+            continue;
+          if (compositePremultiplied(P, r, n, rgba)) {
+            terminated = true;
+            ++W.counters.raysTerminatedEarly;
+            break;
+          }
         } else {
           Classified c = classify(P, s, Gradient && P.gradientOpacity);
           if (!(c.a > 0.0f)) continue;
-          if (P.colourSource != ColourSource::TransferFunction) componentColour<T, Linear>(P, cellAddress, *off, f, c.rgb);
+          if (P.componentMode != ComponentMode::Single) componentColour<T, Linear>(P, cellAddress, *off, f, c.rgb);
           if constexpr (Gradient) {
             ++W.counters.samplesShaded;
             if (!gradientStage(P, light, sampleGradient(), c, position)) continue;

@@ -71,9 +71,14 @@ struct Raycaster::Impl {
   std::shared_ptr<const volume::Volume> volume;
   std::shared_ptr<const volume::BrickedVolume> bricked;  // shared with a PreparedVolume it came from
   transfer::TransferFunction tf;
-  ColourComponents colour;                                          // the source and its volumes
-  std::vector<std::shared_ptr<const volume::BrickedVolume>> colourBricks;  // bricked like `bricked`
-  std::unique_ptr<transfer::TransferTable> colourTable;             // MappedComponent: tf over component 0's bins
+  Components components;  // the volume's other components (Components.h)
+  std::vector<std::shared_ptr<const volume::BrickedVolume>> componentBricks;  // bricked like `bricked`
+  std::unique_ptr<transfer::TransferTable> colourTable;             // MappedColour: tf over component 0's bins
+  std::vector<transfer::TransferFunction> componentTfs;  // independent components 1, 2, ... (setTransferFunctions)
+  std::vector<double> weights;                           // of components 0, 1, ... (setTransferFunctions)
+  std::vector<std::unique_ptr<Classification>> componentClasses;  // independent components 1, 2, ...
+  std::vector<std::uint8_t> combinedBrickClass;  // independent: transparent where every weighted component is
+  std::vector<KernelParams> componentParams;     // independent components 1, 2, ...: this frame's views
   std::unique_ptr<Classification> classes;  // of `bricked` under `tf`; made on the first frame after a change
   CellCache cells;
   std::vector<WorkerState> workers;
@@ -132,7 +137,7 @@ struct Raycaster::Impl {
 
   // Bricks the volume and its colour components, each with its share of the progress; commits only
   // when all are built, so a failed or cancelled build keeps the previous volume whole.
-  void rebrick(const std::shared_ptr<const volume::Volume>& v, const ColourComponents& c, const util::Progress& progress) {
+  void rebrick(const std::shared_ptr<const volume::Volume>& v, const Components& c, const util::Progress& progress) {
     util::Timer t;
     const double parts = double(1 + c.volumes.size());
     auto share = [&](std::size_t i) {
@@ -144,14 +149,14 @@ struct Raycaster::Impl {
     for (std::size_t i = 0; i < c.volumes.size(); ++i)
       built.push_back(std::make_shared<const volume::BrickedVolume>(*c.volumes[i], options.brickSize, *pool, share(i + 1)));
     commit(v, std::move(b), t.ms());
-    colour = c;
-    colourBricks = std::move(built);
+    components = c;
+    componentBricks = std::move(built);
   }
 
   void commit(const std::shared_ptr<const volume::Volume>& v, std::shared_ptr<const volume::BrickedVolume> b,
               double ms) {
-    colour = ColourComponents();
-    colourBricks.clear();
+    components = Components();
+    componentBricks.clear();
     colourTable.reset();
     bricked = std::move(b);
     volume = v;
@@ -162,10 +167,27 @@ struct Raycaster::Impl {
     classes.reset();
   }
 
+  double weight(std::size_t component) const { return component < weights.size() ? weights[component] : 1.0; }
+
   void classify() {
-    if (colour.source == ColourSource::MappedComponent)
-      colourTable = std::make_unique<transfer::TransferTable>(tf, colourBricks[0]->bins());
+    if (components.mode == ComponentMode::MappedColour)
+      colourTable = std::make_unique<transfer::TransferTable>(tf, componentBricks[0]->bins());
     classes = std::make_unique<Classification>(*bricked, tf);
+    componentClasses.clear();
+    combinedBrickClass.clear();
+    if (components.mode == ComponentMode::Independent) {
+      // A brick is skipped only when every component that counts is transparent there.
+      combinedBrickClass.assign(classes->brickClasses().size(), kBrickTransparent);
+      for (std::size_t i = 0; i <= componentBricks.size(); ++i) {
+        if (i > 0)
+          componentClasses.push_back(std::make_unique<Classification>(
+              *componentBricks[i - 1], i - 1 < componentTfs.size() ? componentTfs[i - 1] : tf));
+        if (!(weight(i) > 0.0)) continue;
+        const std::vector<std::uint8_t>& c = i == 0 ? classes->brickClasses() : componentClasses.back()->brickClasses();
+        for (std::size_t b = 0; b < c.size(); ++b)
+          if (c[b] != kBrickTransparent) combinedBrickClass[b] = kBrickMixed;
+      }
+    }
     cells.invalidate();
     classificationMs = classes->ms();
   }
@@ -192,7 +214,7 @@ void Raycaster::setOptions(const EngineOptions& options) {
   impl_->options = options;
   impl_->ensurePool();
   if (impl_->volume && (rebrick || impl_->queues.size() != impl_->bricked->layout().brickCount() * impl_->workers.size())) {
-    if (rebrick) impl_->rebrick(impl_->volume, ColourComponents(impl_->colour), {});
+    if (rebrick) impl_->rebrick(impl_->volume, Components(impl_->components), {});
     impl_->queues.assign(impl_->bricked->layout().brickCount() * impl_->workers.size(), {});
   }
 }
@@ -203,7 +225,7 @@ void Raycaster::setVolume(std::shared_ptr<const volume::Volume> volume, const ut
   impl_->rebrick(volume, {}, progress);
 }
 
-void Raycaster::setVolume(std::shared_ptr<const volume::Volume> volume, const ColourComponents& colour,
+void Raycaster::setVolume(std::shared_ptr<const volume::Volume> volume, const Components& colour,
                           const util::Progress& progress) {
   if (!volume) throw util::Error("<engine>", "volume", "no volume given");
   colour.validate(*volume);
@@ -223,9 +245,18 @@ void Raycaster::setVolume(std::shared_ptr<const PreparedVolume> prepared, std::s
   impl_->commit(v, prepared->bricked, prepared->brickingMs);
 }
 
-void Raycaster::setTransferFunction(const transfer::TransferFunction& tf) {
-  tf.validate();
-  impl_->tf = tf;
+void Raycaster::setTransferFunction(const transfer::TransferFunction& tf) { setTransferFunctions({tf}, {}); }
+
+void Raycaster::setTransferFunctions(const std::vector<transfer::TransferFunction>& tfs,
+                                     const std::vector<double>& weights) {
+  if (tfs.empty()) throw util::Error("<engine>", "transfer functions", "none given");
+  for (const transfer::TransferFunction& tf : tfs) tf.validate();
+  for (double w : weights)
+    if (!std::isfinite(w) || w < 0.0)
+      throw util::Error("<engine>", "component weights", "must be finite and >= 0, got " + std::to_string(w));
+  impl_->tf = tfs[0];
+  impl_->componentTfs.assign(tfs.begin() + 1, tfs.end());
+  impl_->weights = weights;
   impl_->classes.reset();
   if (impl_->bricked) impl_->classify();
 }
@@ -246,9 +277,10 @@ MemoryStats Raycaster::memory() const {
   if (I.volume) m.volumeBytes = I.volume->byteSize();
   if (I.bricked) {
     m.brickBytes = I.bricked->byteSize();
-    for (const auto& c : I.colourBricks) m.brickBytes += c->byteSize();
+    for (const auto& c : I.componentBricks) m.brickBytes += c->byteSize();
     m.octreeBytes = I.bricked->octree().byteSize() + (I.classes ? I.classes->byteSize() : 0) +
                     2 * I.bricked->brickMin().size() * sizeof(float);
+    for (const auto& c : I.componentClasses) m.octreeBytes += c->byteSize();
   }
   m.cellCacheBytes = I.cells.byteSize();
   for (const auto& w : I.workers) m.gradientCacheBytes += w.gradients.byteSize() + w.grid.byteSize();
@@ -288,7 +320,18 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   const bool anyBox = samplingBox(geo.dims, view.crop, boxLo, boxHi);
   const bool composite = ap.blend == BlendMode::Composite;
   const bool isosurface = ap.blend == BlendMode::Isosurface;
-  const bool allTransparent = composite && table->fullyTransparent();
+  const bool independent = components.mode == ComponentMode::Independent;
+  if (independent && !composite)
+    throw util::Error("<engine>", "blend", "independent components are rendered in composite blend only");
+  bool allTransparent = composite && table->fullyTransparent();
+  if (independent) {  // nothing to draw when no component that counts can draw anything
+    allTransparent = true;
+    for (std::size_t i = 0; i <= componentClasses.size(); ++i) {
+      transfer::TransferTable& t = i == 0 ? *table : componentClasses[i - 1]->table();
+      t.setStep(dt / ap.opacityUnitDistance);
+      allTransparent = allTransparent && (!(weight(i) > 0.0) || t.fullyTransparent());
+    }
+  }
   // The iso values that can draw anything (non-zero opacity), ascending.
   std::vector<float> isoValues;
   if (isosurface) {
@@ -331,7 +374,9 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   P.unshadedGradient2 = std::max(float(g0 * g0), std::numeric_limits<float>::min());
   P.terminationThreshold = options.earlyTermination ? float(ap.terminationThreshold) : 2.0f;
   const bool additive = ap.blend == BlendMode::Additive;
-  P.cellCache = options.cellCache && (composite || additive);
+  // Independent components skip whole bricks only (the cell cache and the octree leaves are one
+  // component's).
+  P.cellCache = options.cellCache && (composite || additive) && !independent;
   P.gradientCache = options.gradientCache;
   P.brickSkipping = options.brickSkipping && ap.blend != BlendMode::Average && ap.blend != BlendMode::OpacityWeightedAverage;
   P.blend = ap.blend;
@@ -350,20 +395,20 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
     P.cropMin[a] = toFloatRange(view.crop.min[a]);
     P.cropMax[a] = toFloatRange(view.crop.max[a]);
   }
-  P.colourSource = colour.source;
-  for (std::size_t c = 0; c < colourBricks.size(); ++c) {
-    P.colourData[c] = colourBricks[c]->data<std::uint8_t>();
+  P.componentMode = components.mode;
+  for (std::size_t c = 0; c < componentBricks.size(); ++c) {
+    P.colourData[c] = componentBricks[c]->data<std::uint8_t>();
     double scale = 0.0, offset = 0.0;
-    rgbChannelMapping(colourBricks[c]->type() == volume::VoxelType::UInt8, colourBricks[c]->minValue(),
-                      colourBricks[c]->maxValue(), scale, offset);
+    rgbChannelMapping(componentBricks[c]->type() == volume::VoxelType::UInt8, componentBricks[c]->minValue(),
+                      componentBricks[c]->maxValue(), scale, offset);
     P.rgbScale[c] = float(scale);
     P.rgbOffset[c] = float(offset);
   }
   if (colourTable) {
     P.colourTable = colourTable.get();
-    P.colourBins = colourBricks[0]->bins();
+    P.colourBins = componentBricks[0]->bins();
   }
-  P.brickClass = brickClass.data();
+  P.brickClass = independent ? combinedBrickClass.data() : brickClass.data();
   P.brickMin = bricked->brickMin().data();
   P.brickMax = bricked->brickMax().data();
   P.octree = &bricked->octree();
@@ -375,12 +420,36 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   P.queues = queues.data();
   P.workers = int(workers.size());
   P.brickCount = layout.brickCount();
-  const bool gradient = (composite && (P.shading || P.gradientOpacity)) || (isosurface && P.shading);
+  componentParams.clear();
+  if (independent) {
+    bool anyGradientOpacity = P.gradientOpacity;
+    for (std::size_t i = 0; i < componentBricks.size(); ++i) {
+      const volume::BrickedVolume& cb = *componentBricks[i];
+      KernelParams C = P;  // the frame's view with component i + 1's voxels, table and range
+      C.data = cb.data<std::uint8_t>();
+      C.table = &componentClasses[i]->table();
+      C.bins = cb.bins();
+      C.gradientOpacity = C.table->usesGradientOpacity();
+      C.gradientCache = false;  // the lazy cache holds one component's gradients
+      C.rangeLow = float(cb.minValue());
+      C.rangeHigh = float(cb.maxValue());
+      const double gc = unshadedGradient(cb.maxValue() - cb.minValue(), minSpacing);
+      C.unshadedGradient2 = std::max(float(gc * gc), std::numeric_limits<float>::min());
+      anyGradientOpacity = anyGradientOpacity || C.gradientOpacity;
+      componentParams.push_back(C);
+    }
+    P.independent = componentParams.data();
+    P.independentCount = int(componentParams.size());
+    for (std::size_t i = 0; i <= componentParams.size(); ++i) P.weights[i] = float(weight(i));
+    P.anyGradientOpacity = anyGradientOpacity;
+  }
+  const bool gradient =
+      (composite && (P.shading || P.gradientOpacity || P.anyGradientOpacity)) || (isosurface && P.shading);
   const bool linear = ap.interpolation == Interpolation::Linear;
   // Cropping by regions runs the scalar kernel (its per-sample test has no packet form), as does
   // shading by other lights than one directional light of a grey colour.
-  // So do colour components (no packet form).
-  const MarchFn packet = isa == Isa::Scalar || P.cropRegions || colour.active() || (gradient && P.shading && !greyLight)
+  // So do other components (no packet form).
+  const MarchFn packet = isa == Isa::Scalar || P.cropRegions || components.active() || (gradient && P.shading && !greyLight)
                              ? nullptr
                              : packetKernel(isa, bricked->type(), linear, ap.blend, gradient, layout);
   const MarchFn march = packet ? packet : selectKernel(bricked->type(), linear, ap.blend, gradient);
@@ -428,7 +497,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
       cullY1 = hi[1] + 1.0;
     }
   }
-  const bool entryPoints = options.entryPoints && composite && anyBox && !allTransparent && !allCulled;
+  const bool entryPoints = options.entryPoints && composite && anyBox && !allTransparent && !allCulled && !independent;
   if (entryPoints) {
     entry.compute(*bricked, geo, *table, brickClass, boxLo, boxHi, gen, k, rw, rh, *pool);
     stats.counters.entryNodesProjected = entry.nodesProjected();
@@ -571,7 +640,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
       } else if (r.acc.count > 0) {
         const float s = ap.blend == BlendMode::Average ? float(r.acc.sum / double(r.acc.count)) : r.acc.extreme;
         kernel::classifyOnce(P, s, px);
-        if (colour.active() && ap.blend != BlendMode::Average) {  // the extreme's sample's colour
+        if (components.active() && ap.blend != BlendMode::Average) {  // the extreme's sample's colour
           float rgb[3];
           volume::dispatchVoxelType(bricked->type(), [&](auto t) {
             using T = decltype(t);

@@ -13,8 +13,9 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <vector>
 
-#include "core/render/ColourComponents.h"
+#include "core/render/Components.h"
 #include "core/render/FrameStats.h"
 #include "core/util/Progress.h"
 #include "core/render/Image.h"
@@ -56,11 +57,11 @@ class Raycaster {
   const EngineOptions& options() const;
 
   void setVolume(std::shared_ptr<const volume::Volume> volume, const util::Progress& progress = {});
-  // A volume whose colour comes from other components (ColourComponents.h, validated against it):
-  // bricks the volume and the components (progress over all of them; a failure or cancel keeps the
-  // previous volume whole). Every other setVolume renders the transfer function's colour. With colour
-  // components the scalar kernel runs on every ISA (FrameStats::isa says so).
-  void setVolume(std::shared_ptr<const volume::Volume> volume, const ColourComponents& colour,
+  // A volume with other components (Components.h, validated against it): bricks the volume and the
+  // components (progress over all of them; a failure or cancel keeps the previous volume whole). Every
+  // other setVolume renders one component. With components the scalar kernel runs on every ISA
+  // (FrameStats::isa says so).
+  void setVolume(std::shared_ptr<const volume::Volume> volume, const Components& components,
                  const util::Progress& progress = {});
   // A volume bricked ahead of time (PreparedVolume.h): no bricking here when its brick size is this
   // engine's (otherwise it is rebricked, as setVolume above). `placed`, when given, is what to render:
@@ -69,6 +70,10 @@ class Raycaster {
   // patient's space from the same bricks.
   void setVolume(std::shared_ptr<const PreparedVolume> prepared, std::shared_ptr<const volume::Volume> placed = nullptr);
   void setTransferFunction(const transfer::TransferFunction& tf);
+  // Independent components (Components.h): one function per component in component order (a component
+  // without one takes component 0's) and the components' weights (vtkVolumeProperty::SetComponentWeight;
+  // finite, >= 0; a component without one weighs 1). setTransferFunction(tf) is setTransferFunctions({tf}, {}).
+  void setTransferFunctions(const std::vector<transfer::TransferFunction>& tfs, const std::vector<double>& weights);
 
   Image render(const Appearance& appearance, const View& view, const AbortCheck& abort = {});
 

@@ -52,7 +52,7 @@
 //    meets them (ascending when b > a), with the colour and opacity at v (no opacity correction: a
 //    surface's opacity does not depend on the step) shaded with the gradient at sample n; early
 //    termination and depth as in compositing. Values with zero opacity draw nothing and are dropped.
-//  * Colour from components (ColourComponents.h; VTK's dependent components): the colour components
+//  * Colour from components (Components.h; VTK's dependent components): the colour components
 //    are reconstructed at the sample's position like the scalar (the same cell, weights, nearest voxel;
 //    non-finite voxels sanitised with each component's own range) and replace the transfer function's
 //    colour - MappedComponent: colour(c0), the colour function at component 0's value; DirectRgb: rgb =
@@ -60,6 +60,13 @@
 //    component's. Composite takes them at every drawn sample, isosurface at sample n (where it shades),
 //    maximum / minimum at the extreme's sample (the first occurrence); the average, opacity-weighted
 //    average and additive modes read the opacity component only.
+//  * Independent components (Components.h; composite only): component i's scalar s_i reconstructed at
+//    the sample, classified by its own transfer function with its own gradient g_i (gradient opacity,
+//    opacity correction and shading as for one component), a_i = weight_i * a'_i; with A = sum a_i the
+//    sample is skipped when A = 0, otherwise composited as premultiplied colour min(sum a_i c_i, 1) and
+//    opacity min(sum a_i^2 / A, 1) (vtkFixedPointVolumeRayCastMapper's combination: weights as given,
+//    not normalised; the GPU mapper leaves the weights out of the opacity's numerator); depth: the first
+//    sample composited. Components of weight 0 are not sampled.
 //  * A ray takes at most kMaxSamplesPerRay samples (the first ones); a finer sample distance is clamped
 //    to that budget per ray rather than hanging the program.
 #include <glm/glm.hpp>
@@ -95,6 +102,22 @@ inline double unshadedGradient(double scalarRange, double minSpacing) {
 template <typename Real>
 inline Real normalisedScalar(Real s, Real lo, Real hi) {
   return hi > lo ? (s - lo) / (hi - lo) : Real(0);
+}
+
+// Independent components: the premultiplied colour and opacity of a sample from the components'
+// weighted opacities a_i and (lit) colours c_i; false when they sum to zero (nothing to composite).
+template <typename Real>
+inline bool combineIndependent(int count, const Real* a, const Real (*c)[3], Real out[4]) {
+  Real sum = 0, squares = 0, rgb[3] = {0, 0, 0};
+  for (int i = 0; i < count; ++i) {
+    sum += a[i];
+    squares += a[i] * a[i];
+    for (int k = 0; k < 3; ++k) rgb[k] += a[i] * c[i][k];
+  }
+  if (!(sum > Real(0))) return false;
+  for (int k = 0; k < 3; ++k) out[k] = std::min(rgb[k], Real(1));
+  out[3] = std::min(squares / sum, Real(1));
+  return true;
 }
 
 // A DirectRgb colour channel's value v as a colour in [0, 1]: clamp((v - offset) * scale, 0, 1) with

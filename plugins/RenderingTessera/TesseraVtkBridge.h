@@ -13,7 +13,7 @@
 #include <memory>
 
 #include "core/render/Camera.h"
-#include "core/render/ColourComponents.h"
+#include "core/render/Components.h"
 #include "core/render/RenderSettings.h"
 #include "core/transfer/TransferFunction.h"
 #include "core/volume/Volume.h"
@@ -50,14 +50,14 @@ TESSERAVTK_EXPORT std::shared_ptr<volume::Volume> volumeFromImage(vtkImageData* 
                                                                   bool cellScalars = false);
 
 // Several components as VTK's dependent components render them (vtkVolumeProperty::IndependentComponents
-// off; render::ColourComponents): two - component 1 the opacity volume, component 0 the colour through
+// off; render::Components): two - component 1 the opacity volume, component 0 the colour through
 // the colour function; four - component 3 the opacity volume, components 0-2 its RGB (8-bit: / 255).
 // Each component is copied into a volume of its own (converted as volumeFromImage converts). One
 // component: volumeFromImage's volume and no colour components. Throws util::Error for independent
 // components of more than one (not rendered yet) and for other dependent counts (3: as VTK's GPU mapper).
 struct ComponentVolumes {
   std::shared_ptr<volume::Volume> opacity;
-  render::ColourComponents colour;
+  render::Components colour;
 };
 TESSERAVTK_EXPORT ComponentVolumes componentsFromImage(vtkImageData* image, vtkDataArray* scalars, bool cellScalars,
                                                        bool independent);

@@ -249,7 +249,7 @@ ComponentVolumes componentsFromImage(vtkImageData* image, vtkDataArray* scalars,
                       "as VTK's mappers render them");
   const volume::Geometry g = geometryFrom(image, scalars, cellScalars);
   out.opacity = componentVolume(scalars, nc - 1, g);
-  out.colour.source = nc == 2 ? render::ColourSource::MappedComponent : render::ColourSource::DirectRgb;
+  out.colour.mode = nc == 2 ? render::ComponentMode::MappedColour : render::ComponentMode::DirectRgb;
   for (int c = 0; c + 1 < nc; ++c) out.colour.volumes.push_back(componentVolume(scalars, c, g));
   return out;
 }

@@ -88,7 +88,7 @@ TEST(TesseraVtkBridge, DependentComponentsSplitIntoVolumes) {
       for (int c = 0; c < count; ++c) scalars->SetComponent(i, c, double(i * 10 + c - 300));
     const ComponentVolumes v = componentsFromImage(image, scalars, false, false);
     ASSERT_TRUE(v.opacity);
-    EXPECT_EQ(v.colour.source, count == 2 ? render::ColourSource::MappedComponent : render::ColourSource::DirectRgb);
+    EXPECT_EQ(v.colour.mode, count == 2 ? render::ComponentMode::MappedColour : render::ComponentMode::DirectRgb);
     ASSERT_EQ(v.colour.volumes.size(), std::size_t(count - 1));
     const volume::Volume placed = *volumeFromImage(image, image->GetPointData()->GetScalars());
     EXPECT_EQ(v.opacity->geometry().origin, placed.geometry().origin);

@@ -6,7 +6,7 @@
 // one clear message.
 #include <iostream>
 
-#include "core/render/ColourComponents.h"
+#include "core/render/Components.h"
 #include "core/volume/Fixtures.h"
 #include "tests/plugins/support/MapperChecks.h"
 #include "vtkGPUVolumeRayCastMapper.h"
@@ -32,14 +32,14 @@ std::shared_ptr<volume::Volume> fixtureVolume(const std::string& name, int axis 
 // The opacity component (a sphere with a wide edge, so shading has gradients) and the colour ramps.
 struct Components {
   std::shared_ptr<volume::Volume> opacity = fixtureVolume("sphere");
-  render::ColourComponents colour;
+  render::Components colour;
   vtkSmartPointer<vtkImageData> image;
 };
 
 // count 2: (x ramp, sphere); count 4: (x, y, z ramps, sphere), interleaved as VTK holds them.
 Components components(int count) {
   Components c;
-  c.colour.source = count == 2 ? render::ColourSource::MappedComponent : render::ColourSource::DirectRgb;
+  c.colour.mode = count == 2 ? render::ComponentMode::MappedColour : render::ComponentMode::DirectRgb;
   for (int k = 0; k + 1 < count; ++k) c.colour.volumes.push_back(fixtureVolume("ramp", k));
   c.image = vtkSmartPointer<vtkImageData>::New();
   c.image->SetDimensions(kDims.x, kDims.y, kDims.z);

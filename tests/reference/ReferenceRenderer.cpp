@@ -115,9 +115,10 @@ class Sampler {
                              [&](int i, int j, int k) { return field_.at(i, j, k); });
   }
 
-  // The colour components' samplers (ColourComponents.h), reconstructed the same way.
+  // The colour components' samplers (Components.h), reconstructed the same way.
   void setChannels(const std::vector<Sampler<T>>* channels) { channels_ = channels; }
   double channel(int k, const dvec3& p) const { return (*channels_)[std::size_t(k)].scalar(p); }
+  dvec3 channelGradient(int k, const dvec3& p) const { return (*channels_)[std::size_t(k)].gradient(p); }
 
   // Trilinear blend of the cell's 8 grid-point gradients (nearest: the nearest grid point's).
   dvec3 gradient(const dvec3& p) const {
@@ -155,8 +156,10 @@ struct Frame {
   double stepOverUnit = 1.0;        // dt / opacity unit distance
   double rangeLo = 0.0, rangeHi = 0.0;  // the volume's value range (normalisedScalar)
   std::vector<double> isoValues;    // isosurface: the values with non-zero opacity, ascending
-  render::ColourSource colourSource = render::ColourSource::TransferFunction;
+  render::ComponentMode componentMode = render::ComponentMode::Single;
   double rgbScale[3] = {0.0, 0.0, 0.0}, rgbOffset[3] = {0.0, 0.0, 0.0};  // DirectRgb's channel maps
+  std::vector<transfer::TransferFunction> tfs;  // independent components: each one's function,
+  std::vector<double> weights, unshadedOf;      // weight and unlit threshold
 
   // Whether the crop keeps index-space point p (cropping by regions; the sub-volume is the box).
   bool kept(const dvec3& p) const {
@@ -203,16 +206,42 @@ void shade(const Frame& f, double rgb[3], const dvec3& g, double gLength, const 
 // components (RenderContract.h, "colour from components").
 template <typename T>
 std::array<double, 3> colourAt(const Frame& f, const Sampler<T>& sampler, const dvec3& p, double s) {
-  switch (f.colourSource) {
-    case render::ColourSource::TransferFunction: break;
-    case render::ColourSource::MappedComponent: return f.tf->evalColor(sampler.channel(0, p));
-    case render::ColourSource::DirectRgb: {
+  switch (f.componentMode) {
+    case render::ComponentMode::Single: break;
+    case render::ComponentMode::MappedColour: return f.tf->evalColor(sampler.channel(0, p));
+    case render::ComponentMode::DirectRgb: {
       std::array<double, 3> rgb;
       for (int k = 0; k < 3; ++k) rgb[std::size_t(k)] = render::rgbChannel(sampler.channel(k, p), f.rgbScale[k], f.rgbOffset[k]);
       return rgb;
     }
   }
   return f.tf->evalColor(s);
+}
+
+// Independent components (RenderContract.h): each weighted component's scalar, gradient, opacity and lit
+// colour by its own function, combined into a premultiplied sample; false when nothing is composited.
+template <typename T>
+bool independentSample(const Frame& f, const Sampler<T>& sampler, const dvec3& p, double s, const dvec3& x,
+                       const dvec3& direction, double out[4]) {
+  double a[4], c[4][3];
+  int count = 0;
+  for (std::size_t i = 0; i < f.tfs.size(); ++i) {
+    if (!(f.weights[i] > 0.0)) continue;
+    const transfer::TransferFunction& tf = f.tfs[i];
+    const double si = i == 0 ? s : sampler.channel(int(i) - 1, p);
+    const dvec3 g = f.gradients ? f.gradientToWorld * (i == 0 ? sampler.gradient(p) : sampler.channelGradient(int(i) - 1, p))
+                                : dvec3(0.0);
+    const double gLength = glm::length(g);
+    double opacity = tf.evalOpacity(si);
+    if (tf.usesGradientOpacity()) opacity *= tf.evalGradientOpacity(gLength);
+    const std::array<double, 3> rgb = tf.evalColor(si);
+    double lit[3] = {rgb[0], rgb[1], rgb[2]};
+    if (f.appearance->shading.enabled && gLength >= f.unshadedOf[i]) shade(f, lit, g, gLength, x, direction);
+    a[count] = f.weights[i] * render::correctOpacity(opacity, f.stepOverUnit);
+    for (int k = 0; k < 3; ++k) c[count][k] = lit[k];
+    ++count;
+  }
+  return render::combineIndependent(count, a, c, out);
 }
 
 struct Pixel {
@@ -232,6 +261,15 @@ void composite(const Frame& f, const Sampler<T>& sampler, const render::Ray& ray
     const dvec3 p = o + t * d;
     if (!f.kept(p)) continue;
     const double s = sampler.scalar(p);
+    if (f.componentMode == render::ComponentMode::Independent) {
+      double sample[4];
+      if (!independentSample(f, sampler, p, s, ray.origin + t * ray.direction, ray.direction, sample)) continue;
+      if (px.depth == kInfinity) px.depth = t;
+      for (int k = 0; k < 3; ++k) color[k] += (1.0 - alpha) * sample[k];
+      alpha += (1.0 - alpha) * sample[3];
+      if (alpha >= ap.terminationThreshold) break;
+      continue;
+    }
     dvec3 g(0.0);
     double gLength = 0.0;
     if (f.gradients) {
@@ -358,7 +396,7 @@ void isosurfaces(const Frame& f, const Sampler<T>& sampler, const render::Ray& r
     const double gLength = glm::length(g);
     for (double v : crossed) {
       const double a = f.tf->evalOpacity(v);
-      const std::array<double, 3> c = f.colourSource == render::ColourSource::TransferFunction ? f.tf->evalColor(v)
+      const std::array<double, 3> c = f.componentMode == render::ComponentMode::Single ? f.tf->evalColor(v)
                                                                                              : colourAt(f, sampler, p, v);
       double rgb[3] = {c[0], c[1], c[2]};
       if (sh.enabled && gLength >= f.unshaded) shade(f, rgb, g, gLength, ray.origin + t * ray.direction, ray.direction);
@@ -436,12 +474,21 @@ void renderRows(const Frame& f, const ScalarField<T>& field, const std::vector<S
 
 render::Image renderReference(const volume::Volume& volume, const transfer::TransferFunction& tf,
                               const render::Appearance& appearance, const render::View& view, int threads) {
-  return renderReference(volume, render::ColourComponents(), tf, appearance, view, threads);
+  return renderReference(volume, render::Components(), tf, appearance, view, threads);
 }
 
-render::Image renderReference(const volume::Volume& volume, const render::ColourComponents& colour,
+render::Image renderReference(const volume::Volume& volume, const render::Components& colour,
                               const transfer::TransferFunction& tf, const render::Appearance& appearance,
                               const render::View& view, int threads) {
+  return renderReference(volume, colour, std::vector<transfer::TransferFunction>{tf}, {}, appearance, view, threads);
+}
+
+render::Image renderReference(const volume::Volume& volume, const render::Components& colour,
+                              const std::vector<transfer::TransferFunction>& tfs, const std::vector<double>& weights,
+                              const render::Appearance& appearance, const render::View& view, int threads) {
+  if (tfs.empty()) throw util::Error("<reference>", "transfer functions", "none given");
+  const transfer::TransferFunction& tf = tfs[0];
+  for (const transfer::TransferFunction& t : tfs) t.validate();
   appearance.validate();
   view.validate();
   tf.validate();
@@ -472,7 +519,18 @@ render::Image renderReference(const volume::Volume& volume, const render::Colour
   f.isoValues.erase(std::unique(f.isoValues.begin(), f.isoValues.end()), f.isoValues.end());
 
   colour.validate(volume);
-  f.colourSource = colour.source;
+  f.componentMode = colour.mode;
+  if (colour.mode == render::ComponentMode::Independent) {
+    if (appearance.blend != render::BlendMode::Composite)
+      throw util::Error("<reference>", "blend", "independent components are rendered in composite blend only");
+    for (std::size_t i = 0; i <= colour.volumes.size(); ++i) {
+      f.tfs.push_back(i < tfs.size() ? tfs[i] : tfs[0]);
+      f.weights.push_back(i < weights.size() ? weights[i] : 1.0);
+      const volume::Volume& v = i == 0 ? volume : *colour.volumes[i - 1];
+      f.unshadedOf.push_back(render::unshadedGradient(v.maxValue() - v.minValue(), std::min({sp.x, sp.y, sp.z})));
+      f.gradients = f.gradients || f.tfs.back().usesGradientOpacity();
+    }
+  }
   for (std::size_t c = 0; c < colour.volumes.size(); ++c)
     render::rgbChannelMapping(colour.volumes[c]->type() == volume::VoxelType::UInt8, colour.volumes[c]->minValue(),
                               colour.volumes[c]->maxValue(), f.rgbScale[c], f.rgbOffset[c]);

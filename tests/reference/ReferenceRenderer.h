@@ -25,11 +25,13 @@
 // Limits: slow by design (tens of gradient voxel reads per shaded sample); the volume's scalar range
 // (Volume::minValue / maxValue, used to map non-finite voxels) must be current (Volume::updateRange).
 // Throws util::Error for invalid settings, transfer function or an unallocated volume.
-#include "core/render/ColourComponents.h"
+#include "core/render/Components.h"
 #include "core/render/Image.h"
 #include "core/render/RenderSettings.h"
 #include "core/transfer/TransferFunction.h"
 #include "core/volume/Volume.h"
+
+#include <vector>
 
 namespace tessera::reference {
 
@@ -37,10 +39,15 @@ namespace tessera::reference {
 render::Image renderReference(const volume::Volume& volume, const transfer::TransferFunction& tf,
                               const render::Appearance& appearance, const render::View& view,
                               int threads = 0);
-// With colour from other components (ColourComponents.h; validated against `volume`, the opacity
+// With other components (Components.h; validated against `volume`, the opacity
 // component): read voxel by voxel as the scalar is.
-render::Image renderReference(const volume::Volume& volume, const render::ColourComponents& colour,
+render::Image renderReference(const volume::Volume& volume, const render::Components& colour,
                               const transfer::TransferFunction& tf, const render::Appearance& appearance,
                               const render::View& view, int threads = 0);
+// Independent components: one function per component (a component without one takes component 0's)
+// and their weights (missing: 1), as Raycaster::setTransferFunctions takes them.
+render::Image renderReference(const volume::Volume& volume, const render::Components& components,
+                              const std::vector<transfer::TransferFunction>& tfs, const std::vector<double>& weights,
+                              const render::Appearance& appearance, const render::View& view, int threads = 0);
 
 }  // namespace tessera::reference

@@ -1,0 +1,284 @@
+// SPDX-License-Identifier: MIT
+// Colour from other components (Components.h; VTK's dependent components): the engine against
+// the reference renderer, every acceleration, thread count and ISA request bit-identical, the colour
+// really taken from the components, and the errors for components that do not fit.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/render/Components.h"
+#include "core/render/Raycaster.h"
+#include "core/util/Error.h"
+#include "core/volume/Fixtures.h"
+#include "tests/reference/ImageMetrics.h"
+#include "tests/reference/ReferenceRenderer.h"
+#include "tests/support/EngineChecks.h"
+#include "tests/support/TestScenes.h"
+
+namespace tessera {
+namespace {
+
+using render::BlendMode;
+using render::Components;
+using render::ComponentMode;
+using render::Image;
+
+constexpr glm::ivec3 kDims{30, 26, 22};
+
+std::shared_ptr<const volume::Volume> ramp(int axis, volume::VoxelType type) {
+  volume::FixtureSpec s;
+  s.name = "ramp";
+  s.dims = kDims;
+  s.type = type;
+  s.params["axis"] = axis;
+  return std::make_shared<volume::Volume>(volume::makeFixture(s));
+}
+
+Components components(ComponentMode mode, volume::VoxelType type) {
+  Components c;
+  c.mode = mode;
+  if (mode == ComponentMode::MappedColour) c.volumes = {ramp(0, type)};
+  if (mode == ComponentMode::DirectRgb) c.volumes = {ramp(0, type), ramp(1, type), ramp(2, type)};
+  return c;
+}
+
+// The shaded sphere shell, with the colour function spanning component 0's range red to blue.
+testing::EngineCase shell(volume::VoxelType type) {
+  testing::EngineCase c = testing::sphereCase(kDims, glm::dvec3(1.0, 1.1, 1.3), type);
+  const double top = volume::fixtureValueScale(type);
+  c.tf.color = {{0.0, {1.0, 0.0, 0.0}}, {top, {0.0, 0.2, 1.0}}};
+  return c;
+}
+
+Image renderWith(const testing::EngineCase& c, const Components& colour, const render::EngineOptions& options) {
+  render::Raycaster r(options);
+  r.setVolume(c.volume, colour);
+  r.setTransferFunction(c.tf);
+  return r.render(c.appearance, c.view);
+}
+
+struct Mode {
+  const char* name;
+  BlendMode blend;
+  bool shaded;
+  render::Interpolation interpolation;
+};
+
+const Mode kModes[] = {
+    {"composite shaded", BlendMode::Composite, true, render::Interpolation::Linear},
+    {"composite unshaded nearest", BlendMode::Composite, false, render::Interpolation::Nearest},
+    {"maximum", BlendMode::Maximum, false, render::Interpolation::Linear},
+    {"minimum", BlendMode::Minimum, false, render::Interpolation::Linear},
+    {"isosurface shaded", BlendMode::Isosurface, true, render::Interpolation::Linear},
+};
+
+TEST(DependentComponents, EngineMatchesTheReferenceAndEveryPathIsIdentical) {
+  for (volume::VoxelType type : {volume::VoxelType::UInt8, volume::VoxelType::Int16, volume::VoxelType::Float32})
+    for (ComponentMode mode : {ComponentMode::MappedColour, ComponentMode::DirectRgb})
+      for (const Mode& m : kModes) {
+        testing::EngineCase c = shell(type);
+        c.appearance.blend = m.blend;
+        c.appearance.shading.enabled = m.shaded;
+        c.appearance.interpolation = m.interpolation;
+        const double top = volume::fixtureValueScale(type);
+        if (m.blend == BlendMode::Isosurface) c.appearance.isoValues = {0.3 * top, 0.6 * top};
+        if (m.blend == BlendMode::Minimum) c.tf.opacity = {{0.0, 0.8}, {top, 0.2}};  // the minimum is 0 around the shell
+        const Components colour = components(mode, type);
+        const std::string what = std::string(volume::voxelTypeName(type)) + ", " +
+                                 (mode == ComponentMode::DirectRgb ? "RGB" : "mapped") + ", " + m.name;
+        const Image fast = renderWith(c, colour, testing::checkOptions(true));
+        testing::expectIdentical(fast, renderWith(c, colour, testing::checkOptions(false)), what + ": accelerations off");
+        render::EngineOptions one = testing::checkOptions(true);
+        one.threads = 1;
+        one.isa = render::Isa::Avx512;  // asked for; colour components run the scalar kernel on any ISA
+        testing::expectIdentical(fast, renderWith(c, colour, one), what + ": one thread, AVX-512 asked for");
+        const Image ref = reference::renderReference(*c.volume, colour, c.tf, c.appearance, c.view);
+        EXPECT_LT(reference::rmse(fast, ref), 2e-3) << what;
+        if (std::getenv("TESSERA_PRINT_ERRORS")) std::printf("%s: rmse %.3g\n", what.c_str(), reference::rmse(fast, ref));
+        EXPECT_LT(reference::maxAbs(fast, ref), 0.05) << what;
+        // The components' colour, not the function's at the opacity scalar.
+        const Image plain = testing::renderEngine(c, testing::checkOptions(true));
+        EXPECT_GT(reference::rmse(fast, plain), 0.01) << what << ": the colour components change nothing";
+        EXPECT_GT(testing::totalAlpha(fast), 10.0) << what;
+      }
+}
+
+// Analytic: RGB components that are (255, 0, 0) everywhere draw, unshaded, pure red premultiplied by
+// the opacity component's alpha - exactly the opacity of the image without them.
+TEST(DependentComponents, ConstantRgbChannelsGiveThatColourTimesTheOpacity) {
+  testing::EngineCase c = shell(volume::VoxelType::UInt8);
+  c.appearance.shading.enabled = false;
+  Components colour;
+  colour.mode = ComponentMode::DirectRgb;
+  for (double value : {255.0, 0.0, 0.0}) {
+    volume::FixtureSpec s;
+    s.name = "constant";
+    s.dims = kDims;
+    s.params["value"] = value / 255.0;
+    colour.volumes.push_back(std::make_shared<volume::Volume>(volume::makeFixture(s)));
+  }
+  const Image red = renderWith(c, colour, testing::checkOptions(true));
+  const Image plain = testing::renderEngine(c, testing::checkOptions(true));
+  double alpha = 0.0;
+  for (int y = 0; y < red.height; ++y)
+    for (int x = 0; x < red.width; ++x) {
+      const float* p = red.pixel(x, y);
+      ASSERT_EQ(p[3], plain.pixel(x, y)[3]) << x << "," << y;
+      ASSERT_EQ(p[1], 0.0f);
+      ASSERT_EQ(p[2], 0.0f);
+      ASSERT_NEAR(p[0], p[3], 1e-6);
+      alpha += p[3];
+    }
+  EXPECT_GT(alpha, 10.0);
+}
+
+TEST(DependentComponents, AnotherVolumeDropsThemAndBadOnesAreRefused) {
+  testing::EngineCase c = shell(volume::VoxelType::UInt8);
+  render::Raycaster r(testing::checkOptions(true));
+  r.setVolume(c.volume);
+  r.setTransferFunction(c.tf);
+  const Image plain = r.render(c.appearance, c.view);
+  r.setVolume(c.volume, components(ComponentMode::DirectRgb, volume::VoxelType::UInt8));
+  const Image coloured = r.render(c.appearance, c.view);
+  EXPECT_GT(reference::rmse(coloured, plain), 0.01);
+  EXPECT_EQ(r.lastStats().isa, "scalar");
+  // A component of another type, other dims, or the wrong count: refused, the previous volume kept whole.
+  Components wrongType = components(ComponentMode::MappedColour, volume::VoxelType::Int16);
+  Components wrongCount = components(ComponentMode::DirectRgb, volume::VoxelType::UInt8);
+  wrongCount.volumes.pop_back();
+  Components wrongDims;
+  wrongDims.mode = ComponentMode::MappedColour;
+  wrongDims.volumes = {testing::fixture("ramp", kDims + 1, volume::VoxelType::UInt8)};
+  for (const Components* bad : {&wrongType, &wrongCount, &wrongDims}) {
+    try {
+      r.setVolume(c.volume, *bad);
+      ADD_FAILURE() << "accepted";
+    } catch (const util::Error& e) {
+      EXPECT_NE(std::string(e.what()).find("components"), std::string::npos) << e.what();
+    }
+  }
+  testing::expectIdentical(r.render(c.appearance, c.view), coloured, "after refused components");
+  // A cancelled build keeps the volume and its components.
+  EXPECT_THROW(r.setVolume(c.volume, components(ComponentMode::MappedColour, volume::VoxelType::UInt8),
+                           [](double p) { return p < 0.6; }),
+               util::Error);
+  testing::expectIdentical(r.render(c.appearance, c.view), coloured, "after a cancelled build");
+  // Another setVolume: the transfer function's colour again.
+  r.setVolume(std::make_shared<volume::Volume>(*c.volume));
+  testing::expectIdentical(r.render(c.appearance, c.view), plain, "after a new volume");
+  r.setVolume(c.volume, components(ComponentMode::DirectRgb, volume::VoxelType::UInt8));
+  r.setVolume(c.volume, Components());
+  testing::expectIdentical(r.render(c.appearance, c.view), plain, "after an inactive source");
+}
+
+TEST(DependentComponents, ABrickSizeChangeRebricksThem) {
+  testing::EngineCase c = shell(volume::VoxelType::UInt8);
+  const Components colour = components(ComponentMode::MappedColour, volume::VoxelType::UInt8);
+  const Image eight = renderWith(c, colour, testing::checkOptions(true));
+  render::Raycaster r(testing::checkOptions(true));
+  r.setVolume(c.volume, colour);
+  r.setTransferFunction(c.tf);
+  render::EngineOptions o = testing::checkOptions(true);
+  o.brickSize = 16;
+  r.setOptions(o);
+  testing::expectIdentical(r.render(c.appearance, c.view), eight, "16-voxel bricks");
+}
+
+// ---- Independent components
+
+Components independentComponents(volume::VoxelType type) {
+  Components c;
+  c.mode = ComponentMode::Independent;
+  c.volumes = {ramp(0, type), ramp(2, type), testing::fixture("marschner-lobb", kDims, type)};
+  return c;
+}
+
+// Component 0 the shell, 1 a translucent x ramp, 2 a z ramp with gradient opacity, 3 Marschner-Lobb.
+std::vector<transfer::TransferFunction> independentTFs(volume::VoxelType type) {
+  const double top = volume::fixtureValueScale(type);
+  std::vector<transfer::TransferFunction> tfs(4, shell(type).tf);
+  tfs[1].color = {{0.0, {0.1, 0.9, 0.2}}, {top, {0.9, 0.9, 0.1}}};
+  tfs[1].opacity = {{0.0, 0.0}, {0.5 * top, 0.0}, {top, 0.15}};
+  tfs[2].color = {{0.0, {0.2, 0.2, 1.0}}, {top, {1.0, 0.2, 1.0}}};
+  tfs[2].opacity = {{0.0, 0.05}, {top, 0.1}};
+  tfs[2].gradientOpacity = {{0.0, 0.2}, {0.05 * top, 1.0}};
+  tfs[3].color = {{0.0, {1.0, 1.0, 1.0}}, {top, {1.0, 0.5, 0.0}}};
+  tfs[3].opacity = {{0.0, 0.0}, {0.7 * top, 0.0}, {0.9 * top, 0.6}, {top, 0.6}};
+  return tfs;
+}
+
+Image renderIndependent(const testing::EngineCase& c, const Components& components,
+                        const std::vector<transfer::TransferFunction>& tfs, const std::vector<double>& weights,
+                        const render::EngineOptions& options) {
+  render::Raycaster r(options);
+  r.setVolume(c.volume, components);
+  r.setTransferFunctions(tfs, weights);
+  return r.render(c.appearance, c.view);
+}
+
+TEST(IndependentComponents, EngineMatchesTheReferenceAndEveryPathIsIdentical) {
+  for (volume::VoxelType type : {volume::VoxelType::UInt8, volume::VoxelType::Int16, volume::VoxelType::Float32})
+    for (const Mode& m : {kModes[0], kModes[1]}) {
+      testing::EngineCase c = shell(type);
+      c.appearance.shading.enabled = m.shaded;
+      c.appearance.interpolation = m.interpolation;
+      const Components components = independentComponents(type);
+      const std::vector<transfer::TransferFunction> tfs = independentTFs(type);
+      const std::vector<double> weights = {1.0, 0.7, 1.5, 0.5};  // VTK's weights are not normalised
+      const std::string what = std::string(volume::voxelTypeName(type)) + ", " + m.name;
+      const Image fast = renderIndependent(c, components, tfs, weights, testing::checkOptions(true));
+      testing::expectIdentical(fast, renderIndependent(c, components, tfs, weights, testing::checkOptions(false)),
+                               what + ": accelerations off");
+      render::EngineOptions one = testing::checkOptions(true);
+      one.threads = 1;
+      one.isa = render::Isa::Avx512;
+      testing::expectIdentical(fast, renderIndependent(c, components, tfs, weights, one), what + ": one thread");
+      const Image ref = reference::renderReference(*c.volume, components, tfs, weights, c.appearance, c.view);
+      EXPECT_LT(reference::rmse(fast, ref), 2e-3) << what;
+      EXPECT_LT(reference::maxAbs(fast, ref), 0.05) << what;
+      if (std::getenv("TESSERA_PRINT_ERRORS")) std::printf("independent %s: rmse %.3g\n", what.c_str(), reference::rmse(fast, ref));
+      EXPECT_GT(reference::rmse(fast, testing::renderEngine(c, testing::checkOptions(true))), 0.01) << what;
+    }
+}
+
+// Weighted 0, a component is not drawn: component 0 alone gives the one-component image (to float
+// rounding: the combination divides a^2 by a), and each component alone differs from it.
+TEST(IndependentComponents, ZeroWeightsLeaveComponentsOut) {
+  testing::EngineCase c = shell(volume::VoxelType::UInt8);
+  const Components components = independentComponents(volume::VoxelType::UInt8);
+  const std::vector<transfer::TransferFunction> tfs = independentTFs(volume::VoxelType::UInt8);
+  const Image first = renderIndependent(c, components, tfs, {1.0, 0.0, 0.0, 0.0}, testing::checkOptions(true));
+  const Image single = testing::renderEngine(c, testing::checkOptions(true));
+  EXPECT_LT(reference::maxAbs(first, single), 1e-5);
+  EXPECT_GT(testing::totalAlpha(first), 10.0);
+  const Image nothing = renderIndependent(c, components, tfs, {0.0, 0.0, 0.0, 0.0}, testing::checkOptions(true));
+  EXPECT_EQ(testing::totalAlpha(nothing), 0.0);
+  // Functions not given are component 0's, weights not given are 1.
+  const Image defaults = renderIndependent(c, components, {tfs[0]}, {}, testing::checkOptions(true));
+  const Image explicitOnes =
+      renderIndependent(c, components, {tfs[0], tfs[0], tfs[0], tfs[0]}, {1, 1, 1, 1}, testing::checkOptions(true));
+  testing::expectIdentical(defaults, explicitOnes, "defaults");
+}
+
+TEST(IndependentComponents, OtherBlendModesAndBadWeightsAreRefused) {
+  testing::EngineCase c = shell(volume::VoxelType::UInt8);
+  render::Raycaster r(testing::checkOptions(true));
+  r.setVolume(c.volume, independentComponents(volume::VoxelType::UInt8));
+  EXPECT_THROW(r.setTransferFunctions({c.tf}, {1.0, -1.0}), util::Error);
+  EXPECT_THROW(r.setTransferFunctions({}, {}), util::Error);
+  r.setTransferFunctions({c.tf}, {1.0, 0.5});
+  c.appearance.blend = BlendMode::Maximum;
+  EXPECT_THROW(r.render(c.appearance, c.view), util::Error);
+  c.appearance.blend = BlendMode::Composite;
+  EXPECT_GT(testing::totalAlpha(r.render(c.appearance, c.view)), 10.0);
+  Components five = independentComponents(volume::VoxelType::UInt8);
+  five.volumes.push_back(five.volumes[0]);
+  EXPECT_THROW(r.setVolume(c.volume, five), util::Error);
+}
+
+}  // namespace
+}  // namespace tessera
