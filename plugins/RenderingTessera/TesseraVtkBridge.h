@@ -49,12 +49,13 @@ TESSERAVTK_EXPORT volume::VoxelType voxelTypeFor(int vtkType);
 TESSERAVTK_EXPORT std::shared_ptr<volume::Volume> volumeFromImage(vtkImageData* image, vtkDataArray* scalars,
                                                                   bool cellScalars = false);
 
-// Several components as VTK's dependent components render them (vtkVolumeProperty::IndependentComponents
-// off; render::Components): two - component 1 the opacity volume, component 0 the colour through
-// the colour function; four - component 3 the opacity volume, components 0-2 its RGB (8-bit: / 255).
+// Several components as VTK's mappers render them (render::Components). Dependent components
+// (vtkVolumeProperty::IndependentComponents off): two - component 1 the volume, component 0 the colour
+// through the colour function; four - component 3 the volume, components 0-2 its RGB (8-bit: / 255).
+// Independent components (on, VTK's default): 2 to 4, component 0 the volume, the others beside it.
 // Each component is copied into a volume of its own (converted as volumeFromImage converts). One
-// component: volumeFromImage's volume and no colour components. Throws util::Error for independent
-// components of more than one (not rendered yet) and for other dependent counts (3: as VTK's GPU mapper).
+// component: volumeFromImage's volume and no other components. Throws util::Error for other counts
+// (3 dependent, as VTK's GPU mapper; more than 4 independent).
 struct ComponentVolumes {
   std::shared_ptr<volume::Volume> opacity;
   render::Components colour;
@@ -62,11 +63,11 @@ struct ComponentVolumes {
 TESSERAVTK_EXPORT ComponentVolumes componentsFromImage(vtkImageData* image, vtkDataArray* scalars, bool cellScalars,
                                                        bool independent);
 
-// Colour (RGB or grey), scalar opacity and gradient opacity of component 0. Functions whose nodes are
+// Colour (RGB or grey), scalar opacity and gradient opacity of a component (0 unless independent). Functions whose nodes are
 // all linear (midpoint 0.5, sharpness 0, RGB space, linear scale) are copied node by node; others are
 // resampled at kSamplesPerSegment points per segment with VTK's own evaluation. Clamping off becomes
 // zero outside the node range. A gradient opacity that is 1 everywhere is dropped (no gradients needed).
-TESSERAVTK_EXPORT transfer::TransferFunction transferFunctionFrom(vtkVolumeProperty* property);
+TESSERAVTK_EXPORT transfer::TransferFunction transferFunctionFrom(vtkVolumeProperty* property, int component = 0);
 inline constexpr int kSamplesPerSegment = 64;
 
 // What the mapper says about blending: vtkVolumeMapper::*_BLEND, the average's convention

@@ -238,11 +238,15 @@ ComponentVolumes componentsFromImage(vtkImageData* image, vtkDataArray* scalars,
     out.opacity = volumeFromImage(image, scalars, cellScalars);
     return out;
   }
-  if (independent)
-    fail("input", "the scalars have " + std::to_string(nc) +
-                      " independent components (vtkVolumeProperty::IndependentComponents on, VTK's default), which "
-                      "this mapper does not render yet; with IndependentComponentsOff two components render as colour "
-                      "(component 0 through the colour function) and opacity (component 1), four as RGB and opacity");
+  if (independent && nc > 4)
+    fail("input", "the scalars have " + std::to_string(nc) + " independent components; VTK's mappers render up to 4");
+  if (independent) {
+    const volume::Geometry g = geometryFrom(image, scalars, cellScalars);
+    out.opacity = componentVolume(scalars, 0, g);
+    out.colour.mode = render::ComponentMode::Independent;
+    for (int c = 1; c < nc; ++c) out.colour.volumes.push_back(componentVolume(scalars, c, g));
+    return out;
+  }
   if (nc != 2 && nc != 4)
     fail("input", "the scalars have " + std::to_string(nc) +
                       " dependent components; dependent components are two (colour, opacity) or four (RGB, opacity), "
@@ -254,17 +258,18 @@ ComponentVolumes componentsFromImage(vtkImageData* image, vtkDataArray* scalars,
   return out;
 }
 
-transfer::TransferFunction transferFunctionFrom(vtkVolumeProperty* p) {
+transfer::TransferFunction transferFunctionFrom(vtkVolumeProperty* p, int c) {
   transfer::TransferFunction tf;
   if (!p) return tf;
-  if (p->GetColorChannels(0) == 1) {
-    for (const auto& g : opacityPoints(p->GetGrayTransferFunction(0))) tf.color.push_back({g.x, {g.alpha, g.alpha, g.alpha}});
+  if (c < 0 || c >= VTK_MAX_VRCOMP) fail("component", "must lie in [0, " + std::to_string(VTK_MAX_VRCOMP - 1) + "]");
+  if (p->GetColorChannels(c) == 1) {
+    for (const auto& g : opacityPoints(p->GetGrayTransferFunction(c))) tf.color.push_back({g.x, {g.alpha, g.alpha, g.alpha}});
   } else {
-    tf.color = colorPoints(p->GetRGBTransferFunction(0));
+    tf.color = colorPoints(p->GetRGBTransferFunction(c));
   }
-  tf.opacity = opacityPoints(p->GetScalarOpacity(0));
-  if (p->HasGradientOpacity(0) && !p->GetDisableGradientOpacity(0)) {
-    tf.gradientOpacity = opacityPoints(p->GetStoredGradientOpacity(0));
+  tf.opacity = opacityPoints(p->GetScalarOpacity(c));
+  if (p->HasGradientOpacity(c) && !p->GetDisableGradientOpacity(c)) {
+    tf.gradientOpacity = opacityPoints(p->GetStoredGradientOpacity(c));
     if (std::all_of(tf.gradientOpacity.begin(), tf.gradientOpacity.end(),
                     [](const transfer::OpacityPoint& q) { return q.alpha == 1.0; }))
       tf.gradientOpacity.clear();

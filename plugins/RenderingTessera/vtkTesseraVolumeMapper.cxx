@@ -87,7 +87,9 @@ struct vtkTesseraVolumeMapper::Internals {
   bool failedIndependent = true;
   std::string failedReason;
   vtkVolumeProperty* classifiedProperty = nullptr;
-  transfer::TransferFunction tf;
+  std::vector<transfer::TransferFunction> tfs;  // per component (independent components), else one
+  std::vector<double> weights;                  // independent components' weights
+  int independentComponents = 0;                // of the volume built (0: one or dependent components)
   bool haveTf = false;
   render::SubsampleController controller;
   plugin::ImageDisplay display;
@@ -330,6 +332,8 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
       I.builtScalars = scalars;
       I.builtTime = dataTime;
       I.builtIndependent = independent;
+      I.independentComponents =
+          components.colour.mode == render::ComponentMode::Independent ? int(components.colour.volumes.size()) + 1 : 0;
       I.haveTf = false;
       I.controller.reset();
       ++(adopt ? this->AdoptedVolumeCount : this->BrickBuildCount);
@@ -355,12 +359,20 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
                   "with a scalar opacity and a gradient opacity function");
   try {
     if (!I.haveTf || property != I.classifiedProperty || property->GetMTime() != I.propertyTime) {
-      transfer::TransferFunction tf = plugin::transferFunctionFrom(property);
+      // Independent components: each component's functions and its weight.
+      std::vector<transfer::TransferFunction> tfs;
+      std::vector<double> weights;
+      for (int c = 0; c < I.independentComponents; ++c) {
+        tfs.push_back(plugin::transferFunctionFrom(property, c));
+        weights.push_back(property ? property->GetComponentWeight(c) : 1.0);
+      }
+      if (tfs.empty()) tfs.push_back(plugin::transferFunctionFrom(property));
       I.classifiedProperty = property;
-      I.propertyTime = property->GetMTime();
-      if (!I.haveTf || !(tf == I.tf)) {
-        I.engine.setTransferFunction(tf);
-        I.tf = std::move(tf);
+      I.propertyTime = property ? property->GetMTime() : 0;
+      if (!I.haveTf || tfs != I.tfs || weights != I.weights) {
+        I.engine.setTransferFunctions(tfs, weights);
+        I.tfs = std::move(tfs);
+        I.weights = std::move(weights);
         I.haveTf = true;
         ++this->ClassificationCount;
       }

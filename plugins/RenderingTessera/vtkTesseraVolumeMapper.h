@@ -19,9 +19,14 @@
  *   component 1 through the scalar opacity - and four - RGB from components 0-2 (unsigned char / 255,
  *   other types over each component's range, as the GPU mapper scales them), opacity from component 3.
  *   The gradient (shading, gradient opacity) is the opacity component's (FP's choice; the GPU mapper
- *   takes component 0's). Colour components run the engine's scalar kernel. Independent components of
- *   more than one component (VTK's default) are refused with one error saying to switch them off.
- *   Each component is copied into a volume of its own (one-component arrays are used in place).
+ *   takes component 0's).
+ * - Independent components (IndependentComponentsOn, VTK's default; 2 to 4): each component through
+ *   its own colour, scalar opacity and gradient opacity functions and its own gradient, combined per
+ *   sample by GetComponentWeight as the fixed-point mapper combines them (RenderContract.h); composite
+ *   blend only (others are refused with one error); shading and unit distance are component 0's.
+ *   Whole bricks are skipped where every weighted component is transparent.
+ * - Several components run the engine's scalar kernel; each component is copied into a volume of its
+ *   own (one-component arrays are used in place).
  * - vtkVolumeProperty: colour (RGB or grey) and scalar opacity functions (exactly when their nodes are
  *   linear in RGB, resampled finely otherwise), gradient opacity (over the world-space gradient
  *   magnitude, data units per world unit), shade, ambient / diffuse / specular / specular power,

@@ -101,9 +101,18 @@ TEST(TesseraVtkBridge, DependentComponentsSplitIntoVolumes) {
     }
     EXPECT_EQ(v.opacity->minValue(), double(count - 1 - 300));
     EXPECT_NO_THROW(v.colour.validate(*v.opacity));
-    // Independent components are not rendered; three dependent ones are no VTK mode.
-    EXPECT_THROW(componentsFromImage(image, scalars, false, true), util::Error);
+    // Independent: component 0 is the volume, the others beside it.
+    const ComponentVolumes independent = componentsFromImage(image, scalars, false, true);
+    EXPECT_EQ(independent.colour.mode, render::ComponentMode::Independent);
+    ASSERT_EQ(independent.colour.volumes.size(), std::size_t(count - 1));
+    EXPECT_EQ(independent.opacity->data<std::int16_t>()[40], std::int16_t(40 * 10 - 300));
+    EXPECT_EQ(independent.colour.volumes.back()->data<std::int16_t>()[40], std::int16_t(40 * 10 + count - 1 - 300));
   }
+  // Three dependent components are no VTK mode; more than four independent ones neither.
+  auto five = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(VTK_UNSIGNED_CHAR));
+  five->SetNumberOfComponents(5);
+  five->SetNumberOfTuples(image->GetNumberOfPoints());
+  EXPECT_THROW(componentsFromImage(image, five, false, true), util::Error);
   auto three = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(VTK_UNSIGNED_CHAR));
   three->SetNumberOfComponents(3);
   three->SetNumberOfTuples(image->GetNumberOfPoints());

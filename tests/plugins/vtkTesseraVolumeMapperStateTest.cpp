@@ -473,10 +473,10 @@ TEST(vtkTesseraVolumeMapperState, BadInputIsRefusedWithAMessage) {
   VtkScene vs(exactMapper(), s.volume, s.tf, s.ap, s.view);
   auto rgb = vtkSmartPointer<vtkImageData>::New();
   rgb->SetDimensions(8, 8, 8);
-  rgb->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  rgb->AllocateScalars(VTK_UNSIGNED_CHAR, 5);
   vs.mapper->SetInputData(rgb);
   vs.window->Render();
-  EXPECT_NE(std::string(mapperOf(vs)->GetLastError()).find("3 independent components"), std::string::npos)
+  EXPECT_NE(std::string(mapperOf(vs)->GetLastError()).find("5 independent components"), std::string::npos)
       << mapperOf(vs)->GetLastError();
 
   vs.mapper->SetInputData(toVtkImage(*s.volume));
