@@ -25,6 +25,14 @@ void Components::validate(const volume::Volume& opacity) const {
         fail("independent components are 2 to 4, got " + std::to_string(volumes.size() + 1));
       break;
   }
+  if (mask) {
+    if (mask->voxelCount() == 0 || mask->byteSize() != mask->voxelCount() * volume::voxelSize(mask->type()))
+      fail("the mask holds no voxels");
+    if (mask->dims() != opacity.dims())
+      fail("the mask has dims " + std::to_string(mask->dims().x) + "x" + std::to_string(mask->dims().y) + "x" +
+           std::to_string(mask->dims().z) + ", the volume " + std::to_string(opacity.dims().x) + "x" +
+           std::to_string(opacity.dims().y) + "x" + std::to_string(opacity.dims().z));
+  }
   for (std::size_t i = 0; i < volumes.size(); ++i) {
     const volume::Volume* v = volumes[i].get();
     const std::string which = "component " + std::to_string(mode == ComponentMode::Independent ? i + 1 : i);

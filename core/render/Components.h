@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // tessera::render::Components - the other components of a multi-component volume, as VTK's mappers
-// render them (vtkVolumeProperty::IndependentComponents). The engine's volume (Raycaster::setVolume) is
-// one component; these are the rest, each of its dims and voxel type, bricked with it.
+// render them (vtkVolumeProperty::IndependentComponents), and a binary mask. The engine's volume
+// (Raycaster::setVolume) is one component; these are the rest, each of its dims and voxel type,
+// bricked with it.
 //
 // Dependent components (IndependentComponentsOff): the volume gives opacity, gradient opacity, the
 // gradient for shading and every skip, so every acceleration stays exact; the colour components only
@@ -33,8 +34,12 @@ enum class ComponentMode { Single, MappedColour, DirectRgb, Independent };
 struct Components {
   ComponentMode mode = ComponentMode::Single;
   std::vector<std::shared_ptr<const volume::Volume>> volumes;
+  // A binary mask (vtkGPUVolumeRayCastMapper's SetMaskTypeToBinary), of the volume's dims, any voxel
+  // type: a sample is taken only where the mask's voxel nearest to it is > 0, in every blend mode
+  // (RenderContract.h, "mask"). Null: no mask.
+  std::shared_ptr<const volume::Volume> mask;
 
-  bool active() const { return mode != ComponentMode::Single; }
+  bool active() const { return mode != ComponentMode::Single || mask != nullptr; }
   bool dependentColour() const { return mode == ComponentMode::MappedColour || mode == ComponentMode::DirectRgb; }
   // Throws util::Error naming what does not fit `volume` (count, dims, type, an unallocated volume).
   void validate(const volume::Volume& volume) const;

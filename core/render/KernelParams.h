@@ -116,6 +116,7 @@ struct KernelParams {
   int independentCount = 0;
   float weights[4] = {1.0f, 1.0f, 1.0f, 1.0f};
   bool anyGradientOpacity = false;  // some independent component uses gradient opacity
+  const std::uint8_t* maskData = nullptr;  // Components::mask as 0 / 1 bytes bricked like `data` (scalar kernel)
   bool cropRegions = false;  // cropping by regions other than the sub-volume: a test per sample
   std::uint32_t cropFlags = 0;
   glm::vec3 cropMin{0.0f}, cropMax{0.0f};

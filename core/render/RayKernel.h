@@ -216,6 +216,11 @@ inline float tableLookup(const float* table, int size, float x) {
 
 // ---- The stages of one sample, in kernel order (the packet kernels mirror each one) ----
 
+// The cell corner nearest to fractional position f (halves round up).
+inline int nearestCorner(const glm::vec3& f) {
+  return int(f.x >= 0.5f) | (int(f.y >= 0.5f) << 1) | (int(f.z >= 0.5f) << 2);
+}
+
 // Reconstruction: trilinear (or nearest) from the cell's 8 corner values at fractional position f.
 template <bool Linear>
 inline float reconstruct(const float v[8], const glm::vec3& f, int& nearest) {
@@ -224,7 +229,7 @@ inline float reconstruct(const float v[8], const glm::vec3& f, int& nearest) {
     const float c01 = lerp(v[4], v[5], f.x), c11 = lerp(v[6], v[7], f.x);
     return lerp(lerp(c00, c10, f.y), lerp(c01, c11, f.y), f.z);
   } else {
-    nearest = int(f.x >= 0.5f) | (int(f.y >= 0.5f) << 1) | (int(f.z >= 0.5f) << 2);
+    nearest = nearestCorner(f);
     return v[nearest];
   }
 }
@@ -631,6 +636,8 @@ void marchBrick(const KernelParams& P, WorkerState& W, const BrickVisit& visit, 
           }
         }
         const glm::vec3 f = p - glm::vec3(base);
+        // The mask: a sample whose nearest voxel is outside it is not taken.
+        if (P.maskData && !P.maskData[cellAddress + (*off)[nearestCorner(f)]]) continue;
         int nearest = 0;
         const float s = reconstruct<Linear>(v, f, nearest);
         ++W.counters.samples;

@@ -73,6 +73,7 @@ struct Raycaster::Impl {
   transfer::TransferFunction tf;
   Components components;  // the volume's other components (Components.h)
   std::vector<std::shared_ptr<const volume::BrickedVolume>> componentBricks;  // bricked like `bricked`
+  std::shared_ptr<const volume::BrickedVolume> maskBricks;  // the mask as 0 / 1 bytes, bricked like `bricked`
   std::unique_ptr<transfer::TransferTable> colourTable;             // MappedColour: tf over component 0's bins
   std::vector<transfer::TransferFunction> componentTfs;  // independent components 1, 2, ... (setTransferFunctions)
   std::vector<double> weights;                           // of components 0, 1, ... (setTransferFunctions)
@@ -135,11 +136,12 @@ struct Raycaster::Impl {
     workers.resize(pool->size());
   }
 
-  // Bricks the volume and its colour components, each with its share of the progress; commits only
-  // when all are built, so a failed or cancelled build keeps the previous volume whole.
+  // Bricks the volume, its other components and its mask (as 0 / 1 bytes), each with its share of the
+  // progress; commits only when all are built, so a failed or cancelled build keeps the previous volume
+  // whole.
   void rebrick(const std::shared_ptr<const volume::Volume>& v, const Components& c, const util::Progress& progress) {
     util::Timer t;
-    const double parts = double(1 + c.volumes.size());
+    const double parts = double(1 + c.volumes.size() + (c.mask ? 1 : 0));
     auto share = [&](std::size_t i) {
       return progress ? util::Progress([&progress, i, parts](double p) { return progress((double(i) + p) / parts); })
                       : util::Progress();
@@ -148,15 +150,29 @@ struct Raycaster::Impl {
     std::vector<std::shared_ptr<const volume::BrickedVolume>> built;
     for (std::size_t i = 0; i < c.volumes.size(); ++i)
       built.push_back(std::make_shared<const volume::BrickedVolume>(*c.volumes[i], options.brickSize, *pool, share(i + 1)));
+    std::shared_ptr<const volume::BrickedVolume> maskBuilt;
+    if (c.mask) {
+      volume::Volume inside(volume::VoxelType::UInt8, c.mask->geometry(), volume::Volume::Uninitialized{});
+      volume::dispatchVoxelType(c.mask->type(), [&](auto tag) {
+        using M = decltype(tag);
+        const M* m = c.mask->data<M>();
+        std::uint8_t* out = inside.data<std::uint8_t>();
+        for (std::size_t i = 0; i < inside.voxelCount(); ++i) out[i] = m[i] > M(0) ? 1 : 0;  // NaN: outside
+      });
+      inside.updateRange();
+      maskBuilt = std::make_shared<const volume::BrickedVolume>(inside, options.brickSize, *pool, share(parts - 1));
+    }
     commit(v, std::move(b), t.ms());
     components = c;
     componentBricks = std::move(built);
+    maskBricks = std::move(maskBuilt);
   }
 
   void commit(const std::shared_ptr<const volume::Volume>& v, std::shared_ptr<const volume::BrickedVolume> b,
               double ms) {
     components = Components();
     componentBricks.clear();
+    maskBricks.reset();
     colourTable.reset();
     bricked = std::move(b);
     volume = v;
@@ -278,6 +294,7 @@ MemoryStats Raycaster::memory() const {
   if (I.bricked) {
     m.brickBytes = I.bricked->byteSize();
     for (const auto& c : I.componentBricks) m.brickBytes += c->byteSize();
+    if (I.maskBricks) m.brickBytes += I.maskBricks->byteSize();
     m.octreeBytes = I.bricked->octree().byteSize() + (I.classes ? I.classes->byteSize() : 0) +
                     2 * I.bricked->brickMin().size() * sizeof(float);
     for (const auto& c : I.componentClasses) m.octreeBytes += c->byteSize();
@@ -389,7 +406,9 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   P.cropRegions = cropByRegions(view.crop);
   // An isosurface brick skip hands the brick's minimum on as the ray's last scalar, which is only
   // right when the brick's samples are taken; cropped away by regions, they are not.
-  if (isosurface && P.cropRegions) P.brickSkipping = false;
+  // So is a mask's (its samples are not taken either).
+  if (isosurface && (P.cropRegions || maskBricks)) P.brickSkipping = false;
+  P.maskData = maskBricks ? maskBricks->data<std::uint8_t>() : nullptr;
   P.cropFlags = view.crop.regions;
   for (int a = 0; a < 3; ++a) {
     P.cropMin[a] = toFloatRange(view.crop.min[a]);
@@ -640,7 +659,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
       } else if (r.acc.count > 0) {
         const float s = ap.blend == BlendMode::Average ? float(r.acc.sum / double(r.acc.count)) : r.acc.extreme;
         kernel::classifyOnce(P, s, px);
-        if (components.active() && ap.blend != BlendMode::Average) {  // the extreme's sample's colour
+        if (components.dependentColour() && ap.blend != BlendMode::Average) {  // the extreme's sample's colour
           float rgb[3];
           volume::dispatchVoxelType(bricked->type(), [&](auto t) {
             using T = decltype(t);

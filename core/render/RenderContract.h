@@ -67,6 +67,9 @@
 //    opacity min(sum a_i^2 / A, 1) (vtkFixedPointVolumeRayCastMapper's combination: weights as given,
 //    not normalised; the GPU mapper leaves the weights out of the opacity's numerator); depth: the first
 //    sample composited. Components of weight 0 are not sampled.
+//  * Mask (Components.h): a sample is taken only where the mask's voxel nearest to it (halves round up,
+//    clamped, as nearest reconstruction picks it) is > 0 - vtkGPUVolumeRayCastMapper's binary mask, in
+//    every blend mode; a sample not taken is as a sample cropped away.
 //  * A ray takes at most kMaxSamplesPerRay samples (the first ones); a finer sample distance is clamped
 //    to that budget per ray rather than hanging the program.
 #include <glm/glm.hpp>

@@ -63,6 +63,11 @@ struct ComponentVolumes {
 TESSERAVTK_EXPORT ComponentVolumes componentsFromImage(vtkImageData* image, vtkDataArray* scalars, bool cellScalars,
                                                        bool independent);
 
+// A mask image (vtkGPUVolumeRayCastMapper::SetMaskInput) as a volume placed as the input `g` is: its
+// point scalars' first component, copied (converted as volumeFromImage converts). Throws util::Error
+// when it has no point scalars or other dimensions than the input.
+TESSERAVTK_EXPORT std::shared_ptr<volume::Volume> maskFromImage(vtkImageData* mask, const volume::Geometry& g);
+
 // Colour (RGB or grey), scalar opacity and gradient opacity of a component (0 unless independent). Functions whose nodes are
 // all linear (midpoint 0.5, sharpness 0, RGB space, linear scale) are copied node by node; others are
 // resampled at kSamplesPerSegment points per segment with VTK's own evaluation. Clamping off becomes

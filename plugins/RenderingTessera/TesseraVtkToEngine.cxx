@@ -19,6 +19,7 @@
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkVolumeMapper.h"
@@ -256,6 +257,19 @@ ComponentVolumes componentsFromImage(vtkImageData* image, vtkDataArray* scalars,
   out.colour.mode = nc == 2 ? render::ComponentMode::MappedColour : render::ComponentMode::DirectRgb;
   for (int c = 0; c + 1 < nc; ++c) out.colour.volumes.push_back(componentVolume(scalars, c, g));
   return out;
+}
+
+std::shared_ptr<volume::Volume> maskFromImage(vtkImageData* mask, const volume::Geometry& g) {
+  if (!mask) fail("mask", "no mask image");
+  vtkDataArray* scalars = mask->GetPointData() ? mask->GetPointData()->GetScalars() : nullptr;
+  if (!scalars) fail("mask", "the mask image has no point scalars");
+  int dims[3];
+  mask->GetDimensions(dims);
+  if (glm::ivec3(dims[0], dims[1], dims[2]) != g.dims)
+    fail("mask", "the mask is " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" + std::to_string(dims[2]) +
+                     ", the input " + std::to_string(g.dims.x) + "x" + std::to_string(g.dims.y) + "x" +
+                     std::to_string(g.dims.z) + " (a mask has the input's dimensions)");
+  return componentVolume(scalars, 0, g);
 }
 
 transfer::TransferFunction transferFunctionFrom(vtkVolumeProperty* p, int c) {

@@ -22,6 +22,7 @@
 #include "vtkContourValues.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkPointData.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkPlane.h"
@@ -75,17 +76,25 @@ struct vtkTesseraVolumeMapper::Internals {
   render::Raycaster engine;
   std::shared_ptr<const volume::Volume> volume;
   std::shared_ptr<const render::PreparedVolume> prepared;  // SetPreparedVolume, until the next data change
-  vtkImageData* builtInput = nullptr;
-  vtkDataArray* builtScalars = nullptr;
-  vtkMTimeType builtTime = 0;
-  bool builtIndependent = true;  // the property's IndependentComponents the components were read with
-  vtkMTimeType propertyTime = 0;
+  // What the engine's volume was built from: a Render whose key differs rebricks.
+  struct BuildKey {
+    vtkImageData* input = nullptr;
+    vtkDataArray* scalars = nullptr;
+    vtkMTimeType time = 0;     // of the input and its scalars
+    bool independent = true;   // the property's IndependentComponents (several components only)
+    vtkImageData* mask = nullptr;  // the binary mask (SetMaskInput with SetMaskTypeToBinary)
+    vtkMTimeType maskTime = 0;
+    bool operator==(const BuildKey& o) const {
+      return input == o.input && scalars == o.scalars && time == o.time && independent == o.independent &&
+             mask == o.mask && maskTime == o.maskTime;
+    }
+  };
+  BuildKey built;
   // The data whose build last failed or was cancelled: not retried until it changes again.
-  vtkImageData* failedInput = nullptr;
-  vtkDataArray* failedScalars = nullptr;
-  vtkMTimeType failedTime = 0;
-  bool failedIndependent = true;
+  BuildKey failed;
   std::string failedReason;
+  vtkSmartPointer<vtkImageData> mask;  // SetMaskInput
+  vtkMTimeType propertyTime = 0;
   vtkVolumeProperty* classifiedProperty = nullptr;
   std::vector<transfer::TransferFunction> tfs;  // per component (independent components), else one
   std::vector<double> weights;                  // independent components' weights
@@ -232,9 +241,11 @@ int vtkTesseraVolumeMapper::IsRenderSupported(vtkRenderWindow*, vtkVolumePropert
 }
 
 void vtkTesseraVolumeMapper::SetMaskInput(vtkImageData* mask) {
-  if (!mask) return;
-  vtkErrorMacro(<< "masks (SetMaskInput) are not supported by vtkTesseraVolumeMapper; the volume renders unmasked");
+  if (this->Impl->mask == mask) return;
+  this->Impl->mask = mask;
+  this->Modified();
 }
+vtkImageData* vtkTesseraVolumeMapper::GetMaskInput() { return this->Impl->mask; }
 
 void vtkTesseraVolumeMapper::GetColorImage(vtkImageData* out) {
   if (!out) return;
@@ -297,11 +308,20 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
   vtkVolumeProperty* property = vol->GetProperty();
   const bool independent = !property || property->GetIndependentComponents() != 0;
   const bool multiComponent = scalars && scalars->GetNumberOfComponents() > 1;
+  // A label-map mask is not rendered (once, an error); the volume renders unmasked.
+  if (I.mask && this->MaskType == LabelMapMaskType) {
+    const std::string why = "label-map masks (SetMaskTypeToLabelMap, the default mask type) are not rendered; the "
+                            "volume renders unmasked (SetMaskTypeToBinary renders the mask as a binary one)";
+    I.lastError = why;
+    if (I.firstTime(why)) vtkErrorMacro(<< why);
+  }
+  vtkImageData* binaryMask = this->MaskType == BinaryMaskType ? I.mask.Get() : nullptr;
+  vtkDataArray* maskScalars = binaryMask && binaryMask->GetPointData() ? binaryMask->GetPointData()->GetScalars() : nullptr;
+  const Internals::BuildKey build{input, scalars, dataTime, multiComponent ? independent : true, binaryMask,
+                                  binaryMask ? std::max(binaryMask->GetMTime(), maskScalars ? maskScalars->GetMTime() : 0) : 0};
   bool rebuilt = false;
-  const bool changed = !I.volume || input != I.builtInput || scalars != I.builtScalars || dataTime != I.builtTime ||
-                       (multiComponent && independent != I.builtIndependent);
-  const bool failedBefore = input == I.failedInput && scalars == I.failedScalars && dataTime == I.failedTime &&
-                            (!multiComponent || independent == I.failedIndependent);
+  const bool changed = !I.volume || !(build == I.built);
+  const bool failedBefore = build == I.failed;
   if (changed && failedBefore) {
     if (!I.volume) return failed(I.failedReason);
     I.lastError = I.failedReason;
@@ -310,6 +330,7 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
       const double convertStart = nowMs();
       plugin::ComponentVolumes components = plugin::componentsFromImage(input, scalars, cellScalars, independent);
       std::shared_ptr<volume::Volume> v = std::move(components.opacity);
+      if (binaryMask) components.colour.mask = plugin::maskFromImage(binaryMask, v->geometry());
       this->LastConversionMs = nowMs() - convertStart;
       const auto prepared = std::move(I.prepared);
       const bool adopt = !components.colour.active() && prepared && prepared->brickSize == I.options.brickSize && prepared->holds(*v);
@@ -328,10 +349,7 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
         this->LastBrickingMs = I.engine.lastBrickingMs();
       }
       I.volume = std::move(v);
-      I.builtInput = input;
-      I.builtScalars = scalars;
-      I.builtTime = dataTime;
-      I.builtIndependent = independent;
+      I.built = build;
       I.independentComponents =
           components.colour.mode == render::ComponentMode::Independent ? int(components.colour.volumes.size()) + 1 : 0;
       I.haveTf = false;
@@ -340,10 +358,7 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
       rebuilt = true;
     } catch (const util::Error& e) {
       this->InvokeEvent(vtkCommand::EndEvent, nullptr);
-      I.failedInput = input;
-      I.failedScalars = scalars;
-      I.failedTime = dataTime;
-      I.failedIndependent = independent;
+      I.failed = build;
       I.failedReason = e.what();
       // A cancelled or failed build keeps the previous volume (if any) on screen.
       if (!I.volume) return failed(e.what());

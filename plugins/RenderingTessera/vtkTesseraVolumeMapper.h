@@ -191,10 +191,20 @@ public:
   void GetColorImage(vtkImageData* image);
   void GetDepthImage(vtkImageData* image);
   /**
-   * Masks (vtkGPUVolumeRayCastMapper::SetMaskInput, binary and label maps) are not supported: setting
-   * one is an error, given once, and the volume renders unmasked.
+   * Masks, as vtkGPUVolumeRayCastMapper takes them: SetMaskInput with an image of the input's
+   * dimensions (its point scalars, first component, any type; its own origin and spacing are not used,
+   * as the GPU mapper stretches the mask over the input). With SetMaskTypeToBinary a sample is taken
+   * only where the mask's voxel nearest to it is > 0, in every blend mode. Label maps
+   * (SetMaskTypeToLabelMap, the GPU mapper's default type): see LabelMapMaskType. A mask edit
+   * (Modified) rebricks it; SetMaskInput(nullptr) removes it.
    */
   void SetMaskInput(vtkImageData* mask);
+  vtkImageData* GetMaskInput();
+  enum { BinaryMaskType = 0, LabelMapMaskType = 1 };
+  vtkSetClampMacro(MaskType, int, BinaryMaskType, LabelMapMaskType);
+  vtkGetMacro(MaskType, int);
+  void SetMaskTypeToBinary() { this->SetMaskType(BinaryMaskType); }
+  void SetMaskTypeToLabelMap() { this->SetMaskType(LabelMapMaskType); }
   ///@}
 
   ///@{
@@ -283,6 +293,7 @@ protected:
   bool UseJittering = false;
   int AverageIntensityMode = AVERAGE_OPACITY_WEIGHTED;
   bool RenderToImage = false;
+  int MaskType = LabelMapMaskType;  // as vtkGPUVolumeRayCastMapper
   bool AbortBuild = false;
   int BrickBuildCount = 0;
   int AdoptedVolumeCount = 0;

@@ -5,7 +5,7 @@ import sys
 
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
 import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
-from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
+from vtkmodules.vtkCommonCore import VTK_UNSIGNED_CHAR, vtkUnsignedCharArray
 from vtkmodules.vtkImagingSources import vtkImageEllipsoidSource
 from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderWindow, vtkRenderer, vtkVolume,
                                          vtkVolumeProperty)
@@ -114,9 +114,24 @@ print(f"headlight: red / green {white_red / max(white_green, 1):.2f}; red scene 
       f"error '{mapper.GetLastError()}'")
 ok = ok and red / max(green, 1) > 1.3 * white_red / max(white_green, 1) and mapper.GetLastError() == ""
 
+# A binary mask from Python (as vtkGPUVolumeRayCastMapper takes it): the half y < 32 inside draws,
+# the other half not.
+mask = vtkImageData()
+mask.SetDimensions(64, 64, 64)
+mask.AllocateScalars(VTK_UNSIGNED_CHAR, 1)
+inside = mask.GetPointData().GetScalars()
+for i in range(64 * 64 * 64):
+    inside.SetValue(i, 255 if (i // 64) % 64 < 32 else 0)  # y: the view-up axis, across the picture
+before_red, _ = red_and_green()
+mapper.SetMaskTypeToBinary()
+mapper.SetMaskInput(mask)
+masked_red, _ = red_and_green()
+mapper.SetMaskInput(None)
+print(f"binary mask: red sum {before_red} unmasked, {masked_red} masked, error '{mapper.GetLastError()}'")
+ok = ok and 0 < masked_red < 0.7 * before_red and mapper.GetLastError() == ""
+
 # Four dependent components from Python (RGBA, IndependentComponentsOff): the colour comes from the data -
 # a pure-green RGB with the ellipsoid as opacity draws green, not the colour function's warm tone.
-from vtkmodules.vtkCommonCore import VTK_UNSIGNED_CHAR
 renderer.RemoveAllLights()
 rgba = vtkImageData()
 rgba.SetDimensions(64, 64, 64)

@@ -161,9 +161,16 @@ struct Frame {
   std::vector<transfer::TransferFunction> tfs;  // independent components: each one's function,
   std::vector<double> weights, unshadedOf;      // weight and unlit threshold
 
-  // Whether the crop keeps index-space point p (cropping by regions; the sub-volume is the box).
+  const volume::Volume* mask = nullptr;  // Components::mask
+
+  // Whether sample point p (index space) is taken: the crop keeps it (cropping by regions; the
+  // sub-volume is the box) and the mask's nearest voxel is inside (> 0; NaN is not).
   bool kept(const dvec3& p) const {
-    return !render::cropByRegions(view->crop) || render::cropKeeps(view->crop.regions, p, view->crop.min, view->crop.max);
+    if (render::cropByRegions(view->crop) && !render::cropKeeps(view->crop.regions, p, view->crop.min, view->crop.max))
+      return false;
+    if (!mask) return true;
+    const ivec3 v = nearestVoxel(p, mask->dims());
+    return mask->value(v.x, v.y, v.z) > 0.0;
   }
 };
 
@@ -520,6 +527,7 @@ render::Image renderReference(const volume::Volume& volume, const render::Compon
 
   colour.validate(volume);
   f.componentMode = colour.mode;
+  f.mask = colour.mask.get();
   if (colour.mode == render::ComponentMode::Independent) {
     if (appearance.blend != render::BlendMode::Composite)
       throw util::Error("<reference>", "blend", "independent components are rendered in composite blend only");

@@ -4,6 +4,7 @@
 // really taken from the components, and the errors for components that do not fit.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -186,6 +187,64 @@ TEST(DependentComponents, ABrickSizeChangeRebricksThem) {
   o.brickSize = 16;
   r.setOptions(o);
   testing::expectIdentical(r.render(c.appearance, c.view), eight, "16-voxel bricks");
+}
+
+// ---- Masks
+
+// A mask of the case's dims whose voxel (i, j, k) holds inside(i, j, k) (any voxel type).
+template <typename F>
+std::shared_ptr<volume::Volume> maskOf(volume::VoxelType type, F inside) {
+  volume::Geometry g;
+  g.dims = kDims;
+  auto m = std::make_shared<volume::Volume>(type, g);
+  for (int k = 0; k < kDims.z; ++k)
+    for (int j = 0; j < kDims.y; ++j)
+      for (int i = 0; i < kDims.x; ++i) m->setValue(i, j, k, inside(i, j, k));
+  m->updateRange();
+  return m;
+}
+
+TEST(Mask, EngineMatchesTheReferenceInEveryBlendMode) {
+  for (volume::VoxelType maskType : {volume::VoxelType::UInt8, volume::VoxelType::Float32}) {
+    // Inside: x < 14 and not on a slanted band; float masks mark some outside voxels NaN or negative.
+    const auto mask = maskOf(maskType, [&](int i, int j, int k) {
+      if (i >= 14 || (j + k) % 9 == 0) return maskType == volume::VoxelType::Float32 && i % 2 ? std::nan("") : 0.0;
+      return maskType == volume::VoxelType::Float32 && j % 3 == 0 ? 0.25 : 200.0;
+    });
+    Components components;
+    components.mask = mask;
+    for (int b = 0; b <= int(BlendMode::Isosurface); ++b) {
+      testing::EngineCase c = shell(volume::VoxelType::UInt8);
+      c.appearance.blend = BlendMode(b);
+      if (c.appearance.blend == BlendMode::Isosurface) c.appearance.isoValues = {0.3 * 255, 0.6 * 255};
+      if (c.appearance.blend == BlendMode::Minimum) c.tf.opacity = {{0.0, 0.8}, {255.0, 0.2}};
+      const std::string what = std::string(volume::voxelTypeName(maskType)) + " mask, blend " + std::to_string(b);
+      const Image fast = renderWith(c, components, testing::checkOptions(true));
+      testing::expectIdentical(fast, renderWith(c, components, testing::checkOptions(false)), what + ": accelerations off");
+      const Image ref = reference::renderReference(*c.volume, components, c.tf, c.appearance, c.view);
+      EXPECT_LT(reference::rmse(fast, ref), 2e-3) << what;
+      EXPECT_LT(reference::maxAbs(fast, ref), 0.05) << what;
+      const Image unmasked = testing::renderEngine(c, testing::checkOptions(true));
+      EXPECT_GT(reference::rmse(fast, unmasked), 0.005) << what << ": the mask changes the picture";
+      EXPECT_GT(testing::totalAlpha(fast), 5.0) << what;
+    }
+  }
+}
+
+TEST(Mask, AllInsideChangesNothingAndAllOutsideDrawsNothing) {
+  testing::EngineCase c = shell(volume::VoxelType::UInt8);
+  Components inside;
+  inside.mask = maskOf(volume::VoxelType::UInt16, [](int, int, int) { return 1.0; });
+  // The unmasked frame runs the packet kernels where the CPU has them: the same bits.
+  testing::expectIdentical(renderWith(c, inside, testing::checkOptions(true)),
+                           testing::renderEngine(c, testing::checkOptions(true)), "mask everywhere inside");
+  Components outside;
+  outside.mask = maskOf(volume::VoxelType::Int16, [](int, int, int) { return -3.0; });
+  EXPECT_EQ(testing::totalAlpha(renderWith(c, outside, testing::checkOptions(true))), 0.0);
+  Components wrongDims;
+  wrongDims.mask = testing::fixture("ramp", kDims + 1, volume::VoxelType::UInt8);
+  render::Raycaster r(testing::checkOptions(true));
+  EXPECT_THROW(r.setVolume(c.volume, wrongDims), util::Error);
 }
 
 // ---- Independent components
