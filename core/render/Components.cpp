@@ -25,6 +25,8 @@ void Components::validate(const volume::Volume& opacity) const {
         fail("independent components are 2 to 4, got " + std::to_string(volumes.size() + 1));
       break;
   }
+  if (mask && maskKind == MaskKind::Labels && mode != ComponentMode::Single)
+    fail("a label-map mask needs a single component (as vtkGPUVolumeRayCastMapper renders it)");
   if (mask) {
     if (mask->voxelCount() == 0 || mask->byteSize() != mask->voxelCount() * volume::voxelSize(mask->type()))
       fail("the mask holds no voxels");

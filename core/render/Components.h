@@ -34,10 +34,15 @@ enum class ComponentMode { Single, MappedColour, DirectRgb, Independent };
 struct Components {
   ComponentMode mode = ComponentMode::Single;
   std::vector<std::shared_ptr<const volume::Volume>> volumes;
-  // A binary mask (vtkGPUVolumeRayCastMapper's SetMaskTypeToBinary), of the volume's dims, any voxel
-  // type: a sample is taken only where the mask's voxel nearest to it is > 0, in every blend mode
-  // (RenderContract.h, "mask"). Null: no mask.
+  // A mask of the volume's dims, any voxel type (RenderContract.h, "masks"); null: none.
+  //   Binary  vtkGPUVolumeRayCastMapper's SetMaskTypeToBinary: a sample is taken only where the
+  //           mask's voxel nearest to it is > 0, in every blend mode.
+  //   Labels  its SetMaskTypeToLabelMap: the nearest voxel's value is the sample's label (truncated,
+  //           clamped to [0, 65535]); in composite blend, a label with functions of its own
+  //           (Raycaster::setLabelTransferFunctions) blends them with the volume's; one component only.
+  enum class MaskKind { Binary, Labels };
   std::shared_ptr<const volume::Volume> mask;
+  MaskKind maskKind = MaskKind::Binary;
 
   bool active() const { return mode != ComponentMode::Single || mask != nullptr; }
   bool dependentColour() const { return mode == ComponentMode::MappedColour || mode == ComponentMode::DirectRgb; }

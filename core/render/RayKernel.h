@@ -240,10 +240,9 @@ struct Classified {
   float rgb[3];
   float a;
 };
-inline Classified classify(const KernelParams& P, float s, bool rawOpacity) {
-  const transfer::TransferTable& T = *P.table;
-  const float x = P.bins.position(s);
-  const int i = int(x), i1 = std::min(i + 1, P.bins.count - 1);
+inline Classified classifyIn(const transfer::TransferTable& T, const volume::ValueBins& bins, float s, bool rawOpacity) {
+  const float x = bins.position(s);
+  const int i = int(x), i1 = std::min(i + 1, bins.count - 1);
   const float f = x - float(i);
   const transfer::TableEntry &e0 = T.entries()[i], &e1 = T.entries()[i1];
   Classified c;
@@ -253,6 +252,7 @@ inline Classified classify(const KernelParams& P, float s, bool rawOpacity) {
   c.rgb[2] = lerp(e0.b, e1.b, f);
   return c;
 }
+inline Classified classify(const KernelParams& P, float s, bool rawOpacity) { return classifyIn(*P.table, P.bins, s, rawOpacity); }
 
 // Colour from components (RenderContract.h): the colour components' corners of the loaded cell
 // (the same addresses in their bricks) reconstructed with the scalar's weights, then the colour
@@ -359,14 +359,18 @@ inline void shadeStage(const KernelParams& P, const RayLight& ray, const glm::ve
   }
   shadeColor(c.rgb, diffuse, specular);
 }
+// The table's gradient opacity at world gradient magnitude gm (1 when it has none).
+inline float gradientOpacityOf(const transfer::TransferTable& T, float gm) {
+  if (!T.usesGradientOpacity()) return 1.0f;
+  const float gx = std::min(gm * T.gradientOpacityScale(), float(T.gradientOpacitySize() - 1));
+  return tableLookup(T.gradientOpacity(), T.gradientOpacitySize(), gx);
+}
 template <typename Position>
 inline bool gradientStage(const KernelParams& P, const RayLight& ray, const glm::vec3& gw, Classified& c,
                           Position position) {
   const float g2 = gw.x * gw.x + gw.y * gw.y + gw.z * gw.z;
   if (P.gradientOpacity) {
-    const float gm = std::sqrt(g2);
-    const float gx = std::min(gm * P.table->gradientOpacityScale(), float(P.table->gradientOpacitySize() - 1));
-    c.a *= tableLookup(P.table->gradientOpacity(), P.table->gradientOpacitySize(), gx);
+    c.a *= gradientOpacityOf(*P.table, std::sqrt(g2));
     c.a = correctOpacity(c.a, P.stepOverUnit);
     if (!(c.a > 0.0f)) return false;
   }
@@ -387,6 +391,39 @@ inline bool composite(const KernelParams& P, RayState& r, std::int64_t n, const 
   if (r.depth == std::numeric_limits<float>::infinity()) r.depth = depthOf(P, r, n);
   return r.rgba[3] >= P.terminationThreshold;
 }
+// A label map's sample (RenderContract.h, "masks"): its label from the nearest voxel; a label with a
+// table of its own blends it with the volume's (raw opacities times gradient opacities, corrected after
+// the blend), then shades; any other sample is classified as without a mask. False: transparent.
+template <bool Gradient, typename SampleGradient, typename Position>
+inline bool labelledSample(const KernelParams& P, const RayLight& light, float s, SampleGradient sampleGradient,
+                           std::size_t cellAddress, const std::array<std::ptrdiff_t, 8>& off, const glm::vec3& f,
+                           Position position, Classified& c) {
+  const int label = P.labelData[cellAddress + off[nearestCorner(f)]];
+  const transfer::TransferTable* own = label > 0 && label < P.labelCount ? P.labelTables[label] : nullptr;
+  if (!own) {
+    c = classify(P, s, Gradient && P.gradientOpacity);
+    if (!(c.a > 0.0f)) return false;
+    if constexpr (Gradient) return gradientStage(P, light, sampleGradient(), c, position);
+    return true;
+  }
+  const Classified a = classify(P, s, true), b = classifyIn(*own, P.bins, s, true);
+  float ga = 1.0f, gb = 1.0f, g2 = 0.0f;
+  glm::vec3 gw(0.0f);
+  if constexpr (Gradient) {
+    gw = sampleGradient();
+    g2 = gw.x * gw.x + gw.y * gw.y + gw.z * gw.z;
+    const float gm = std::sqrt(g2);
+    ga = gradientOpacityOf(*P.table, gm);
+    gb = gradientOpacityOf(*own, gm);
+  }
+  const float w = P.labelBlend, u = 1.0f - w;
+  c.a = correctOpacity(u * (a.a * ga) + w * (b.a * gb), P.stepOverUnit);
+  if (!(c.a > 0.0f)) return false;
+  for (int k = 0; k < 3; ++k) c.rgb[k] = u * a.rgb[k] + w * b.rgb[k];
+  if constexpr (Gradient) shadeStage(P, light, gw, g2, c, position);
+  return true;
+}
+
 // Composites a sample given as premultiplied colour and opacity (independent components).
 inline bool compositePremultiplied(const KernelParams& P, RayState& r, std::int64_t n, const float c[4]) {
   const float t = 1.0f - r.rgba[3];
@@ -519,8 +556,10 @@ void marchBrick(const KernelParams& P, WorkerState& W, const BrickVisit& visit, 
   // Transparent bricks are only visited with skipping off; fully visible ones need no tests at all.
   // Composite and additive skip what is transparent: a zero-opacity sample adds nothing to either.
   constexpr bool skipsTransparent = Mode == BlendMode::Composite || Mode == BlendMode::Additive;
-  // (Independent components: the octree leaves are component 0's, so only whole bricks are skipped.)
-  const bool nodeSkipping = skipsTransparent && P.brickSkipping && P.independentCount == 0 && P.brickClass[b] == kBrickMixed;
+  // (Independent components and label maps: the octree leaves are one function's, so only whole bricks
+  // are skipped.)
+  const bool nodeSkipping = skipsTransparent && P.brickSkipping && P.independentCount == 0 && !P.labelData &&
+                            P.brickClass[b] == kBrickMixed;
   const bool cellTests = skipsTransparent && P.cellCache && P.brickClass[b] != kBrickVisible;
   const bool cellOrNodeTests = nodeSkipping || cellTests;
   const std::uint8_t* leafClass = P.leafClass + b * std::size_t(P.leafSide * P.leafSide * P.leafSide);
@@ -680,6 +719,15 @@ void marchBrick(const KernelParams& P, WorkerState& W, const BrickVisit& visit, 
             }
           });
           if (ended) {
+            terminated = true;
+            ++W.counters.raysTerminatedEarly;
+            break;
+          }
+        } else if (P.labelData) {
+          Classified c;
+          if (!labelledSample<Gradient>(P, light, s, sampleGradient, cellAddress, *off, f, position, c)) continue;
+          if constexpr (Gradient) ++W.counters.samplesShaded;
+          if (kernel::composite(P, r, n, c)) {
             terminated = true;
             ++W.counters.raysTerminatedEarly;
             break;

@@ -73,7 +73,11 @@ struct Raycaster::Impl {
   transfer::TransferFunction tf;
   Components components;  // the volume's other components (Components.h)
   std::vector<std::shared_ptr<const volume::BrickedVolume>> componentBricks;  // bricked like `bricked`
-  std::shared_ptr<const volume::BrickedVolume> maskBricks;  // the mask as 0 / 1 bytes, bricked like `bricked`
+  std::shared_ptr<const volume::BrickedVolume> maskBricks;  // binary: 0 / 1 bytes; labels: uint16; bricked like `bricked`
+  std::map<int, transfer::TransferFunction> labelTfs;      // a label map's functions (setLabelTransferFunctions)
+  double labelBlend = 1.0;
+  std::vector<std::unique_ptr<Classification>> labelClasses;  // of labelTfs, in order
+  std::vector<const transfer::TransferTable*> labelTables;    // indexed by label, null where it has none
   std::unique_ptr<transfer::TransferTable> colourTable;             // MappedColour: tf over component 0's bins
   std::vector<transfer::TransferFunction> componentTfs;  // independent components 1, 2, ... (setTransferFunctions)
   std::vector<double> weights;                           // of components 0, 1, ... (setTransferFunctions)
@@ -152,15 +156,23 @@ struct Raycaster::Impl {
       built.push_back(std::make_shared<const volume::BrickedVolume>(*c.volumes[i], options.brickSize, *pool, share(i + 1)));
     std::shared_ptr<const volume::BrickedVolume> maskBuilt;
     if (c.mask) {
-      volume::Volume inside(volume::VoxelType::UInt8, c.mask->geometry(), volume::Volume::Uninitialized{});
+      const bool labels = c.maskKind == Components::MaskKind::Labels;
+      volume::Volume m(labels ? volume::VoxelType::UInt16 : volume::VoxelType::UInt8, c.mask->geometry(),
+                       volume::Volume::Uninitialized{});
       volume::dispatchVoxelType(c.mask->type(), [&](auto tag) {
         using M = decltype(tag);
-        const M* m = c.mask->data<M>();
-        std::uint8_t* out = inside.data<std::uint8_t>();
-        for (std::size_t i = 0; i < inside.voxelCount(); ++i) out[i] = m[i] > M(0) ? 1 : 0;  // NaN: outside
+        const M* in = c.mask->data<M>();
+        if (labels) {  // truncated, clamped to [0, 65535]; NaN: 0
+          std::uint16_t* out = m.data<std::uint16_t>();
+          for (std::size_t i = 0; i < m.voxelCount(); ++i)
+            out[i] = in[i] >= M(1) ? std::uint16_t(std::min(double(in[i]), 65535.0)) : std::uint16_t(0);
+        } else {  // inside: > 0; NaN: outside
+          std::uint8_t* out = m.data<std::uint8_t>();
+          for (std::size_t i = 0; i < m.voxelCount(); ++i) out[i] = in[i] > M(0) ? 1 : 0;
+        }
       });
-      inside.updateRange();
-      maskBuilt = std::make_shared<const volume::BrickedVolume>(inside, options.brickSize, *pool, share(parts - 1));
+      m.updateRange();
+      maskBuilt = std::make_shared<const volume::BrickedVolume>(m, options.brickSize, *pool, share(parts - 1));
     }
     commit(v, std::move(b), t.ms());
     components = c;
@@ -184,6 +196,7 @@ struct Raycaster::Impl {
   }
 
   double weight(std::size_t component) const { return component < weights.size() ? weights[component] : 1.0; }
+  bool labelMap() const { return maskBricks && components.maskKind == Components::MaskKind::Labels; }
 
   void classify() {
     if (components.mode == ComponentMode::MappedColour)
@@ -191,6 +204,20 @@ struct Raycaster::Impl {
     classes = std::make_unique<Classification>(*bricked, tf);
     componentClasses.clear();
     combinedBrickClass.clear();
+    labelClasses.clear();
+    labelTables.clear();
+    if (labelMap() && labelBlend > 0.0) {
+      // A brick is skipped only when the volume's function and every label's are transparent there.
+      combinedBrickClass = classes->brickClasses();
+      for (const auto& [label, ltf] : labelTfs) {
+        labelClasses.push_back(std::make_unique<Classification>(*bricked, ltf));
+        if (labelTables.size() <= std::size_t(label)) labelTables.resize(std::size_t(label) + 1, nullptr);
+        labelTables[std::size_t(label)] = &labelClasses.back()->table();
+        const std::vector<std::uint8_t>& c = labelClasses.back()->brickClasses();
+        for (std::size_t b = 0; b < c.size(); ++b)
+          if (c[b] != kBrickTransparent || combinedBrickClass[b] != kBrickTransparent) combinedBrickClass[b] = kBrickMixed;
+      }
+    }
     if (components.mode == ComponentMode::Independent) {
       // A brick is skipped only when every component that counts is transparent there.
       combinedBrickClass.assign(classes->brickClasses().size(), kBrickTransparent);
@@ -277,6 +304,20 @@ void Raycaster::setTransferFunctions(const std::vector<transfer::TransferFunctio
   if (impl_->bricked) impl_->classify();
 }
 
+void Raycaster::setLabelTransferFunctions(const std::map<int, transfer::TransferFunction>& labels, double blendFactor) {
+  if (!(blendFactor >= 0.0 && blendFactor <= 1.0))
+    throw util::Error("<engine>", "label blend factor", "must lie in [0, 1], got " + std::to_string(blendFactor));
+  for (const auto& [label, tf] : labels) {
+    if (label < 1 || label > 65535)
+      throw util::Error("<engine>", "label transfer functions", "labels lie in [1, 65535], got " + std::to_string(label));
+    tf.validate();
+  }
+  impl_->labelTfs = labels;
+  impl_->labelBlend = blendFactor;
+  impl_->classes.reset();
+  if (impl_->bricked) impl_->classify();
+}
+
 const FrameStats& Raycaster::lastStats() const { return impl_->stats; }
 double Raycaster::lastBrickingMs() const { return impl_->brickingMs; }
 double Raycaster::lastClassificationMs() const { return impl_->classificationMs; }
@@ -298,6 +339,7 @@ MemoryStats Raycaster::memory() const {
     m.octreeBytes = I.bricked->octree().byteSize() + (I.classes ? I.classes->byteSize() : 0) +
                     2 * I.bricked->brickMin().size() * sizeof(float);
     for (const auto& c : I.componentClasses) m.octreeBytes += c->byteSize();
+    for (const auto& c : I.labelClasses) m.octreeBytes += c->byteSize();
   }
   m.cellCacheBytes = I.cells.byteSize();
   for (const auto& w : I.workers) m.gradientCacheBytes += w.gradients.byteSize() + w.grid.byteSize();
@@ -341,6 +383,10 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   if (independent && !composite)
     throw util::Error("<engine>", "blend", "independent components are rendered in composite blend only");
   bool allTransparent = composite && table->fullyTransparent();
+  // A label map in composite blend: labels with functions of their own (labelTables).
+  const bool labels = composite && labelMap() && !labelClasses.empty();
+  if (labels)
+    for (const auto& c : labelClasses) allTransparent = allTransparent && c->table().fullyTransparent();
   if (independent) {  // nothing to draw when no component that counts can draw anything
     allTransparent = true;
     for (std::size_t i = 0; i <= componentClasses.size(); ++i) {
@@ -393,7 +439,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   const bool additive = ap.blend == BlendMode::Additive;
   // Independent components skip whole bricks only (the cell cache and the octree leaves are one
   // component's).
-  P.cellCache = options.cellCache && (composite || additive) && !independent;
+  P.cellCache = options.cellCache && (composite || additive) && !independent && !labels;
   P.gradientCache = options.gradientCache;
   P.brickSkipping = options.brickSkipping && ap.blend != BlendMode::Average && ap.blend != BlendMode::OpacityWeightedAverage;
   P.blend = ap.blend;
@@ -406,9 +452,16 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   P.cropRegions = cropByRegions(view.crop);
   // An isosurface brick skip hands the brick's minimum on as the ray's last scalar, which is only
   // right when the brick's samples are taken; cropped away by regions, they are not.
-  // So is a mask's (its samples are not taken either).
-  if (isosurface && (P.cropRegions || maskBricks)) P.brickSkipping = false;
-  P.maskData = maskBricks ? maskBricks->data<std::uint8_t>() : nullptr;
+  // So is a binary mask's (its samples are not taken either).
+  P.maskData = maskBricks && !labelMap() ? maskBricks->data<std::uint8_t>() : nullptr;
+  if (isosurface && (P.cropRegions || P.maskData)) P.brickSkipping = false;
+  if (labels) {
+    P.labelData = maskBricks->data<std::uint16_t>();
+    P.labelTables = labelTables.data();
+    P.labelCount = int(labelTables.size());
+    P.labelBlend = float(labelBlend);
+    for (const auto& c : labelClasses) P.anyGradientOpacity = P.anyGradientOpacity || c->table().usesGradientOpacity();
+  }
   P.cropFlags = view.crop.regions;
   for (int a = 0; a < 3; ++a) {
     P.cropMin[a] = toFloatRange(view.crop.min[a]);
@@ -427,7 +480,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
     P.colourTable = colourTable.get();
     P.colourBins = componentBricks[0]->bins();
   }
-  P.brickClass = independent ? combinedBrickClass.data() : brickClass.data();
+  P.brickClass = independent || labels ? combinedBrickClass.data() : brickClass.data();
   P.brickMin = bricked->brickMin().data();
   P.brickMax = bricked->brickMax().data();
   P.octree = &bricked->octree();
@@ -516,7 +569,8 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
       cullY1 = hi[1] + 1.0;
     }
   }
-  const bool entryPoints = options.entryPoints && composite && anyBox && !allTransparent && !allCulled && !independent;
+  const bool entryPoints =
+      options.entryPoints && composite && anyBox && !allTransparent && !allCulled && !independent && !labels;
   if (entryPoints) {
     entry.compute(*bricked, geo, *table, brickClass, boxLo, boxHi, gen, k, rw, rh, *pool);
     stats.counters.entryNodesProjected = entry.nodesProjected();

@@ -12,6 +12,7 @@
 // Not thread-safe: one thread drives a Raycaster; it uses its own workers inside render().
 #include <atomic>
 #include <functional>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -74,6 +75,9 @@ class Raycaster {
   // without one takes component 0's) and the components' weights (vtkVolumeProperty::SetComponentWeight;
   // finite, >= 0; a component without one weighs 1). setTransferFunction(tf) is setTransferFunctions({tf}, {}).
   void setTransferFunctions(const std::vector<transfer::TransferFunction>& tfs, const std::vector<double>& weights);
+  // A label-map mask's functions (Components.h): per label (1 to 65535) its transfer function, and the
+  // blend factor f in [0, 1] (vtkGPUVolumeRayCastMapper's MaskBlendFactor; 0: labels change nothing).
+  void setLabelTransferFunctions(const std::map<int, transfer::TransferFunction>& labels, double blendFactor);
 
   Image render(const Appearance& appearance, const View& view, const AbortCheck& abort = {});
 

@@ -67,9 +67,14 @@
 //    opacity min(sum a_i^2 / A, 1) (vtkFixedPointVolumeRayCastMapper's combination: weights as given,
 //    not normalised; the GPU mapper leaves the weights out of the opacity's numerator); depth: the first
 //    sample composited. Components of weight 0 are not sampled.
-//  * Mask (Components.h): a sample is taken only where the mask's voxel nearest to it (halves round up,
-//    clamped, as nearest reconstruction picks it) is > 0 - vtkGPUVolumeRayCastMapper's binary mask, in
-//    every blend mode; a sample not taken is as a sample cropped away.
+//  * Masks (Components.h). Binary: a sample is taken only where the mask's voxel nearest to it (halves
+//    round up, clamped, as nearest reconstruction picks it) is > 0 - vtkGPUVolumeRayCastMapper's binary
+//    mask, in every blend mode; a sample not taken is as a sample cropped away. Label map (composite
+//    only): that voxel's value, truncated and clamped to [0, 65535], is the sample's label L; with L > 0
+//    and functions of its own (colour c_L, opacity o_L, gradient opacity G_L; 1 without one) and the
+//    blend factor f, the sample's colour is (1 - f) c(s) + f c_L(s) and its opacity before correction
+//    (1 - f) o(s) G(|g|) + f o_L(s) G_L(|g|), then corrected and shaded as any sample (the GPU mapper
+//    blends after shading and does not correct label opacities); other samples as without a mask.
 //  * A ray takes at most kMaxSamplesPerRay samples (the first ones); a finer sample distance is clamped
 //    to that budget per ray rather than hanging the program.
 #include <glm/glm.hpp>

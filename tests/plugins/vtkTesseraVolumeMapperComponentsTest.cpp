@@ -156,7 +156,7 @@ TEST(vtkTesseraVolumeMapperComponents, IndependentComponentsMatchTheReferenceAnd
     render::Components components;
     components.mode = render::ComponentMode::Independent;
     components.volumes = {parts[1], parts[2]};
-    expectClose(ours, reference::renderReference(*parts[0], components, tfs, weights, s.ap, s.view), what);
+    expectClose(ours, reference::renderReference(*parts[0], components, {tfs, weights}, s.ap, s.view), what);
     EXPECT_STREQ(tessera->GetLastError(), "");
     const render::Image fp = setUp(fixedPointMapper(float(s.ap.sampleDistance)));
     saveForInspection(ours, testName() + "-" + what + "-tessera");

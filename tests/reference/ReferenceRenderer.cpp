@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <string>
 #include <thread>
 #include <vector>
@@ -161,7 +162,20 @@ struct Frame {
   std::vector<transfer::TransferFunction> tfs;  // independent components: each one's function,
   std::vector<double> weights, unshadedOf;      // weight and unlit threshold
 
-  const volume::Volume* mask = nullptr;  // Components::mask
+  const volume::Volume* mask = nullptr;  // a binary Components::mask
+  const volume::Volume* labelMask = nullptr;  // a label map in composite blend, with its functions
+  const std::map<int, transfer::TransferFunction>* labels = nullptr;
+  double labelBlend = 1.0;
+
+  // The label map's function for the sample at p (null: the volume's own).
+  const transfer::TransferFunction* labelFunction(const dvec3& p) const {
+    if (!labelMask) return nullptr;
+    const ivec3 v = nearestVoxel(p, labelMask->dims());
+    const double value = labelMask->value(v.x, v.y, v.z);
+    if (!(value >= 1.0)) return nullptr;
+    const auto it = labels->find(int(std::min(value, 65535.0)));
+    return it == labels->end() ? nullptr : &it->second;
+  }
 
   // Whether sample point p (index space) is taken: the crop keeps it (cropping by regions; the
   // sub-volume is the box) and the mask's nearest voxel is inside (> 0; NaN is not).
@@ -285,8 +299,15 @@ void composite(const Frame& f, const Sampler<T>& sampler, const render::Ray& ray
     }
     double a = f.tf->evalOpacity(s);
     if (f.tf->usesGradientOpacity()) a *= f.tf->evalGradientOpacity(gLength);
+    std::array<double, 3> c = colourAt(f, sampler, p, s);
+    if (const transfer::TransferFunction* own = f.labelFunction(p)) {  // a label's own functions, blended
+      double b = own->evalOpacity(s);
+      if (own->usesGradientOpacity()) b *= own->evalGradientOpacity(gLength);
+      const std::array<double, 3> cl = own->evalColor(s);
+      a = (1.0 - f.labelBlend) * a + f.labelBlend * b;
+      for (int k = 0; k < 3; ++k) c[std::size_t(k)] = (1.0 - f.labelBlend) * c[std::size_t(k)] + f.labelBlend * cl[std::size_t(k)];
+    }
     const double ac = render::correctOpacity(a, f.stepOverUnit);
-    const std::array<double, 3> c = colourAt(f, sampler, p, s);
     double rgb[3] = {c[0], c[1], c[2]};
     if (sh.enabled && gLength >= f.unshaded) shade(f, rgb, g, gLength, ray.origin + t * ray.direction, ray.direction);
     if (ac > 0.0 && px.depth == kInfinity) px.depth = t;
@@ -487,12 +508,16 @@ render::Image renderReference(const volume::Volume& volume, const transfer::Tran
 render::Image renderReference(const volume::Volume& volume, const render::Components& colour,
                               const transfer::TransferFunction& tf, const render::Appearance& appearance,
                               const render::View& view, int threads) {
-  return renderReference(volume, colour, std::vector<transfer::TransferFunction>{tf}, {}, appearance, view, threads);
+  Functions functions;
+  functions.components = {tf};
+  return renderReference(volume, colour, functions, appearance, view, threads);
 }
 
 render::Image renderReference(const volume::Volume& volume, const render::Components& colour,
-                              const std::vector<transfer::TransferFunction>& tfs, const std::vector<double>& weights,
-                              const render::Appearance& appearance, const render::View& view, int threads) {
+                              const Functions& functions, const render::Appearance& appearance,
+                              const render::View& view, int threads) {
+  const std::vector<transfer::TransferFunction>& tfs = functions.components;
+  const std::vector<double>& weights = functions.weights;
   if (tfs.empty()) throw util::Error("<reference>", "transfer functions", "none given");
   const transfer::TransferFunction& tf = tfs[0];
   for (const transfer::TransferFunction& t : tfs) t.validate();
@@ -527,7 +552,15 @@ render::Image renderReference(const volume::Volume& volume, const render::Compon
 
   colour.validate(volume);
   f.componentMode = colour.mode;
-  f.mask = colour.mask.get();
+  const bool labelMap = colour.mask && colour.maskKind == render::Components::MaskKind::Labels;
+  if (!labelMap) f.mask = colour.mask.get();
+  if (labelMap && appearance.blend == render::BlendMode::Composite && functions.labelBlend > 0.0 &&
+      !functions.labels.empty()) {
+    f.labelMask = colour.mask.get();
+    f.labels = &functions.labels;
+    f.labelBlend = functions.labelBlend;
+    for (const auto& l : functions.labels) f.gradients = f.gradients || l.second.usesGradientOpacity();
+  }
   if (colour.mode == render::ComponentMode::Independent) {
     if (appearance.blend != render::BlendMode::Composite)
       throw util::Error("<reference>", "blend", "independent components are rendered in composite blend only");

@@ -31,6 +31,7 @@
 #include "core/transfer/TransferFunction.h"
 #include "core/volume/Volume.h"
 
+#include <map>
 #include <vector>
 
 namespace tessera::reference {
@@ -44,10 +45,17 @@ render::Image renderReference(const volume::Volume& volume, const transfer::Tran
 render::Image renderReference(const volume::Volume& volume, const render::Components& colour,
                               const transfer::TransferFunction& tf, const render::Appearance& appearance,
                               const render::View& view, int threads = 0);
-// Independent components: one function per component (a component without one takes component 0's)
-// and their weights (missing: 1), as Raycaster::setTransferFunctions takes them.
+// The functions of a volume with other components or a label map, as the engine takes them:
+// per component (Raycaster::setTransferFunctions: a component without one takes component 0's, a
+// missing weight is 1) and per label (setLabelTransferFunctions).
+struct Functions {
+  std::vector<transfer::TransferFunction> components;  // at least one
+  std::vector<double> weights;
+  std::map<int, transfer::TransferFunction> labels;
+  double labelBlend = 1.0;
+};
 render::Image renderReference(const volume::Volume& volume, const render::Components& components,
-                              const std::vector<transfer::TransferFunction>& tfs, const std::vector<double>& weights,
-                              const render::Appearance& appearance, const render::View& view, int threads = 0);
+                              const Functions& functions, const render::Appearance& appearance,
+                              const render::View& view, int threads = 0);
 
 }  // namespace tessera::reference

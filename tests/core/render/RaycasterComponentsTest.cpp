@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -247,6 +248,75 @@ TEST(Mask, AllInsideChangesNothingAndAllOutsideDrawsNothing) {
   EXPECT_THROW(r.setVolume(c.volume, wrongDims), util::Error);
 }
 
+// ---- Label maps
+
+Image renderLabelled(const testing::EngineCase& c, const Components& components,
+                     const std::map<int, transfer::TransferFunction>& labels, double blend,
+                     const render::EngineOptions& options) {
+  render::Raycaster r(options);
+  r.setVolume(c.volume, components);
+  r.setTransferFunction(c.tf);
+  r.setLabelTransferFunctions(labels, blend);
+  return r.render(c.appearance, c.view);
+}
+
+TEST(LabelMap, EngineMatchesTheReferenceAndSkipsStayExact) {
+  testing::EngineCase base = shell(volume::VoxelType::UInt8);
+  const double top = 255.0;
+  // Labels by octant-like regions: 0, 1, 2 (no functions of its own), 7; one float mask with
+  // fractional and huge values (truncated, clamped).
+  Components components;
+  components.maskKind = Components::MaskKind::Labels;
+  components.mask = maskOf(volume::VoxelType::Float32, [](int i, int j, int k) {
+    if (i < 10) return 0.0;
+    if (j < 12) return 1.7;
+    if (k < 9) return 2.0;
+    return (i + j) % 5 == 0 ? 1e9 : 7.2;
+  });
+  std::map<int, transfer::TransferFunction> labels;
+  labels[1].color = {{0.0, {0.0, 1.0, 0.0}}, {top, {0.0, 1.0, 0.5}}};
+  labels[1].opacity = {{0.0, 0.0}, {0.1 * top, 0.3}, {top, 0.3}};  // visible where the volume's is not
+  labels[7].color = {{0.0, {1.0, 1.0, 0.0}}, {top, {1.0, 0.0, 0.0}}};
+  labels[7].opacity = {{0.0, 0.0}, {0.5 * top, 0.0}, {0.8 * top, 0.9}, {top, 0.9}};
+  labels[7].gradientOpacity = {{0.0, 0.1}, {0.05 * top, 1.0}};
+  labels[65535] = labels[1];  // the clamped huge values
+  for (double blend : {1.0, 0.4})
+    for (bool shaded : {true, false}) {
+      testing::EngineCase c = base;
+      c.appearance.shading.enabled = shaded;
+      const std::string what = "blend " + std::to_string(blend) + (shaded ? ", shaded" : ", unshaded");
+      const Image fast = renderLabelled(c, components, labels, blend, testing::checkOptions(true));
+      testing::expectIdentical(fast, renderLabelled(c, components, labels, blend, testing::checkOptions(false)),
+                               what + ": accelerations off");
+      render::EngineOptions one = testing::checkOptions(true);
+      one.threads = 1;
+      testing::expectIdentical(fast, renderLabelled(c, components, labels, blend, one), what + ": one thread");
+      reference::Functions functions;
+      functions.components = {c.tf};
+      functions.labels = labels;
+      functions.labelBlend = blend;
+      const Image ref = reference::renderReference(*c.volume, components, functions, c.appearance, c.view);
+      EXPECT_LT(reference::rmse(fast, ref), 2e-3) << what;
+      EXPECT_LT(reference::maxAbs(fast, ref), 0.05) << what;
+      if (std::getenv("TESSERA_PRINT_ERRORS")) std::printf("label map %s: rmse %.3g\n", what.c_str(), reference::rmse(fast, ref));
+      EXPECT_GT(reference::rmse(fast, testing::renderEngine(c, testing::checkOptions(true))), 0.01) << what;
+    }
+  // Blend factor 0, or a blend mode other than composite: the labels change nothing.
+  testing::expectIdentical(renderLabelled(base, components, labels, 0.0, testing::checkOptions(true)),
+                           testing::renderEngine(base, testing::checkOptions(true)), "blend factor 0");
+  testing::EngineCase mip = base;
+  mip.appearance.blend = BlendMode::Maximum;
+  testing::expectIdentical(renderLabelled(mip, components, labels, 1.0, testing::checkOptions(true)),
+                           testing::renderEngine(mip, testing::checkOptions(true)), "maximum");
+  render::Raycaster r(testing::checkOptions(true));
+  EXPECT_THROW(r.setLabelTransferFunctions(labels, 1.5), util::Error);
+  EXPECT_THROW(r.setLabelTransferFunctions({{0, base.tf}}, 1.0), util::Error);
+  Components withColour = components;
+  withColour.mode = ComponentMode::MappedColour;
+  withColour.volumes = {ramp(0, volume::VoxelType::UInt8)};
+  EXPECT_THROW(r.setVolume(base.volume, withColour), util::Error);
+}
+
 // ---- Independent components
 
 Components independentComponents(volume::VoxelType type) {
@@ -296,7 +366,7 @@ TEST(IndependentComponents, EngineMatchesTheReferenceAndEveryPathIsIdentical) {
       one.threads = 1;
       one.isa = render::Isa::Avx512;
       testing::expectIdentical(fast, renderIndependent(c, components, tfs, weights, one), what + ": one thread");
-      const Image ref = reference::renderReference(*c.volume, components, tfs, weights, c.appearance, c.view);
+      const Image ref = reference::renderReference(*c.volume, components, {tfs, weights}, c.appearance, c.view);
       EXPECT_LT(reference::rmse(fast, ref), 2e-3) << what;
       EXPECT_LT(reference::maxAbs(fast, ref), 0.05) << what;
       if (std::getenv("TESSERA_PRINT_ERRORS")) std::printf("independent %s: rmse %.3g\n", what.c_str(), reference::rmse(fast, ref));
