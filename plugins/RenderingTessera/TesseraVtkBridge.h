@@ -10,6 +10,7 @@
 // because it speaks core/'s types, which are no installed API.
 #include <glm/glm.hpp>
 
+#include <map>
 #include <memory>
 
 #include "core/render/Camera.h"
@@ -19,6 +20,7 @@
 #include "core/volume/Volume.h"
 #include "tesseraVTKModule.h"  // export macro: app/ calls these through the module's library
 #include "vtkSmartPointer.h"
+#include "vtkType.h"
 
 class vtkCamera;
 class vtkDataArray;
@@ -67,6 +69,12 @@ TESSERAVTK_EXPORT ComponentVolumes componentsFromImage(vtkImageData* image, vtkD
 // point scalars' first component, copied (converted as volumeFromImage converts). Throws util::Error
 // when it has no point scalars or other dimensions than the input.
 TESSERAVTK_EXPORT std::shared_ptr<volume::Volume> maskFromImage(vtkImageData* mask, const volume::Geometry& g);
+
+// A label map's functions (vtkVolumeProperty::GetLabelMapLabels): per label its colour, scalar opacity
+// and gradient opacity; a label without a colour or opacity function takes component 0's.
+TESSERAVTK_EXPORT std::map<int, transfer::TransferFunction> labelFunctionsFrom(vtkVolumeProperty* property);
+// The latest modification time of those functions (edits in place do not touch the property's).
+TESSERAVTK_EXPORT vtkMTimeType labelFunctionsTime(vtkVolumeProperty* property);
 
 // Colour (RGB or grey), scalar opacity and gradient opacity of a component (0 unless independent). Functions whose nodes are
 // all linear (midpoint 0.5, sharpness 0, RGB space, linear scale) are copied node by node; others are

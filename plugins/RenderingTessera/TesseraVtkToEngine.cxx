@@ -292,6 +292,36 @@ transfer::TransferFunction transferFunctionFrom(vtkVolumeProperty* p, int c) {
   return tf;
 }
 
+std::map<int, transfer::TransferFunction> labelFunctionsFrom(vtkVolumeProperty* p) {
+  std::map<int, transfer::TransferFunction> out;
+  if (!p) return out;
+  const transfer::TransferFunction standard = transferFunctionFrom(p, 0);
+  for (int label : p->GetLabelMapLabels()) {
+    if (label < 1 || label > 65535) continue;  // VTK refuses label 0 itself
+    transfer::TransferFunction tf = standard;
+    tf.gradientOpacity.clear();
+    if (vtkColorTransferFunction* c = p->GetLabelColor(label)) tf.color = colorPoints(c);
+    if (vtkPiecewiseFunction* o = p->GetLabelScalarOpacity(label)) tf.opacity = opacityPoints(o);
+    if (vtkPiecewiseFunction* g = p->GetLabelGradientOpacity(label)) tf.gradientOpacity = opacityPoints(g);
+    if (tf.color.empty()) tf.color = standard.color;
+    if (tf.opacity.empty()) tf.opacity = standard.opacity;
+    tf.validate();
+    out[label] = std::move(tf);
+  }
+  return out;
+}
+
+vtkMTimeType labelFunctionsTime(vtkVolumeProperty* p) {
+  vtkMTimeType t = 0;
+  if (!p) return t;
+  for (int label : p->GetLabelMapLabels()) {
+    if (vtkColorTransferFunction* c = p->GetLabelColor(label)) t = std::max(t, c->GetMTime());
+    if (vtkPiecewiseFunction* o = p->GetLabelScalarOpacity(label)) t = std::max(t, o->GetMTime());
+    if (vtkPiecewiseFunction* g = p->GetLabelGradientOpacity(label)) t = std::max(t, g->GetMTime());
+  }
+  return t;
+}
+
 render::Appearance appearanceFrom(vtkVolumeProperty* p, const BlendSettings& blend, double sampleDistance) {
   render::Appearance ap;
   switch (blend.mode) {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <map>
 #include <vector>
 
 #include "TesseraImageDisplay.h"
@@ -82,11 +83,12 @@ struct vtkTesseraVolumeMapper::Internals {
     vtkDataArray* scalars = nullptr;
     vtkMTimeType time = 0;     // of the input and its scalars
     bool independent = true;   // the property's IndependentComponents (several components only)
-    vtkImageData* mask = nullptr;  // the binary mask (SetMaskInput with SetMaskTypeToBinary)
+    vtkImageData* mask = nullptr;  // SetMaskInput
     vtkMTimeType maskTime = 0;
+    int maskType = 0;
     bool operator==(const BuildKey& o) const {
       return input == o.input && scalars == o.scalars && time == o.time && independent == o.independent &&
-             mask == o.mask && maskTime == o.maskTime;
+             mask == o.mask && maskTime == o.maskTime && (!mask || maskType == o.maskType);
     }
   };
   BuildKey built;
@@ -99,6 +101,9 @@ struct vtkTesseraVolumeMapper::Internals {
   std::vector<transfer::TransferFunction> tfs;  // per component (independent components), else one
   std::vector<double> weights;                  // independent components' weights
   int independentComponents = 0;                // of the volume built (0: one or dependent components)
+  std::map<int, transfer::TransferFunction> labels;  // a label map's functions (setLabelTransferFunctions)
+  float labelBlend = 1.0f;
+  bool haveLabels = false;
   bool haveTf = false;
   render::SubsampleController controller;
   plugin::ImageDisplay display;
@@ -308,17 +313,11 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
   vtkVolumeProperty* property = vol->GetProperty();
   const bool independent = !property || property->GetIndependentComponents() != 0;
   const bool multiComponent = scalars && scalars->GetNumberOfComponents() > 1;
-  // A label-map mask is not rendered (once, an error); the volume renders unmasked.
-  if (I.mask && this->MaskType == LabelMapMaskType) {
-    const std::string why = "label-map masks (SetMaskTypeToLabelMap, the default mask type) are not rendered; the "
-                            "volume renders unmasked (SetMaskTypeToBinary renders the mask as a binary one)";
-    I.lastError = why;
-    if (I.firstTime(why)) vtkErrorMacro(<< why);
-  }
-  vtkImageData* binaryMask = this->MaskType == BinaryMaskType ? I.mask.Get() : nullptr;
-  vtkDataArray* maskScalars = binaryMask && binaryMask->GetPointData() ? binaryMask->GetPointData()->GetScalars() : nullptr;
-  const Internals::BuildKey build{input, scalars, dataTime, multiComponent ? independent : true, binaryMask,
-                                  binaryMask ? std::max(binaryMask->GetMTime(), maskScalars ? maskScalars->GetMTime() : 0) : 0};
+  vtkImageData* mask = I.mask.Get();
+  vtkDataArray* maskScalars = mask && mask->GetPointData() ? mask->GetPointData()->GetScalars() : nullptr;
+  const Internals::BuildKey build{input, scalars, dataTime, multiComponent ? independent : true, mask,
+                                  mask ? std::max(mask->GetMTime(), maskScalars ? maskScalars->GetMTime() : 0) : 0,
+                                  this->MaskType};
   bool rebuilt = false;
   const bool changed = !I.volume || !(build == I.built);
   const bool failedBefore = build == I.failed;
@@ -330,7 +329,11 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
       const double convertStart = nowMs();
       plugin::ComponentVolumes components = plugin::componentsFromImage(input, scalars, cellScalars, independent);
       std::shared_ptr<volume::Volume> v = std::move(components.opacity);
-      if (binaryMask) components.colour.mask = plugin::maskFromImage(binaryMask, v->geometry());
+      if (mask) {
+        components.colour.mask = plugin::maskFromImage(mask, v->geometry());
+        components.colour.maskKind = this->MaskType == LabelMapMaskType ? render::Components::MaskKind::Labels
+                                                                         : render::Components::MaskKind::Binary;
+      }
       this->LastConversionMs = nowMs() - convertStart;
       const auto prepared = std::move(I.prepared);
       const bool adopt = !components.colour.active() && prepared && prepared->brickSize == I.options.brickSize && prepared->holds(*v);
@@ -353,6 +356,7 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
       I.independentComponents =
           components.colour.mode == render::ComponentMode::Independent ? int(components.colour.volumes.size()) + 1 : 0;
       I.haveTf = false;
+      I.haveLabels = false;
       I.controller.reset();
       ++(adopt ? this->AdoptedVolumeCount : this->BrickBuildCount);
       rebuilt = true;
@@ -373,7 +377,18 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
     return failed("two-dimensional transfer functions (TransferFunctionMode TF_2D) are not supported; use TF_1D "
                   "with a scalar opacity and a gradient opacity function");
   try {
-    if (!I.haveTf || property != I.classifiedProperty || property->GetMTime() != I.propertyTime) {
+    // A label map's functions: edited in place, they need not touch the property's time.
+    const vtkMTimeType propertyTime = property ? std::max(property->GetMTime(), plugin::labelFunctionsTime(property)) : 0;
+    if (I.built.mask && this->MaskType == LabelMapMaskType) {
+      std::map<int, transfer::TransferFunction> labels = plugin::labelFunctionsFrom(property);
+      if (!I.haveLabels || labels != I.labels || this->MaskBlendFactor != I.labelBlend) {
+        I.engine.setLabelTransferFunctions(labels, this->MaskBlendFactor);
+        I.labels = std::move(labels);
+        I.labelBlend = this->MaskBlendFactor;
+        I.haveLabels = true;
+      }
+    }
+    if (!I.haveTf || property != I.classifiedProperty || propertyTime != I.propertyTime) {
       // Independent components: each component's functions and its weight.
       std::vector<transfer::TransferFunction> tfs;
       std::vector<double> weights;
@@ -383,7 +398,7 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
       }
       if (tfs.empty()) tfs.push_back(plugin::transferFunctionFrom(property));
       I.classifiedProperty = property;
-      I.propertyTime = property ? property->GetMTime() : 0;
+      I.propertyTime = propertyTime;
       if (!I.haveTf || tfs != I.tfs || weights != I.weights) {
         I.engine.setTransferFunctions(tfs, weights);
         I.tfs = std::move(tfs);

@@ -194,9 +194,14 @@ public:
    * Masks, as vtkGPUVolumeRayCastMapper takes them: SetMaskInput with an image of the input's
    * dimensions (its point scalars, first component, any type; its own origin and spacing are not used,
    * as the GPU mapper stretches the mask over the input). With SetMaskTypeToBinary a sample is taken
-   * only where the mask's voxel nearest to it is > 0, in every blend mode. Label maps
-   * (SetMaskTypeToLabelMap, the GPU mapper's default type): see LabelMapMaskType. A mask edit
-   * (Modified) rebricks it; SetMaskInput(nullptr) removes it.
+   * only where the mask's voxel nearest to it is > 0, in every blend mode. With SetMaskTypeToLabelMap
+   * (the GPU mapper's default type) the nearest voxel's value is the sample's label: in composite blend a
+   * label with functions of its own (vtkVolumeProperty::SetLabelColor / SetLabelScalarOpacity /
+   * SetLabelGradientOpacity; a missing colour or opacity is component 0's) is blended with the volume's
+   * by MaskBlendFactor (0: the volume's only, 1: the label's only), before opacity correction and shading
+   * (the GPU mapper blends after shading and does not correct label opacities); label 0 and labels
+   * without functions use the volume's. One component only. A mask edit (Modified) rebricks it;
+   * SetMaskInput(nullptr) removes it.
    */
   void SetMaskInput(vtkImageData* mask);
   vtkImageData* GetMaskInput();
@@ -205,6 +210,8 @@ public:
   vtkGetMacro(MaskType, int);
   void SetMaskTypeToBinary() { this->SetMaskType(BinaryMaskType); }
   void SetMaskTypeToLabelMap() { this->SetMaskType(LabelMapMaskType); }
+  vtkSetClampMacro(MaskBlendFactor, float, 0.0f, 1.0f);
+  vtkGetMacro(MaskBlendFactor, float);
   ///@}
 
   ///@{
@@ -294,6 +301,7 @@ protected:
   int AverageIntensityMode = AVERAGE_OPACITY_WEIGHTED;
   bool RenderToImage = false;
   int MaskType = LabelMapMaskType;  // as vtkGPUVolumeRayCastMapper
+  float MaskBlendFactor = 1.0f;
   bool AbortBuild = false;
   int BrickBuildCount = 0;
   int AdoptedVolumeCount = 0;

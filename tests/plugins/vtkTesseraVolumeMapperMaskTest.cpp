@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // Masks through vtkTesseraVolumeMapper, as vtkGPUVolumeRayCastMapper takes them (issue 17 item 9):
 // a binary mask (SetMaskInput, SetMaskTypeToBinary) against the reference renderer with the same mask
-// and against the GPU mapper with it; mask edits rebrick; label maps refused once, rendered unmasked.
+// and against the GPU mapper with it; mask edits rebrick; a label map with per-label functions.
 #include <iostream>
+#include <map>
 
 #include "core/render/Components.h"
 #include "tests/plugins/support/MapperChecks.h"
@@ -10,6 +11,7 @@
 #include "vtkImageData.h"
 #include "vtkRenderWindow.h"
 #include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
 
 namespace tessera::testing {
 namespace {
@@ -85,7 +87,7 @@ TEST(vtkTesseraVolumeMapperMask, BinaryMaskMatchesTheReferenceAndTheGpuMapper) {
   }
 }
 
-TEST(vtkTesseraVolumeMapperMask, MaskEditsRebrickAndLabelMapsAreRefusedOnce) {
+TEST(vtkTesseraVolumeMapperMask, MaskEditsRebrick) {
   Scene s = headScene(false, false, 64);
   VtkScene vs(exactMapper(), s.volume, s.tf, s.ap, s.view);
   auto* mapper = vtkTesseraVolumeMapper::SafeDownCast(vs.mapper);
@@ -94,9 +96,9 @@ TEST(vtkTesseraVolumeMapperMask, MaskEditsRebrickAndLabelMapsAreRefusedOnce) {
   const vtkSmartPointer<vtkImageData> image = maskImage(*mask);
   mapper->SetMaskInput(image);
   EXPECT_EQ(mapper->GetMaskType(), vtkTesseraVolumeMapper::LabelMapMaskType);  // the GPU mapper's default
-  const render::Image labelled = vs.renderAndCapture();
-  EXPECT_NE(std::string(mapper->GetLastError()).find("label-map masks"), std::string::npos) << mapper->GetLastError();
-  EXPECT_EQ(compareColor(labelled, plain).maxAbs, 0.0) << "rendered unmasked";
+  // A label map without label functions: every label uses the volume's functions.
+  EXPECT_EQ(compareColor(vs.renderAndCapture(), plain).maxAbs, 0.0) << "labels without functions";
+  EXPECT_STREQ(mapper->GetLastError(), "");
   mapper->SetMaskTypeToBinary();
   const int builds = mapper->GetBrickBuildCount();
   const render::Image masked = vs.renderAndCapture();
@@ -117,6 +119,66 @@ TEST(vtkTesseraVolumeMapperMask, MaskEditsRebrickAndLabelMapsAreRefusedOnce) {
   EXPECT_NE(std::string(mapper->GetLastError()).find("4x4x4"), std::string::npos) << mapper->GetLastError();
   mapper->SetMaskInput(nullptr);
   EXPECT_EQ(compareColor(vs.renderAndCapture(), plain).maxAbs, 0.0) << "no mask";
+}
+
+// A label map (labels 0, 1, 2) with functions for labels 1 and 2 - opaque steps, so that the GPU
+// mapper's uncorrected label opacities and ours agree - against the reference and the GPU mapper.
+TEST(vtkTesseraVolumeMapperMask, LabelMapMatchesTheReferenceAndTheGpuMapper) {
+  Scene s = headScene(true, false, 128);
+  s.volume = withIdentityDirection(*s.volume);
+  s.ap.sampleDistance = 0.5;
+  const volume::Geometry& g = s.volume->geometry();
+  auto labels = std::make_shared<volume::Volume>(volume::VoxelType::UInt8, g);
+  for (int k = 0; k < g.dims.z; ++k)
+    for (int j = 0; j < g.dims.y; ++j)
+      for (int i = 0; i < g.dims.x; ++i) labels->setValue(i, j, k, i < g.dims.x / 3 ? 0.0 : j < g.dims.y / 2 ? 1.0 : 2.0);
+  labels->updateRange();
+  const vtkSmartPointer<vtkImageData> image = maskImage(*labels);
+  std::map<int, transfer::TransferFunction> functions;
+  functions[1].color = {{-1000.0, {0.2, 1.0, 0.3}}, {3000.0, {0.2, 1.0, 0.3}}};
+  functions[1].opacity = {{-1000.0, 0.0}, {-200.0, 0.0}, {-199.0, 1.0}, {3000.0, 1.0}};  // skin and more, opaque
+  functions[2].color = {{-1000.0, {1.0, 0.3, 0.9}}, {3000.0, {1.0, 0.3, 0.9}}};
+  functions[2].opacity = {{-1000.0, 0.0}, {299.0, 0.0}, {300.0, 1.0}, {3000.0, 1.0}};    // bone, opaque
+  auto render = [&](vtkVolumeMapper* m) {
+    VtkScene vs(m, s.volume, s.tf, s.ap, s.view);
+    vtkVolumeProperty* p = vs.volume->GetProperty();
+    for (const auto& [label, tf] : functions) {
+      vtkSmartPointer<vtkVolumeProperty> one = toVtkProperty(tf, s.ap);
+      p->SetLabelColor(label, one->GetRGBTransferFunction(0));
+      p->SetLabelScalarOpacity(label, one->GetScalarOpacity(0));
+    }
+    if (auto* t = vtkTesseraVolumeMapper::SafeDownCast(m)) t->SetMaskInput(image);
+    if (auto* gpu = vtkGPUVolumeRayCastMapper::SafeDownCast(m)) gpu->SetMaskInput(image);
+    return vs.renderAndCapture();
+  };
+  auto tessera = exactMapper();
+  tessera->SetSampleDistance(float(s.ap.sampleDistance));
+  const render::Image ours = render(tessera);
+  EXPECT_STREQ(tessera->GetLastError(), "");
+  render::Components components;
+  components.mask = labels;
+  components.maskKind = render::Components::MaskKind::Labels;
+  reference::Functions f;
+  f.components = {s.tf};
+  f.labels = functions;
+  expectClose(ours, reference::renderReference(*s.volume, components, f, s.ap, s.view), "label map");
+  EXPECT_LT(compareColor(ours, overBlack(reference(s))).psnr, 25.0) << "the labels show";
+  auto gpu = vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New();
+  gpu->SetAutoAdjustSampleDistances(0);
+  gpu->SetSampleDistance(float(s.ap.sampleDistance));
+  const render::Image gpuImage = render(gpu);
+  saveForInspection(ours, testName() + "-tessera");
+  saveForInspection(gpuImage, testName() + "-gpu");
+  const double againstGpu = compareColor(ours, gpuImage).psnr;
+  std::cout << "[ measured ] label map: Tessera vs GPU " << againstGpu << " dB\n";
+  EXPECT_GT(againstGpu, 28.0);
+  // Blend factor 0: the volume's functions alone.
+  tessera->SetMaskBlendFactor(0.0f);
+  const render::Image unblended = render(tessera);
+  auto plainMapper = exactMapper();
+  plainMapper->SetSampleDistance(float(s.ap.sampleDistance));
+  VtkScene plain(plainMapper, s.volume, s.tf, s.ap, s.view);
+  EXPECT_EQ(compareColor(unblended, plain.renderAndCapture()).maxAbs, 0.0);
 }
 
 }  // namespace
