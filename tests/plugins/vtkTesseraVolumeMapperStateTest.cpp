@@ -392,8 +392,16 @@ TEST(vtkTesseraVolumeMapperState, TheOtherMappersApiBehaves) {
   vtkNew<vtkImageData> mask;
   mask->SetDimensions(4, 4, 4);
   mask->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  // Masks render (vtkTesseraVolumeMapperMaskTest); this one has other dims: the volume stays, with one
+  // warning for two frames.
+  mapper->AddObserver(vtkCommand::WarningEvent, count);
   mapper->SetMaskInput(mask);
-  EXPECT_EQ(errors, 1);
+  EXPECT_EQ(errors, 0);
+  vs.window->Render();
+  vs.window->Render();
+  EXPECT_EQ(errors, 1) << "one message for two frames";
+  EXPECT_NE(std::string(mapper->GetLastError()).find("4x4x4"), std::string::npos) << mapper->GetLastError();
+  mapper->SetMaskInput(nullptr);
 }
 
 // Cell scalars render at the cell centres (as the GPU mapper renders them): an image whose cells hold a
