@@ -2,7 +2,7 @@
 #pragma once
 // tessera::render - what the kernels read and write besides the volume: a ray's state between brick
 // visits (RayState, RayLight), the frame's flat view (KernelParams, filled once per frame by
-// Raycaster.cpp), a unit of traversal work (BrickVisit) and a worker's own state (WorkerState). The
+// RaycasterFrame.cpp), a unit of traversal work (BrickVisit) and a worker's own state (WorkerState). The
 // kernels themselves: RayKernel.h (scalar) and PacketKernel.cpp (packets).
 #include <cstddef>
 #include <cstdint>

@@ -11,7 +11,7 @@
 // termination, extreme, average). The packet kernels (PacketKernel.cpp) run the same stages on 8 or 16
 // rays in the same order. It is a
 // template over voxel type x interpolation x "needs a gradient" x blend mode, instantiated once per
-// combination and chosen by one switch per frame (Raycaster.cpp); there is no virtual call or
+// combination and chosen by one switch per frame (RaycasterFrame.cpp); there is no virtual call or
 // std::function per sample. Kernels read flat views (KernelParams.h) filled once per frame.
 //
 // Exactness: a sample's position is origin + n * step with origin fixed per ray, so every
