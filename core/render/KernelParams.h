@@ -113,6 +113,7 @@ struct KernelParams {
   // Independent components (Components.h; the scalar kernel only): components 1, 2, ... as views of
   // their own (voxels, table, bins, range; otherwise this frame's), and every component's weight.
   const KernelParams* independent = nullptr;
+  int gradientSlot = 0;  // which of a worker's gradient caches holds this view's gradients (0: the volume's)
   int independentCount = 0;
   float weights[4] = {1.0f, 1.0f, 1.0f, 1.0f};
   bool anyGradientOpacity = false;  // some independent component uses gradient opacity
@@ -160,6 +161,7 @@ struct BrickVisit {
 struct alignas(64) WorkerState {
   FrameCounters counters;
   GradientCache gradients;  // the scalar kernel's lazy cache
+  GradientCache componentGradients[3];  // the same for independent components 1, 2, 3
   GradientGrid grid;        // the packet kernels' filled grid (PacketKernel.h)
 };
 

@@ -140,20 +140,26 @@ inline void route(const KernelParams& P, WorkerState& W, std::uint32_t id, std::
   P.queues[std::size_t(w) * P.brickCount + b].push_back(id);
 }
 
+// The worker's gradient cache of the view's voxels (the volume's, or an independent component's).
+inline GradientCache& gradientCacheOf(const KernelParams& P, WorkerState& W) {
+  return P.gradientSlot == 0 ? W.gradients : W.componentGradients[P.gradientSlot - 1];
+}
+
 template <typename Estimator, typename T>
 inline glm::vec3 cornerGradient(const KernelParams& P, WorkerState& W, const T* data, std::size_t cellAddress,
                                 const std::array<std::ptrdiff_t, 8>& off, const glm::ivec3& base,
                                 const glm::ivec3& local, int corner) {
   const glm::ivec3 d(corner & 1, (corner >> 1) & 1, corner >> 2);
   if (P.gradientCache) {
-    const int ci = W.gradients.index(local.x + d.x, local.y + d.y, local.z + d.z);
-    if (W.gradients.valid(ci)) {
+    GradientCache& cache = gradientCacheOf(P, W);
+    const int ci = cache.index(local.x + d.x, local.y + d.y, local.z + d.z);
+    if (cache.valid(ci)) {
       ++W.counters.gradientCacheHits;
-      return W.gradients.get(ci);
+      return cache.get(ci);
     }
     const glm::vec3 g = Estimator::atGridPoint(*P.layout, data, cellAddress + off[corner], base + d);
     ++W.counters.gradientsComputed;
-    W.gradients.put(ci, g);
+    cache.put(ci, g);
     return g;
   }
   ++W.counters.gradientsComputed;
@@ -170,19 +176,20 @@ inline void cellGradients(const KernelParams& P, WorkerState& W, const T* data, 
     for (int c = 0; c < 8; ++c) g[c] = cornerGradient<Estimator>(P, W, data, cellAddress, off, base, local, c);
     return;
   }
+  GradientCache& cache = gradientCacheOf(P, W);
   const int side = P.brickSize + 1, plane = side * side;
-  const int first = W.gradients.index(local.x, local.y, local.z);
+  const int first = cache.index(local.x, local.y, local.z);
   const int entry[8] = {0, 1, side, side + 1, plane, plane + 1, plane + side, plane + side + 1};
   int hits = 0;
   for (int c = 0; c < 8; ++c) {
     const int ci = first + entry[c];
-    if (W.gradients.valid(ci)) {
-      g[c] = W.gradients.get(ci);
+    if (cache.valid(ci)) {
+      g[c] = cache.get(ci);
       ++hits;
     } else {
       g[c] = Estimator::atGridPoint(*P.layout, data, cellAddress + off[c],
                                     base + glm::ivec3(c & 1, (c >> 1) & 1, c >> 2));
-      W.gradients.put(ci, g[c]);
+      cache.put(ci, g[c]);
     }
   }
   W.counters.gradientCacheHits += std::uint64_t(hits);
@@ -325,7 +332,7 @@ inline void classifyOnce(const KernelParams& P, float s, float out[4]) {
 // light this is, operation for operation, the packet kernels' shading.
 inline float dot3(const glm::vec3& a, const glm::vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 template <typename Position>
-inline void shadeStage(const KernelParams& P, const RayLight& ray, const glm::vec3& gw, float g2, Classified& c,
+TESSERA_ALWAYS_INLINE void shadeStage(const KernelParams& P, const RayLight& ray, const glm::vec3& gw, float g2, Classified& c,
                        Position position) {
   if (!P.shading || !(g2 >= P.unshadedGradient2)) return;
   const float length = std::sqrt(g2);
@@ -425,7 +432,7 @@ inline bool labelledSample(const KernelParams& P, const RayLight& light, float s
 }
 
 // Composites a sample given as premultiplied colour and opacity (independent components).
-inline bool compositePremultiplied(const KernelParams& P, RayState& r, std::int64_t n, const float c[4]) {
+TESSERA_ALWAYS_INLINE bool compositePremultiplied(const KernelParams& P, RayState& r, std::int64_t n, const float c[4]) {
   const float t = 1.0f - r.rgba[3];
   r.rgba[0] += t * c[0];
   r.rgba[1] += t * c[1];
@@ -568,7 +575,10 @@ void marchBrick(const KernelParams& P, WorkerState& W, const BrickVisit& visit, 
   const std::uint64_t* cellBits = nullptr;
   std::uint64_t* cellBitsW = nullptr;
   if (cellTests) cellBits = P.cells->read(b);
-  if (Gradient && P.gradientCache) W.gradients.beginBrick();
+  if (Gradient && P.gradientCache) {
+    W.gradients.beginBrick();
+    for (int c = 0; c < P.independentCount; ++c) W.componentGradients[c].beginBrick();
+  }
   ++W.counters.brickVisits;
 
   std::size_t position = 0;  // of the queue entry in the brick's queues taken in worker order

@@ -105,7 +105,10 @@ MemoryStats Raycaster::memory() const {
     for (const auto& c : I.labelClasses) m.octreeBytes += c->byteSize();
   }
   m.cellCacheBytes = I.cells.byteSize();
-  for (const auto& w : I.workers) m.gradientCacheBytes += w.gradients.byteSize() + w.grid.byteSize();
+  for (const auto& w : I.workers) {
+    m.gradientCacheBytes += w.gradients.byteSize() + w.grid.byteSize();
+    for (const GradientCache& c : w.componentGradients) m.gradientCacheBytes += c.byteSize();
+  }
   m.frameBytes = I.rays.capacity() * sizeof(RayState) + I.rayLights.capacity() * sizeof(RayLight) + I.traced.capacity() +
                  I.entry.byteSize();
   for (const auto& q : I.queues) m.frameBytes += q.capacity() * sizeof(std::uint32_t);

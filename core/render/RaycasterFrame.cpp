@@ -205,7 +205,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
       C.table = &componentClasses[i]->table();
       C.bins = cb.bins();
       C.gradientOpacity = C.table->usesGradientOpacity();
-      C.gradientCache = false;  // the lazy cache holds one component's gradients
+      C.gradientSlot = int(i) + 1;  // its own lazy gradient cache per worker
       C.rangeLow = float(cb.minValue());
       C.rangeHigh = float(cb.maxValue());
       const double gc = unshadedGradient(cb.maxValue() - cb.minValue(), minSpacing);
@@ -237,6 +237,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
       if (w.grid.side() != layout.brickSize() + 1 || w.grid.format() != format) w.grid.resize(layout.brickSize(), format);
     } else if (gradient && P.gradientCache) {
       w.gradients.resize(layout.brickSize());
+      for (std::size_t c = 0; c < componentParams.size(); ++c) w.componentGradients[c].resize(layout.brickSize());
     }
   }
 

@@ -86,6 +86,7 @@
 #include <vector>
 
 #include "core/render/RenderSettings.h"
+#include "core/util/Inline.h"
 #include "core/transfer/OpacityCorrection.h"
 #include "core/volume/Geometry.h"
 #include "core/volume/ScalarSanitizing.h"
@@ -115,7 +116,7 @@ inline Real normalisedScalar(Real s, Real lo, Real hi) {
 // Independent components: the premultiplied colour and opacity of a sample from the components'
 // weighted opacities a_i and (lit) colours c_i; false when they sum to zero (nothing to composite).
 template <typename Real>
-inline bool combineIndependent(int count, const Real* a, const Real (*c)[3], Real out[4]) {
+TESSERA_ALWAYS_INLINE bool combineIndependent(int count, const Real* a, const Real (*c)[3], Real out[4]) {
   Real sum = 0, squares = 0, rgb[3] = {0, 0, 0};
   for (int i = 0; i < count; ++i) {
     sum += a[i];
@@ -189,7 +190,7 @@ inline Real lightAttenuation(Real d, Real cosAxis, const Vec& coefficients, bool
 
 // The lit colour from the summed diffuse (ambient included) and specular terms of each channel.
 template <typename Real>
-inline void shadeColor(Real rgb[3], const Real diffuse[3], const Real specular[3]) {
+TESSERA_ALWAYS_INLINE void shadeColor(Real rgb[3], const Real diffuse[3], const Real specular[3]) {
   for (int c = 0; c < 3; ++c) rgb[c] = std::clamp(rgb[c] * diffuse[c] + specular[c], Real(0), Real(1));
 }
 
