@@ -563,10 +563,8 @@ void marchBrick(const KernelParams& P, WorkerState& W, const BrickVisit& visit, 
   // Transparent bricks are only visited with skipping off; fully visible ones need no tests at all.
   // Composite and additive skip what is transparent: a zero-opacity sample adds nothing to either.
   constexpr bool skipsTransparent = Mode == BlendMode::Composite || Mode == BlendMode::Additive;
-  // (Independent components and label maps: the octree leaves are one function's, so only whole bricks
-  // are skipped.)
-  const bool nodeSkipping = skipsTransparent && P.brickSkipping && P.independentCount == 0 && !P.labelData &&
-                            P.brickClass[b] == kBrickMixed;
+  // (Independent components and label maps read classes combined over their functions.)
+  const bool nodeSkipping = skipsTransparent && P.brickSkipping && P.brickClass[b] == kBrickMixed;
   const bool cellTests = skipsTransparent && P.cellCache && P.brickClass[b] != kBrickVisible;
   const bool cellOrNodeTests = nodeSkipping || cellTests;
   const std::uint8_t* leafClass = P.leafClass + b * std::size_t(P.leafSide * P.leafSide * P.leafSide);

@@ -187,7 +187,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   P.brickMin = bricked->brickMin().data();
   P.brickMax = bricked->brickMax().data();
   P.octree = &bricked->octree();
-  P.leafClass = classes->leafClasses().data();
+  P.leafClass = independent || labels ? combinedLeafClass.data() : classes->leafClasses().data();
   P.leafShift = 0;
   while ((1 << P.leafShift) < bricked->octree().leafCells()) ++P.leafShift;
   P.leafSide = classes->leafSide();

@@ -44,7 +44,7 @@ struct Raycaster::Impl {
   std::vector<transfer::TransferFunction> componentTfs;  // independent components 1, 2, ... (setTransferFunctions)
   std::vector<double> weights;                           // of components 0, 1, ... (setTransferFunctions)
   std::vector<std::unique_ptr<Classification>> componentClasses;  // independent components 1, 2, ...
-  std::vector<std::uint8_t> combinedBrickClass;  // independent: transparent where every weighted component is
+  std::vector<std::uint8_t> combinedBrickClass, combinedLeafClass;  // several functions at once (combineClasses)
   std::vector<KernelParams> componentParams;     // independent components 1, 2, ...: this frame's views
   std::unique_ptr<Classification> classes;  // of `bricked` under `tf`; made on the first frame after a change
   CellCache cells;
@@ -160,6 +160,26 @@ struct Raycaster::Impl {
   double weight(std::size_t component) const { return component < weights.size() ? weights[component] : 1.0; }
   bool labelMap() const { return maskBricks && components.maskKind == Components::MaskKind::Labels; }
 
+  // The brick and leaf classes under several functions at once: transparent where all are (a leaf at
+  // the deepest of their transparent-node levels: that node is transparent under every one), mixed
+  // elsewhere (no "visible": cell tests are one function's and are off then). None counted: all
+  // transparent.
+  void combineClasses(const std::vector<const Classification*>& counted) {
+    combinedBrickClass.assign(classes->brickClasses().size(), kBrickTransparent);
+    combinedLeafClass.assign(classes->leafClasses().size(), kLeafTransparent);
+    for (std::size_t k = 0; k < counted.size(); ++k) {
+      const std::vector<std::uint8_t>& bc = counted[k]->brickClasses();
+      const std::vector<std::uint8_t>& lc = counted[k]->leafClasses();
+      for (std::size_t b = 0; b < bc.size(); ++b)
+        if (bc[b] != kBrickTransparent) combinedBrickClass[b] = kBrickMixed;
+      for (std::size_t l = 0; l < lc.size(); ++l) {
+        std::uint8_t& out = combinedLeafClass[l];
+        if (lc[l] < kLeafTransparent || out < kLeafTransparent) out = kLeafMixed;
+        else out = std::max(out, lc[l]);
+      }
+    }
+  }
+
   void classify() {
     if (components.mode == ComponentMode::MappedColour)
       colourTable = std::make_unique<transfer::TransferTable>(tf, componentBricks[0]->bins());
@@ -168,31 +188,27 @@ struct Raycaster::Impl {
     combinedBrickClass.clear();
     labelClasses.clear();
     labelTables.clear();
+    // Several functions at once (a label map's, independent components'): a brick or an octree node is
+    // skipped only where every function that counts is transparent.
+    std::vector<const Classification*> counted;
     if (labelMap() && labelBlend > 0.0) {
-      // A brick is skipped only when the volume's function and every label's are transparent there.
-      combinedBrickClass = classes->brickClasses();
+      counted.push_back(classes.get());
       for (const auto& [label, ltf] : labelTfs) {
         labelClasses.push_back(std::make_unique<Classification>(*bricked, ltf));
         if (labelTables.size() <= std::size_t(label)) labelTables.resize(std::size_t(label) + 1, nullptr);
         labelTables[std::size_t(label)] = &labelClasses.back()->table();
-        const std::vector<std::uint8_t>& c = labelClasses.back()->brickClasses();
-        for (std::size_t b = 0; b < c.size(); ++b)
-          if (c[b] != kBrickTransparent || combinedBrickClass[b] != kBrickTransparent) combinedBrickClass[b] = kBrickMixed;
+        counted.push_back(labelClasses.back().get());
       }
     }
     if (components.mode == ComponentMode::Independent) {
-      // A brick is skipped only when every component that counts is transparent there.
-      combinedBrickClass.assign(classes->brickClasses().size(), kBrickTransparent);
       for (std::size_t i = 0; i <= componentBricks.size(); ++i) {
         if (i > 0)
           componentClasses.push_back(std::make_unique<Classification>(
               *componentBricks[i - 1], i - 1 < componentTfs.size() ? componentTfs[i - 1] : tf));
-        if (!(weight(i) > 0.0)) continue;
-        const std::vector<std::uint8_t>& c = i == 0 ? classes->brickClasses() : componentClasses.back()->brickClasses();
-        for (std::size_t b = 0; b < c.size(); ++b)
-          if (c[b] != kBrickTransparent) combinedBrickClass[b] = kBrickMixed;
+        if (weight(i) > 0.0) counted.push_back(i == 0 ? classes.get() : componentClasses.back().get());
       }
     }
+    if (!labelClasses.empty() || components.mode == ComponentMode::Independent) combineClasses(counted);
     cells.invalidate();
     classificationMs = classes->ms();
   }
