@@ -50,7 +50,8 @@ TESSERA_ALWAYS_INLINE glm::vec3 samplePosition(const KernelParams& P, const RayS
 }
 
 TESSERA_ALWAYS_INLINE glm::ivec3 cellBase(const KernelParams& P, const glm::vec3& p) {
-  return glm::min(glm::ivec3(p), P.cellMax);  // p >= 0, so the conversion is floor
+  // p >= 0, so the conversion is floor; the minimum written out (GCC may leave glm's as a call).
+  return {std::min(int(p.x), P.cellMax.x), std::min(int(p.y), P.cellMax.y), std::min(int(p.z), P.cellMax.z)};
 }
 
 TESSERA_ALWAYS_INLINE std::size_t brickOf(const KernelParams& P, const glm::ivec3& base) {
