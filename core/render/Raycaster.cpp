@@ -77,8 +77,7 @@ void Raycaster::setLabelTransferFunctions(const std::map<int, transfer::Transfer
   }
   impl_->labelTfs = labels;
   impl_->labelBlend = blendFactor;
-  impl_->classes.reset();
-  if (impl_->bricked) impl_->classify();
+  impl_->classes.reset();  // classified by the next setTransferFunction(s) or render
 }
 
 const FrameStats& Raycaster::lastStats() const { return impl_->stats; }

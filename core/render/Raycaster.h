@@ -77,6 +77,7 @@ class Raycaster {
   void setTransferFunctions(const std::vector<transfer::TransferFunction>& tfs, const std::vector<double>& weights);
   // A label-map mask's functions (Components.h): per label (1 to 65535) its transfer function, and the
   // blend factor f in [0, 1] (vtkGPUVolumeRayCastMapper's MaskBlendFactor; 0: labels change nothing).
+  // Classified with the next setTransferFunction(s) or render, not here (callers set both together).
   void setLabelTransferFunctions(const std::map<int, transfer::TransferFunction>& labels, double blendFactor);
 
   Image render(const Appearance& appearance, const View& view, const AbortCheck& abort = {});

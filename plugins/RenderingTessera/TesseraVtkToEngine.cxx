@@ -268,7 +268,7 @@ std::shared_ptr<volume::Volume> maskFromImage(vtkImageData* mask, const volume::
   if (glm::ivec3(dims[0], dims[1], dims[2]) != g.dims)
     fail("mask", "the mask is " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" + std::to_string(dims[2]) +
                      ", the input " + std::to_string(g.dims.x) + "x" + std::to_string(g.dims.y) + "x" +
-                     std::to_string(g.dims.z) + " (a mask has the input's dimensions)");
+                     std::to_string(g.dims.z) + " (a mask has the input's dimensions; for cell scalars, one value per cell)");
   return componentVolume(scalars, 0, g);
 }
 

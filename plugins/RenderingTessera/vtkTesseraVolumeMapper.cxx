@@ -103,6 +103,8 @@ struct vtkTesseraVolumeMapper::Internals {
   int independentComponents = 0;                // of the volume built (0: one or dependent components)
   std::map<int, transfer::TransferFunction> labels;  // a label map's functions (setLabelTransferFunctions)
   float labelBlend = 1.0f;
+  vtkMTimeType labelsTime = 0;  // the property and label functions' time they were read at
+  vtkVolumeProperty* labelsProperty = nullptr;
   bool haveLabels = false;
   bool haveTf = false;
   render::SubsampleController controller;
@@ -379,13 +381,20 @@ void vtkTesseraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
   try {
     // A label map's functions: edited in place, they need not touch the property's time.
     const vtkMTimeType propertyTime = property ? std::max(property->GetMTime(), plugin::labelFunctionsTime(property)) : 0;
-    if (I.built.mask && this->MaskType == LabelMapMaskType) {
+    // Read again only when the property, a label function or the blend factor changed; sent (and counted
+    // as a classification, so the frame is not redrawn from the last one) only when they differ.
+    if (I.built.mask && this->MaskType == LabelMapMaskType &&
+        (!I.haveLabels || propertyTime != I.labelsTime || property != I.labelsProperty ||
+         this->MaskBlendFactor != I.labelBlend)) {
       std::map<int, transfer::TransferFunction> labels = plugin::labelFunctionsFrom(property);
+      I.labelsTime = propertyTime;
+      I.labelsProperty = property;
       if (!I.haveLabels || labels != I.labels || this->MaskBlendFactor != I.labelBlend) {
         I.engine.setLabelTransferFunctions(labels, this->MaskBlendFactor);
         I.labels = std::move(labels);
         I.labelBlend = this->MaskBlendFactor;
         I.haveLabels = true;
+        ++this->ClassificationCount;
       }
     }
     if (!I.haveTf || property != I.classifiedProperty || propertyTime != I.propertyTime) {

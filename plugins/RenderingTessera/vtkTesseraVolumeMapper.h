@@ -192,8 +192,8 @@ public:
   void GetDepthImage(vtkImageData* image);
   /**
    * Masks, as vtkGPUVolumeRayCastMapper takes them: SetMaskInput with an image of the input's
-   * dimensions (its point scalars, first component, any type; its own origin and spacing are not used,
-   * as the GPU mapper stretches the mask over the input). With SetMaskTypeToBinary a sample is taken
+   * dimensions (for cell scalars: one mask point per cell) - its point scalars, first component, any
+   * type; its own origin and spacing are not used, as the GPU mapper stretches the mask over the input. With SetMaskTypeToBinary a sample is taken
    * only where the mask's voxel nearest to it is > 0, in every blend mode. With SetMaskTypeToLabelMap
    * (the GPU mapper's default type) the nearest voxel's value is the sample's label: in composite blend a
    * label with functions of its own (vtkVolumeProperty::SetLabelColor / SetLabelScalarOpacity /

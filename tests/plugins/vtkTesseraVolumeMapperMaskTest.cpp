@@ -8,6 +8,7 @@
 #include "core/render/Components.h"
 #include "tests/plugins/support/MapperChecks.h"
 #include "vtkGPUVolumeRayCastMapper.h"
+#include "vtkColorTransferFunction.h"
 #include "vtkImageData.h"
 #include "vtkRenderWindow.h"
 #include "vtkVolume.h"
@@ -179,6 +180,28 @@ TEST(vtkTesseraVolumeMapperMask, LabelMapMatchesTheReferenceAndTheGpuMapper) {
   plainMapper->SetSampleDistance(float(s.ap.sampleDistance));
   VtkScene plain(plainMapper, s.volume, s.tf, s.ap, s.view);
   EXPECT_EQ(compareColor(unblended, plain.renderAndCapture()).maxAbs, 0.0);
+}
+
+// A label's function edited in place (no property Modified) is rendered on the next frame, not the last
+// frame drawn again; reading the functions happens only when something changed.
+TEST(vtkTesseraVolumeMapperMask, LabelFunctionsEditedInPlaceRenderAnew) {
+  Scene s = headScene(false, false, 64);
+  VtkScene vs(exactMapper(), s.volume, s.tf, s.ap, s.view);
+  auto* mapper = vtkTesseraVolumeMapper::SafeDownCast(vs.mapper);
+  const auto labels = ballMask(*s.volume);  // 255 inside: label 255
+  transfer::TransferFunction own = s.tf;
+  own.color = {{-1000.0, {0.1, 1.0, 0.1}}, {3000.0, {0.1, 1.0, 0.1}}};
+  vtkSmartPointer<vtkVolumeProperty> one = toVtkProperty(own, s.ap);
+  vs.volume->GetProperty()->SetLabelColor(255, one->GetRGBTransferFunction(0));
+  mapper->SetMaskInput(maskImage(*labels));
+  const render::Image green = vs.renderAndCapture();
+  const int classifications = mapper->GetClassificationCount();
+  EXPECT_EQ(compareColor(vs.renderAndCapture(), green).maxAbs, 0.0);
+  EXPECT_EQ(mapper->GetClassificationCount(), classifications) << "nothing changed, nothing reread";
+  one->GetRGBTransferFunction(0)->AddRGBPoint(300.0, 1.0, 0.0, 1.0);  // in place: the property is not Modified
+  const render::Image edited = vs.renderAndCapture();
+  EXPECT_GT(mapper->GetClassificationCount(), classifications);
+  EXPECT_GT(compareColor(edited, green).maxAbs, 0.1) << "the edit shows";
 }
 
 }  // namespace
