@@ -163,6 +163,7 @@ struct alignas(64) WorkerState {
   GradientCache gradients;  // the scalar kernel's lazy cache
   GradientCache componentGradients[3];  // the same for independent components 1, 2, 3
   GradientGrid grid;        // the packet kernels' filled grid (PacketKernel.h)
+  GradientGrid componentGrids[3];  // the same for independent components 1, 2, 3
 };
 
 }  // namespace tessera::render

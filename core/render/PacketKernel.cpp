@@ -20,6 +20,7 @@
 
 #include "core/render/GradientFill-inl.h"
 #include "core/render/PacketKernel.h"
+#include "core/render/PacketLanes-inl.h"
 #include "core/render/RayKernel.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -29,98 +30,6 @@ namespace hn = hwy::HWY_NAMESPACE;
 
 // Tessera dispatches to AVX2 and AVX-512 only (Isa.h); Highway's baseline target compiles to nothing.
 #if HWY_TARGET == HWY_AVX2 || HWY_TARGET == HWY_AVX3
-
-using DF = hn::ScalableTag<float>;
-using DI = hn::RebindToSigned<DF>;
-using DU = hn::RebindToUnsigned<DF>;
-using VF = hn::Vec<DF>;
-using VI = hn::Vec<DI>;
-using MF = hn::Mask<DF>;
-
-constexpr int kMaxLanes = 16;
-
-// Lane bits of a mask (lane i = bit i).
-inline std::uint32_t laneBits(DF df, MF m) {
-  std::uint8_t bytes[8] = {};
-  hn::StoreMaskBits(df, m, bytes);
-  std::uint32_t bits;
-  std::memcpy(&bits, bytes, sizeof bits);
-  return bits;
-}
-
-template <typename F>
-inline void forEachLane(std::uint32_t bits, F&& f) {
-  while (bits) {
-    const int l = __builtin_ctz(bits);
-    bits &= bits - 1;
-    f(l);
-  }
-}
-
-inline VF lerp(VF a, VF b, VF f) { return hn::Add(a, hn::Mul(f, hn::Sub(b, a))); }
-
-// Two adjacent 32-bit words per lane from one 64-bit gather (gathers cost per element, so this halves
-// the cost of two 32-bit gathers): lo at byte offset `bytes` from base, hi at bytes + 4.
-inline void gatherPair(const void* base, VI bytes, VI& lo, VI& hi) {
-  const DI di;
-  const hn::Repartition<std::int64_t, DI> d64;
-  const hn::Half<DI> dh;
-  const std::int64_t* b64 = static_cast<const std::int64_t*>(base);
-  const VI w0 = hn::BitCast(di, hn::GatherOffset(d64, b64, hn::PromoteTo(d64, hn::LowerHalf(dh, bytes))));
-  const VI w1 = hn::BitCast(di, hn::GatherOffset(d64, b64, hn::PromoteTo(d64, hn::UpperHalf(dh, bytes))));
-  lo = hn::ConcatEven(di, w1, w0);
-  hi = hn::ConcatOdd(di, w1, w0);
-}
-
-template <typename T>
-inline VF voxelsFromWord(VI w) {
-  const DF df;
-  const DI di;
-  if constexpr (std::is_same_v<T, std::uint8_t>) return hn::ConvertTo(df, hn::And(w, hn::Set(di, 0xFF)));
-  else if constexpr (std::is_same_v<T, std::int16_t>) return hn::ConvertTo(df, hn::ShiftRight<16>(hn::ShiftLeft<16>(w)));
-  else if constexpr (std::is_same_v<T, std::uint16_t>) return hn::ConvertTo(df, hn::And(w, hn::Set(di, 0xFFFF)));
-  else return hn::BitCast(df, w);
-}
-
-// A voxel and its x+1 neighbour per lane. Inside the brick they are adjacent in memory, so one word
-// (8- and 16-bit voxels: one 32-bit gather) or one 64-bit gather (float) holds both; lanes on the
-// brick's last x layer take the neighbour from the next brick with one more gather, only when a lane
-// needs it.
-template <typename T>
-inline void gatherRow(const std::uint8_t* brick, VI bytes, VI dx, hn::Mask<DI> lastX, bool anyLastX, VF& v0, VF& v1) {
-  const DI di;
-  if constexpr (sizeof(T) == 4) {
-    VI lo, hi;
-    gatherPair(brick, bytes, lo, hi);
-    if (anyLastX) hi = hn::IfThenElse(lastX, hn::GatherOffset(di, reinterpret_cast<const std::int32_t*>(brick), hn::Add(bytes, dx)), hi);
-    v0 = voxelsFromWord<T>(lo);
-    v1 = voxelsFromWord<T>(hi);
-  } else {
-    const VI w = hn::GatherOffset(di, reinterpret_cast<const std::int32_t*>(brick), bytes);
-    VI next = hn::ShiftRight<8 * sizeof(T)>(w);  // the next voxel in the low bits (masked below)
-    if (anyLastX) next = hn::IfThenElse(lastX, hn::GatherOffset(di, reinterpret_cast<const std::int32_t*>(brick), hn::Add(bytes, dx)), next);
-    v0 = voxelsFromWord<T>(w);
-    v1 = voxelsFromWord<T>(next);
-  }
-}
-
-// Table read with linear interpolation between entries (kernel::tableLookup); `stride` floats per entry.
-inline VF tableLerp(const float* table, VI i, VI i1, VF f, int stride, int component) {
-  const DF df;
-  const DI di;
-  const VI s = hn::Set(di, stride), c = hn::Set(di, component);
-  const VF a = hn::GatherIndex(df, table, hn::Add(hn::Mul(i, s), c));
-  const VF b = hn::GatherIndex(df, table, hn::Add(hn::Mul(i1, s), c));
-  return lerp(a, b, f);
-}
-
-inline VF tableLookup(const float* table, int size, VF x) {
-  const DF df;
-  const DI di;
-  const VI i = hn::ConvertTo(di, x);
-  const VI i1 = hn::Min(hn::Add(i, hn::Set(di, 1)), hn::Set(di, size - 1));
-  return tableLerp(table, i, i1, hn::Sub(x, hn::ConvertTo(df, i)), 1, 0);
-}
 
 // The lanes' rays, structure of arrays. An empty lane (id < 0) is parked at the brick's first sample
 // with a zero step, so its gathers stay inside the brick; its results are never used.
@@ -162,12 +71,11 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
   const VI stepOut[3] = {hn::Set(di, std::int32_t((bx - P.mask) * sz)),
                          hn::Set(di, std::int32_t((by - std::int64_t(P.mask) * B) * sz)),
                          hn::Set(di, std::int32_t((bz - std::int64_t(P.mask) * B * B) * sz))};
-  const transfer::TransferTable& table = *P.table;
-  const float* entries = reinterpret_cast<const float*>(table.entries());
-  const float* rawAlpha = table.rawAlpha();
-  const std::uint32_t* visibleCounts = table.visibleCounts();
-  GradientGrid& grid = W.grid;
-  if constexpr (Gradient) grid.beginVisit();
+  const std::uint32_t* visibleCounts = P.table->visibleCounts();
+  if constexpr (Gradient) {
+    W.grid.beginVisit();
+    for (int c = 0; c < P.independentCount; ++c) W.componentGrids[c].beginVisit();
+  }
   ++W.counters.brickVisits;
 
   LaneState S;
@@ -319,7 +227,6 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
   const VF binMin = hn::Set(df, float(P.bins.minValue)), binScale = hn::Set(df, float(P.bins.scale));
   const VF binTop = hn::Set(df, float(P.bins.count - 1));
   const VI binTopI = hn::Set(di, P.bins.count - 1);
-  const int gside = grid.side(), gplane = gside * gside;
 
   // One axis of the lanes' lattice positions at sample index k (kernel::samplePosition: origin + k step,
   // clamped to the volume); the cell is its truncation clamped to the last cell (kernel::cellBase).
@@ -459,8 +366,13 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
       const VF fx = hn::Sub(px, hn::ConvertTo(df, baseX));
       const VF fy = hn::Sub(py, hn::ConvertTo(df, baseY));
       const VF fz = hn::Sub(pz, hn::ConvertTo(df, baseZ));
-      const VF c00 = lerp(v0, v1, fx), c10 = lerp(v2, v3, fx), c01 = lerp(v4, v5, fx), c11 = lerp(v6, v7, fx);
-      const VF s = lerp(lerp(c00, c10, fy), lerp(c01, c11, fy), fz);
+      // Trilinear reconstruction from the 8 corners (kernel::reconstruct's order).
+      auto trilinear = [&](VF w0, VF w1, VF w2, VF w3, VF w4, VF w5, VF w6, VF w7) {
+        const VF c00 = lerp(w0, w1, fx), c10 = lerp(w2, w3, fx), c01 = lerp(w4, w5, fx),
+                 c11 = lerp(w6, w7, fx);
+        return lerp(lerp(c00, c10, fy), lerp(c01, c11, fy), fz);
+      };
+      const VF s = trilinear(v0, v1, v2, v3, v4, v5, v6, v7);
       W.counters.samples += hn::CountTrue(df, sampling);
 
       if constexpr (Mode == BlendMode::Maximum || Mode == BlendMode::Minimum) {
@@ -470,165 +382,292 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
         const MF update = hn::And(sampling, hn::Or(first, better));
         hn::Store(hn::IfThenElse(update, s, ext), df, S.extreme);
         forEachLane(laneBits(df, update), [&](int l) {
-          S.depth[l] = float((P.rays[S.id[l]].lattice + double(S.n[l])) * P.sampleDistance);
+          RayState& r = P.rays[S.id[l]];
+          S.depth[l] = float((r.lattice + double(S.n[l])) * P.sampleDistance);
+          r.extremeSample = S.n[l];  // where the finish pass reads colour components
         });
         hn::Store(hn::IfThenElse(hn::RebindMask(di, sampling), oneI, hn::Load(di, S.count)), di, S.count);
       } else {
-        // Classification (the table is premultiplied by nothing and step-corrected; kernel order).
-        const VF x = hn::Min(hn::Max(hn::Mul(hn::Sub(s, binMin), binScale), zero), binTop);
-        const VI ti = hn::ConvertTo(di, x);
-        const VI ti1 = hn::Min(hn::Add(ti, oneI), binTopI);
-        const VF tf = hn::Sub(x, hn::ConvertTo(df, ti));
-        // Entries are {r, g, b, a}: one 64-bit gather per entry gives (b, a), one more (r, g).
-        const VI e0 = hn::ShiftLeft<4>(ti), e1 = hn::ShiftLeft<4>(ti1);  // byte offsets of the entries
-        VI b0, a0w, b1, a1w;
-        gatherPair(entries, hn::Add(e0, hn::Set(di, 8)), b0, a0w);
-        gatherPair(entries, hn::Add(e1, hn::Set(di, 8)), b1, a1w);
-        VF a = Gradient && P.gradientOpacity ? tableLerp(rawAlpha, ti, ti1, tf, 1, 0)
-                                             : lerp(hn::BitCast(df, a0w), hn::BitCast(df, a1w), tf);
-        MF contributing = hn::And(sampling, hn::Gt(a, zero));
-        if (!hn::AllFalse(df, contributing)) {
-          VI r0, g0w, r1, g1w;
-          gatherPair(entries, e0, r0, g0w);
-          gatherPair(entries, e1, r1, g1w);
-          VF cr = lerp(hn::BitCast(df, r0), hn::BitCast(df, r1), tf);
-          VF cg = lerp(hn::BitCast(df, g0w), hn::BitCast(df, g1w), tf);
-          VF cb = lerp(hn::BitCast(df, b0), hn::BitCast(df, b1), tf);
-          if constexpr (Gradient) {
-            W.counters.samplesShaded += hn::CountTrue(df, contributing);
-            // The sub-blocks of the lanes' cells not yet filled this visit are filled now.
-            const int ss = grid.subShift(), subAxisShift = shift - ss;
-            const VI sub = hn::Or(hn::ShiftRightSame(lxi, ss),
-                                  hn::Or(hn::ShiftLeftSame(hn::ShiftRightSame(lyi, ss), subAxisShift),
-                                         hn::ShiftLeftSame(hn::ShiftRightSame(lzi, ss), 2 * subAxisShift)));
-            const VI isFilled = hn::And(hn::GatherOffset(di, reinterpret_cast<const std::int32_t*>(grid.filled()), sub),
-                                        hn::Set(di, 0xFF));
-            const std::uint32_t missing = laneBits(df, hn::And(contributing, hn::RebindMask(df, hn::Eq(isFilled, hn::Zero(di)))));
-            if (missing) {
-              alignas(64) std::int32_t subLane[kMaxLanes];
-              hn::Store(sub, di, subLane);
-              forEachLane(missing, [&](int l) {
-                const int sb = subLane[l], m = (1 << subAxisShift) - 1;
-                if (grid.filled()[sb]) return;  // another lane's, filled just now
-                fillSubBlock(grid, layout, static_cast<const T*>(P.data), brickCoord,
-                             glm::ivec3(sb & m, (sb >> subAxisShift) & m, sb >> (2 * subAxisShift)));
-                grid.markFilled(sb);
-                const std::uint64_t points = (std::uint64_t(1) << ss) + 1;
-                W.counters.gradientsComputed += points * points * points;
-              });
-            }
-            // The 8 corner gradients, blended with the trilinear weights (kernel::trilinearBlend).
-            const VI g0 = hn::Add(lxi, hn::Add(hn::Mul(lyi, hn::Set(di, gside)), hn::Mul(lzi, hn::Set(di, gplane))));
-            const std::int32_t corner[8] = {0, 1, gside, gside + 1, gplane, gplane + 1, gplane + gside, gplane + gside + 1};
-            const VF x0 = hn::Sub(one, fx), y0 = hn::Sub(one, fy), z0 = hn::Sub(one, fz);
-            const VF wgt[8] = {hn::Mul(hn::Mul(x0, y0), z0), hn::Mul(hn::Mul(fx, y0), z0),
-                               hn::Mul(hn::Mul(x0, fy), z0), hn::Mul(hn::Mul(fx, fy), z0),
-                               hn::Mul(hn::Mul(x0, y0), fz), hn::Mul(hn::Mul(fx, y0), fz),
-                               hn::Mul(hn::Mul(x0, fy), fz), hn::Mul(hn::Mul(fx, fy), fz)};
-            VF gi[3] = {zero, zero, zero};
-            // Corners c and c + 1 are x neighbours, adjacent in each component: one 64-bit gather each.
-            const VI g0b = hn::ShiftLeft<2>(g0);
-            if (grid.format() == GradientGrid::Format::Packed16) {
-              // One 64-bit element per corner (GradientGrid.h): x and y as int16 halves, then z.
-              const VF half = hn::Set(df, 0.5f);
-              const VI g0q = hn::ShiftLeft<3>(g0);
-              for (int c = 0; c < 8; ++c) {
-                VI xy, z;
-                gatherPair(grid.words(), hn::Add(g0q, hn::Set(di, corner[c] * 8)), xy, z);
-                const VF g[3] = {hn::Mul(half, hn::ConvertTo(df, hn::ShiftRight<16>(hn::ShiftLeft<16>(xy)))),
-                                 hn::Mul(half, hn::ConvertTo(df, hn::ShiftRight<16>(xy))),
-                                 hn::Mul(half, hn::ConvertTo(df, z))};
-                for (int axis = 0; axis < 3; ++axis) gi[axis] = hn::Add(gi[axis], hn::Mul(wgt[c], g[axis]));
+        // Colour from components (kernel::componentColour): the colour components reconstructed at the
+        // lanes' cells (the same addresses in their bricks), then the colour table at component 0
+        // (MappedColour, read as the classification reads its table) or the three channels (DirectRgb).
+        const bool colourComponents =
+            P.componentMode == ComponentMode::MappedColour || P.componentMode == ComponentMode::DirectRgb;
+        auto componentColour = [&](VF& cr, VF& cg, VF& cb) {
+          const bool direct = P.componentMode == ComponentMode::DirectRgb;
+          VF channel[3];
+          for (int k = 0; k < (direct ? 3 : 1); ++k) {
+            const std::uint8_t* data =
+                static_cast<const std::uint8_t*>(P.colourData[k]) + b * P.brickVoxels * sizeof(T);
+            VF w[8];
+            gatherRow<T>(data, a0, dx, lastX, anyLastX, w[0], w[1]);
+            gatherRow<T>(data, a2, dx, lastX, anyLastX, w[2], w[3]);
+            gatherRow<T>(data, a4, dx, lastX, anyLastX, w[4], w[5]);
+            gatherRow<T>(data, a6, dx, lastX, anyLastX, w[6], w[7]);
+            channel[k] = trilinear(w[0], w[1], w[2], w[3], w[4], w[5], w[6], w[7]);
+          }
+          if (direct) {  // rgbChannel
+            VF* out[3] = {&cr, &cg, &cb};
+            for (int k = 0; k < 3; ++k)
+              *out[k] = hn::Min(hn::Max(hn::Mul(hn::Sub(channel[k], hn::Set(df, P.rgbOffset[k])),
+                                                hn::Set(df, P.rgbScale[k])),
+                                        zero),
+                                one);
+            return;
+          }
+          const volume::ValueBins& bins = P.colourBins;
+          const VF x = hn::Min(hn::Max(hn::Mul(hn::Sub(channel[0], hn::Set(df, float(bins.minValue))),
+                                               hn::Set(df, float(bins.scale))),
+                                       zero),
+                               hn::Set(df, float(bins.count - 1)));
+          const VI ti = hn::ConvertTo(di, x);
+          const VI ti1 = hn::Min(hn::Add(ti, oneI), hn::Set(di, bins.count - 1));
+          const VF tf = hn::Sub(x, hn::ConvertTo(df, ti));
+          const float* entries = reinterpret_cast<const float*>(P.colourTable->entries());
+          const VI e0 = hn::ShiftLeft<4>(ti), e1 = hn::ShiftLeft<4>(ti1);
+          VI r0, g0, r1, g1, b0, a0w, b1, a1w;
+          gatherPair(entries, e0, r0, g0);
+          gatherPair(entries, e1, r1, g1);
+          gatherPair(entries, hn::Add(e0, hn::Set(di, 8)), b0, a0w);
+          gatherPair(entries, hn::Add(e1, hn::Set(di, 8)), b1, a1w);
+          cr = lerp(hn::BitCast(df, r0), hn::BitCast(df, r1), tf);
+          cg = lerp(hn::BitCast(df, g0), hn::BitCast(df, g1), tf);
+          cb = lerp(hn::BitCast(df, b0), hn::BitCast(df, b1), tf);
+        };
+        // One function's classification (the table is premultiplied by nothing and step-corrected;
+        // kernel order), gradient opacity and shading at the lanes' values s. C is the frame's view P or
+        // an independent component's view, G its gradient grid. Gives a and the colour (zero where no
+        // lane contributes); returns the lanes with a > 0.
+        auto classifyAndShade = [&](const KernelParams& C, GradientGrid& G, VF s, VF& a, VF& cr, VF& cg,
+                                    VF& cb) TESSERA_LAMBDA_ALWAYS_INLINE {
+          const transfer::TransferTable& table = *C.table;
+          const float* entries = reinterpret_cast<const float*>(table.entries());
+          const VF binTopC = hn::Set(df, float(C.bins.count - 1));
+          const VI binTopIC = hn::Set(di, C.bins.count - 1);
+          const int gside = G.side(), gplane = gside * gside;
+          // Classification (the table is premultiplied by nothing and step-corrected; kernel order).
+          const VF x = hn::Min(hn::Max(hn::Mul(hn::Sub(s, hn::Set(df, float(C.bins.minValue))),
+                                               hn::Set(df, float(C.bins.scale))),
+                                       zero),
+                               binTopC);
+          const VI ti = hn::ConvertTo(di, x);
+          const VI ti1 = hn::Min(hn::Add(ti, oneI), binTopIC);
+          const VF tf = hn::Sub(x, hn::ConvertTo(df, ti));
+          // Entries are {r, g, b, a}: one 64-bit gather per entry gives (b, a), one more (r, g).
+          const VI e0 = hn::ShiftLeft<4>(ti), e1 = hn::ShiftLeft<4>(ti1);  // byte offsets of the entries
+          VI b0, a0w, b1, a1w;
+          gatherPair(entries, hn::Add(e0, hn::Set(di, 8)), b0, a0w);
+          gatherPair(entries, hn::Add(e1, hn::Set(di, 8)), b1, a1w);
+          a = Gradient && C.gradientOpacity ? tableLerp(table.rawAlpha(), ti, ti1, tf, 1, 0)
+                                            : lerp(hn::BitCast(df, a0w), hn::BitCast(df, a1w), tf);
+          MF contributing = hn::And(sampling, hn::Gt(a, zero));
+          cr = cg = cb = zero;
+          if (!hn::AllFalse(df, contributing)) {
+            VI r0, g0w, r1, g1w;
+            gatherPair(entries, e0, r0, g0w);
+            gatherPair(entries, e1, r1, g1w);
+            cr = lerp(hn::BitCast(df, r0), hn::BitCast(df, r1), tf);
+            cg = lerp(hn::BitCast(df, g0w), hn::BitCast(df, g1w), tf);
+            cb = lerp(hn::BitCast(df, b0), hn::BitCast(df, b1), tf);
+            if (colourComponents) componentColour(cr, cg, cb);
+            if constexpr (Gradient) {
+              W.counters.samplesShaded += hn::CountTrue(df, contributing);
+              // The sub-blocks of the lanes' cells not yet filled this visit are filled now.
+              const int ss = G.subShift(), subAxisShift = shift - ss;
+              const VI sub = hn::Or(hn::ShiftRightSame(lxi, ss),
+                                    hn::Or(hn::ShiftLeftSame(hn::ShiftRightSame(lyi, ss), subAxisShift),
+                                           hn::ShiftLeftSame(hn::ShiftRightSame(lzi, ss), 2 * subAxisShift)));
+              const VI isFilled =
+                  hn::And(hn::GatherOffset(di, reinterpret_cast<const std::int32_t*>(G.filled()), sub),
+                          hn::Set(di, 0xFF));
+              const std::uint32_t missing =
+                  laneBits(df, hn::And(contributing, hn::RebindMask(df, hn::Eq(isFilled, hn::Zero(di)))));
+              if (missing) {
+                alignas(64) std::int32_t subLane[kMaxLanes];
+                hn::Store(sub, di, subLane);
+                forEachLane(missing, [&](int l) {
+                  const int sb = subLane[l], m = (1 << subAxisShift) - 1;
+                  if (G.filled()[sb]) return;  // another lane's, filled just now
+                  fillSubBlock(G, layout, static_cast<const T*>(C.data), brickCoord,
+                               glm::ivec3(sb & m, (sb >> subAxisShift) & m, sb >> (2 * subAxisShift)));
+                  G.markFilled(sb);
+                  const std::uint64_t points = (std::uint64_t(1) << ss) + 1;
+                  W.counters.gradientsComputed += points * points * points;
+                });
               }
-            } else if (grid.format() == GradientGrid::Format::Packed10) {
-              // One word per corner (GradientGrid.h): the three 10-bit differences, halved.
-              const VF half = hn::Set(df, 0.5f);
-              auto decode = [&](VI w, VF g[3]) {
-                g[0] = hn::Mul(half, hn::ConvertTo(df, hn::ShiftRight<22>(hn::ShiftLeft<22>(w))));
-                g[1] = hn::Mul(half, hn::ConvertTo(df, hn::ShiftRight<22>(hn::ShiftLeft<12>(w))));
-                g[2] = hn::Mul(half, hn::ConvertTo(df, hn::ShiftRight<22>(hn::ShiftLeft<2>(w))));
-              };
-              for (int c = 0; c < 8; c += 2) {
-                VI lo, hi;
-                gatherPair(grid.words(), hn::Add(g0b, hn::Set(di, corner[c] * 4)), lo, hi);
-                VF gl[3], gh[3];
-                decode(lo, gl);
-                decode(hi, gh);
-                for (int axis = 0; axis < 3; ++axis) gi[axis] = hn::Add(gi[axis], hn::Mul(wgt[c], gl[axis]));
-                for (int axis = 0; axis < 3; ++axis) gi[axis] = hn::Add(gi[axis], hn::Mul(wgt[c + 1], gh[axis]));
+              // The 8 corner gradients, blended with the trilinear weights (kernel::trilinearBlend).
+              const VI g0 =
+                  hn::Add(lxi, hn::Add(hn::Mul(lyi, hn::Set(di, gside)), hn::Mul(lzi, hn::Set(di, gplane))));
+              const std::int32_t corner[8] = {0,      1,          gside,          gside + 1,
+                                              gplane, gplane + 1, gplane + gside, gplane + gside + 1};
+              const VF x0 = hn::Sub(one, fx), y0 = hn::Sub(one, fy), z0 = hn::Sub(one, fz);
+              const VF wgt[8] = {hn::Mul(hn::Mul(x0, y0), z0), hn::Mul(hn::Mul(fx, y0), z0),
+                                 hn::Mul(hn::Mul(x0, fy), z0), hn::Mul(hn::Mul(fx, fy), z0),
+                                 hn::Mul(hn::Mul(x0, y0), fz), hn::Mul(hn::Mul(fx, y0), fz),
+                                 hn::Mul(hn::Mul(x0, fy), fz), hn::Mul(hn::Mul(fx, fy), fz)};
+              VF gi[3] = {zero, zero, zero};
+              // Corners c and c + 1 are x neighbours, adjacent in each component: one 64-bit gather each.
+              const VI g0b = hn::ShiftLeft<2>(g0);
+              if (G.format() == GradientGrid::Format::Packed16) {
+                // One 64-bit element per corner (GradientGrid.h): x and y as int16 halves, then z.
+                const VF half = hn::Set(df, 0.5f);
+                const VI g0q = hn::ShiftLeft<3>(g0);
+                for (int c = 0; c < 8; ++c) {
+                  VI xy, z;
+                  gatherPair(G.words(), hn::Add(g0q, hn::Set(di, corner[c] * 8)), xy, z);
+                  const VF g[3] = {
+                      hn::Mul(half, hn::ConvertTo(df, hn::ShiftRight<16>(hn::ShiftLeft<16>(xy)))),
+                      hn::Mul(half, hn::ConvertTo(df, hn::ShiftRight<16>(xy))),
+                      hn::Mul(half, hn::ConvertTo(df, z))};
+                  for (int axis = 0; axis < 3; ++axis) gi[axis] = hn::Add(gi[axis], hn::Mul(wgt[c], g[axis]));
+                }
+              } else if (G.format() == GradientGrid::Format::Packed10) {
+                // One word per corner (GradientGrid.h): the three 10-bit differences, halved.
+                const VF half = hn::Set(df, 0.5f);
+                auto decode = [&](VI w, VF g[3]) {
+                  g[0] = hn::Mul(half, hn::ConvertTo(df, hn::ShiftRight<22>(hn::ShiftLeft<22>(w))));
+                  g[1] = hn::Mul(half, hn::ConvertTo(df, hn::ShiftRight<22>(hn::ShiftLeft<12>(w))));
+                  g[2] = hn::Mul(half, hn::ConvertTo(df, hn::ShiftRight<22>(hn::ShiftLeft<2>(w))));
+                };
+                for (int c = 0; c < 8; c += 2) {
+                  VI lo, hi;
+                  gatherPair(G.words(), hn::Add(g0b, hn::Set(di, corner[c] * 4)), lo, hi);
+                  VF gl[3], gh[3];
+                  decode(lo, gl);
+                  decode(hi, gh);
+                  for (int axis = 0; axis < 3; ++axis)
+                    gi[axis] = hn::Add(gi[axis], hn::Mul(wgt[c], gl[axis]));
+                  for (int axis = 0; axis < 3; ++axis)
+                    gi[axis] = hn::Add(gi[axis], hn::Mul(wgt[c + 1], gh[axis]));
+                }
+              } else {
+                for (int c = 0; c < 8; c += 2) {
+                  const VI bytes = hn::Add(g0b, hn::Set(di, corner[c] * 4));
+                  VI lo[3], hi[3];
+                  for (int axis = 0; axis < 3; ++axis)
+                    gatherPair(G.component(axis), bytes, lo[axis], hi[axis]);
+                  for (int axis = 0; axis < 3; ++axis)
+                    gi[axis] = hn::Add(gi[axis], hn::Mul(wgt[c], hn::BitCast(df, lo[axis])));
+                  for (int axis = 0; axis < 3; ++axis)
+                    gi[axis] = hn::Add(gi[axis], hn::Mul(wgt[c + 1], hn::BitCast(df, hi[axis])));
+                }
               }
-            } else {
-              for (int c = 0; c < 8; c += 2) {
-                const VI bytes = hn::Add(g0b, hn::Set(di, corner[c] * 4));
-                VI lo[3], hi[3];
-                for (int axis = 0; axis < 3; ++axis) gatherPair(grid.component(axis), bytes, lo[axis], hi[axis]);
-                for (int axis = 0; axis < 3; ++axis)
-                  gi[axis] = hn::Add(gi[axis], hn::Mul(wgt[c], hn::BitCast(df, lo[axis])));
-                for (int axis = 0; axis < 3; ++axis)
-                  gi[axis] = hn::Add(gi[axis], hn::Mul(wgt[c + 1], hn::BitCast(df, hi[axis])));
+              // To world space (kernel::toWorld).
+              const glm::mat3& M = C.gradientToWorld;
+              VF gw[3];
+              for (int r = 0; r < 3; ++r)
+                gw[r] = hn::Add(
+                    hn::Add(hn::Mul(hn::Set(df, M[0][r]), gi[0]), hn::Mul(hn::Set(df, M[1][r]), gi[1])),
+                    hn::Mul(hn::Set(df, M[2][r]), gi[2]));
+              const VF g2 =
+                  hn::Add(hn::Add(hn::Mul(gw[0], gw[0]), hn::Mul(gw[1], gw[1])), hn::Mul(gw[2], gw[2]));
+              if (C.gradientOpacity) {
+                const VF gm = hn::Sqrt(g2);
+                const VF gx = hn::Min(hn::Mul(gm, hn::Set(df, table.gradientOpacityScale())),
+                                      hn::Set(df, float(table.gradientOpacitySize() - 1)));
+                a = hn::Mul(a, tableLookup(table.gradientOpacity(), table.gradientOpacitySize(), gx));
+                // Step correction per lane through the contract's correctOpacity (std::pow: a vector pow
+                // rounds differently).
+                alignas(64) float al[kMaxLanes];
+                hn::Store(a, df, al);
+                forEachLane(laneBits(df, contributing),
+                            [&](int l) { al[l] = correctOpacity(al[l], C.stepOverUnit); });
+                a = hn::Load(df, al);
+                contributing = hn::And(contributing, hn::Gt(a, zero));
               }
-            }
-            // To world space (kernel::toWorld).
-            const glm::mat3& M = P.gradientToWorld;
-            VF gw[3];
-            for (int r = 0; r < 3; ++r)
-              gw[r] = hn::Add(hn::Add(hn::Mul(hn::Set(df, M[0][r]), gi[0]), hn::Mul(hn::Set(df, M[1][r]), gi[1])),
-                              hn::Mul(hn::Set(df, M[2][r]), gi[2]));
-            const VF g2 = hn::Add(hn::Add(hn::Mul(gw[0], gw[0]), hn::Mul(gw[1], gw[1])), hn::Mul(gw[2], gw[2]));
-            if (P.gradientOpacity) {
-              const VF gm = hn::Sqrt(g2);
-              const VF gx = hn::Min(hn::Mul(gm, hn::Set(df, table.gradientOpacityScale())),
-                                    hn::Set(df, float(table.gradientOpacitySize() - 1)));
-              a = hn::Mul(a, tableLookup(table.gradientOpacity(), table.gradientOpacitySize(), gx));
-              // Step correction per lane through the contract's correctOpacity (std::pow: a vector pow rounds
-              // differently).
-              alignas(64) float al[kMaxLanes];
-              hn::Store(a, df, al);
-              forEachLane(laneBits(df, contributing), [&](int l) {
-                al[l] = correctOpacity(al[l], P.stepOverUnit);
-              });
-              a = hn::Load(df, al);
-              contributing = hn::And(contributing, hn::Gt(a, zero));
-            }
-            if (P.shading) {
-              const MF lit = hn::And(contributing, hn::Ge(g2, hn::Set(df, P.unshadedGradient2)));
-              if (!hn::AllFalse(df, lit)) {
-                // One directional light of one grey colour (packetKernel): kernel::shadeStage's
-                // operations in its order.
-                const KernelLight& light = P.lights[0];
-                auto dot = [&](const glm::vec3& u) {
-                  return hn::Add(hn::Add(hn::Mul(gw[0], hn::Set(df, u.x)), hn::Mul(gw[1], hn::Set(df, u.y))),
-                                 hn::Mul(gw[2], hn::Set(df, u.z)));
-                };
-                auto laneDot = [&](const float* x, const float* y, const float* z) {
-                  return hn::Add(hn::Add(hn::Mul(gw[0], hn::Load(df, x)), hn::Mul(gw[1], hn::Load(df, y))),
-                                 hn::Mul(gw[2], hn::Load(df, z)));
-                };
-                const VF length = hn::Sqrt(g2);
-                const VF minusOne = hn::Set(df, -1.0f);
-                const VF sign = P.twoSided ? hn::IfThenElse(hn::Gt(laneDot(S.vx, S.vy, S.vz), zero), one, minusOne)
-                                           : minusOne;
-                const VF nl = hn::Div(hn::Mul(sign, dot(light.direction)), length);
-                const VF nh = hn::Div(hn::Mul(sign, laneDot(S.hx, S.hy, S.hz)), length);
-                const VF fd = hn::Min(hn::Max(nl, zero), one);
-                const VF fs = hn::IfThenElse(
-                    hn::Gt(nl, zero),
-                    tableLookup(P.specularPow, 1025, hn::Mul(hn::Min(hn::Max(nh, zero), one), hn::Set(df, 1024.0f))),
-                    zero);
-                const VF diffuse = hn::Add(hn::Set(df, P.ambient.x), hn::Mul(hn::Set(df, light.diffuse.x), fd));
-                const VF spec = hn::Mul(hn::Set(df, light.specular.x), fs);
-                auto shade = [&](VF c) {
-                  return hn::IfThenElse(lit, hn::Min(hn::Max(hn::Add(hn::Mul(c, diffuse), spec), zero), one), c);
-                };
-                cr = shade(cr);
-                cg = shade(cg);
-                cb = shade(cb);
+              if (P.shading) {
+                const MF lit = hn::And(contributing, hn::Ge(g2, hn::Set(df, C.unshadedGradient2)));
+                if (!hn::AllFalse(df, lit)) {
+                  // One directional light of one grey colour (packetKernel): kernel::shadeStage's
+                  // operations in its order.
+                  const KernelLight& light = P.lights[0];
+                  auto dot = [&](const glm::vec3& u) {
+                    return hn::Add(
+                        hn::Add(hn::Mul(gw[0], hn::Set(df, u.x)), hn::Mul(gw[1], hn::Set(df, u.y))),
+                        hn::Mul(gw[2], hn::Set(df, u.z)));
+                  };
+                  auto laneDot = [&](const float* x, const float* y, const float* z) {
+                    return hn::Add(hn::Add(hn::Mul(gw[0], hn::Load(df, x)), hn::Mul(gw[1], hn::Load(df, y))),
+                                   hn::Mul(gw[2], hn::Load(df, z)));
+                  };
+                  const VF length = hn::Sqrt(g2);
+                  const VF minusOne = hn::Set(df, -1.0f);
+                  const VF sign = P.twoSided
+                                      ? hn::IfThenElse(hn::Gt(laneDot(S.vx, S.vy, S.vz), zero), one, minusOne)
+                                      : minusOne;
+                  const VF nl = hn::Div(hn::Mul(sign, dot(light.direction)), length);
+                  const VF nh = hn::Div(hn::Mul(sign, laneDot(S.hx, S.hy, S.hz)), length);
+                  const VF fd = hn::Min(hn::Max(nl, zero), one);
+                  const VF fs = hn::IfThenElse(
+                      hn::Gt(nl, zero),
+                      tableLookup(P.specularPow, 1025,
+                                  hn::Mul(hn::Min(hn::Max(nh, zero), one), hn::Set(df, 1024.0f))),
+                      zero);
+                  const VF diffuse =
+                      hn::Add(hn::Set(df, P.ambient.x), hn::Mul(hn::Set(df, light.diffuse.x), fd));
+                  const VF spec = hn::Mul(hn::Set(df, light.specular.x), fs);
+                  auto shade = [&](VF c) {
+                    return hn::IfThenElse(lit,
+                                          hn::Min(hn::Max(hn::Add(hn::Mul(c, diffuse), spec), zero), one), c);
+                  };
+                  cr = shade(cr);
+                  cg = shade(cg);
+                  cb = shade(cb);
+                }
               }
             }
           }
+          return contributing;
+        };
+        VF a, cr, cg, cb;
+        MF contributing;
+        const bool premultiplied = P.independentCount > 0;
+        if (!premultiplied) {
+          contributing = classifyAndShade(P, W.grid, s, a, cr, cg, cb);
+        } else {
+          // Independent components (kernel::independentSample): each weighted component reconstructed
+          // at the lanes' cells from its own bricks (the same addresses), classified and shaded with its
+          // own function and gradients, then combined (combineIndependent) into a premultiplied colour.
+          // A component that a lane leaves out adds exact zeros there.
+          VF sum = zero, squares = zero, pr = zero, pg = zero, pb = zero;
+          for (int i = 0; i <= P.independentCount; ++i) {
+            const float weight = P.weights[i];
+            if (!(weight > 0.0f)) continue;
+            const KernelParams& C = i == 0 ? P : P.independent[i - 1];
+            VF si = s;
+            if (i > 0) {
+              const std::uint8_t* data =
+                  static_cast<const std::uint8_t*>(C.data) + b * P.brickVoxels * sizeof(T);
+              VF w[8];
+              gatherRow<T>(data, a0, dx, lastX, anyLastX, w[0], w[1]);
+              gatherRow<T>(data, a2, dx, lastX, anyLastX, w[2], w[3]);
+              gatherRow<T>(data, a4, dx, lastX, anyLastX, w[4], w[5]);
+              gatherRow<T>(data, a6, dx, lastX, anyLastX, w[6], w[7]);
+              si = trilinear(w[0], w[1], w[2], w[3], w[4], w[5], w[6], w[7]);
+            }
+            VF ai, ri, gi, bi;
+            const MF lanes =
+                classifyAndShade(C, i == 0 ? W.grid : W.componentGrids[i - 1], si, ai, ri, gi, bi);
+            const VF wa = hn::IfThenElse(lanes, hn::Mul(hn::Set(df, weight), ai), zero);
+            sum = hn::Add(sum, wa);
+            squares = hn::Add(squares, hn::Mul(wa, wa));
+            pr = hn::Add(pr, hn::Mul(wa, ri));
+            pg = hn::Add(pg, hn::Mul(wa, gi));
+            pb = hn::Add(pb, hn::Mul(wa, bi));
+          }
+          contributing = hn::And(sampling, hn::Gt(sum, zero));
+          cr = hn::Min(pr, one);
+          cg = hn::Min(pg, one);
+          cb = hn::Min(pb, one);
+          a = hn::Min(hn::Div(squares, hn::IfThenElse(contributing, sum, one)), one);
+        }
+        if (!hn::AllFalse(df, contributing)) {
           // Front-to-back compositing and early termination.
+          // A premultiplied colour (independent components) is weighted by 1 - A alone
+          // (kernel::compositePremultiplied).
           const VF A = hn::Load(df, S.a);
-          const VF wgt = hn::Mul(hn::Sub(one, A), a);
+          const VF t = hn::Sub(one, A);
+          const VF wgt = premultiplied ? t : hn::Mul(t, a);
           // Whole-vector stores (not masked ones), so the next step's loads are forwarded from them.
           auto accumulate = [&](float* channel, VF c) {
             const VF old = hn::Load(df, channel);
@@ -637,7 +676,7 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
           accumulate(S.r, cr);
           accumulate(S.g, cg);
           accumulate(S.b, cb);
-          const VF A1 = hn::Add(A, wgt);
+          const VF A1 = hn::Add(A, premultiplied ? hn::Mul(t, a) : wgt);
           hn::Store(hn::IfThenElse(contributing, A1, A), df, S.a);
           const MF firstHit = hn::And(contributing, hn::Eq(hn::Load(df, S.depth), hn::Set(df, kInf)));
           forEachLane(laneBits(df, firstHit), [&](int l) {

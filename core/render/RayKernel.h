@@ -282,13 +282,8 @@ inline void componentColour(const KernelParams& P, std::size_t cellAddress, cons
     for (int k = 0; k < 3; ++k) rgb[k] = rgbChannel(channel[k], P.rgbScale[k], P.rgbOffset[k]);
     return;
   }
-  const float x = P.colourBins.position(channel[0]);
-  const int i = int(x), i1 = std::min(i + 1, P.colourBins.count - 1);
-  const float w = x - float(i);
-  const transfer::TableEntry &e0 = P.colourTable->entries()[i], &e1 = P.colourTable->entries()[i1];
-  rgb[0] = lerp(e0.r, e1.r, w);
-  rgb[1] = lerp(e0.g, e1.g, w);
-  rgb[2] = lerp(e0.b, e1.b, w);
+  const Classified c = classifyIn(*P.colourTable, P.colourBins, channel[0], false);
+  for (int k = 0; k < 3; ++k) rgb[k] = c.rgb[k];
 }
 // The same at sample n of ray r, addressed from scratch (the finish pass: a maximum's colour).
 template <typename T, bool Linear>
@@ -442,15 +437,24 @@ TESSERA_ALWAYS_INLINE bool compositePremultiplied(const KernelParams& P, RayStat
   if (r.depth == std::numeric_limits<float>::infinity()) r.depth = depthOf(P, r, n);
   return r.rgba[3] >= P.terminationThreshold;
 }
+// The other components' corner values and gradients at the ray's loaded cell, fetched once per cell
+// as component 0's are (consecutive samples of a ray often share a cell).
+struct ComponentCorners {
+  float v[3][8];
+  glm::vec3 g[3][8];
+  unsigned valuesLoaded = 0, gradientsLoaded = 0;  // a bit per component 1, 2, 3
+  void newCell() { valuesLoaded = gradientsLoaded = 0; }
+};
 // Independent components (RenderContract.h): each weighted component reconstructed from its own bricks
 // at the loaded cell (component 0 is the sample's s, with its cached gradient), classified, gradient-
 // opacity weighted and shaded with its own table and gradient (the stages above on its KernelParams),
 // then combined (combineIndependent). False when nothing is to be composited.
-template <typename T, bool Linear, bool Gradient, typename Estimator, typename FirstGradient, typename Position>
+template <typename T, bool Linear, bool Gradient, typename Estimator, typename FirstGradient,
+          typename Position>
 inline bool independentSample(const KernelParams& P, WorkerState& W, const RayLight& light, float s,
-                              FirstGradient firstGradient, std::size_t cellAddress,
-                              const std::array<std::ptrdiff_t, 8>& off, const glm::ivec3& base, const glm::ivec3& local,
-                              const glm::vec3& f, Position position, float out[4]) {
+                              FirstGradient firstGradient, ComponentCorners& corners, std::size_t cellAddress,
+                              const std::array<std::ptrdiff_t, 8>& off, const glm::ivec3& base,
+                              const glm::ivec3& local, const glm::vec3& f, Position position, float out[4]) {
   float a[4], c[4][3];
   int count = 0;
   for (int i = 0; i <= P.independentCount; ++i) {
@@ -458,11 +462,15 @@ inline bool independentSample(const KernelParams& P, WorkerState& W, const RayLi
     if (!(weight > 0.0f)) continue;
     const KernelParams& C = i == 0 ? P : P.independent[i - 1];
     const T* data = static_cast<const T*>(C.data);
+    const unsigned bit = 1u << i;  // bit 0 is never used: component 0 is the sample's own
     float si = s;
     int nearest = 0;
     if (i > 0) {
-      float v[8];
-      for (int k = 0; k < 8; ++k) v[k] = float(data[cellAddress + off[k]]);
+      float* v = corners.v[i - 1];
+      if (!(corners.valuesLoaded & bit)) {
+        for (int k = 0; k < 8; ++k) v[k] = float(data[cellAddress + off[k]]);
+        corners.valuesLoaded |= bit;
+      }
       si = reconstruct<Linear>(v, f, nearest);
     }
     Classified k = classify(C, si, Gradient && C.gradientOpacity);
@@ -474,8 +482,11 @@ inline bool independentSample(const KernelParams& P, WorkerState& W, const RayLi
       } else {
         glm::vec3 gi;
         if constexpr (Linear) {
-          glm::vec3 g[8];
-          cellGradients<Estimator>(C, W, data, cellAddress, off, base, local, g);
+          glm::vec3* g = corners.g[i - 1];
+          if (!(corners.gradientsLoaded & bit)) {
+            cellGradients<Estimator>(C, W, data, cellAddress, off, base, local, g);
+            corners.gradientsLoaded |= bit;
+          }
           gi = trilinearBlend(g, f);
         } else {
           gi = cornerGradient<Estimator>(C, W, data, cellAddress, off, base, local, nearest);
@@ -601,6 +612,7 @@ void marchBrick(const KernelParams& P, WorkerState& W, const BrickVisit& visit, 
       bool gradientsLoaded = false;  // of a ray often share a cell, so they share the fetches
       float v[8] = {};
       glm::vec3 g[8]{};
+      ComponentCorners corners;                            // independent components only
       const std::array<std::ptrdiff_t, 8>* off = nullptr;  // the loaded cell's corner offsets
       std::int64_t n = r.n;
       bool terminated = false;
@@ -661,6 +673,7 @@ void marchBrick(const KernelParams& P, WorkerState& W, const BrickVisit& visit, 
           for (int c = 0; c < 8; ++c) v[c] = float(data[cellAddress + (*off)[c]]);
           loadedCell = cell;
           gradientsLoaded = false;
+          corners.newCell();
         }
         // A cell entered for the first time: the exact invisibility test (opacity zero over the
         // interval of its 8 corners), remembered in the cell cache.
@@ -743,8 +756,8 @@ void marchBrick(const KernelParams& P, WorkerState& W, const BrickVisit& visit, 
           }
         } else if (P.independentCount > 0) {
           float rgba[4];
-          if (!independentSample<T, Linear, Gradient, Estimator>(P, W, light, s, sampleGradient, cellAddress, *off, base,
-                                                                 local, f, position, rgba))
+          if (!independentSample<T, Linear, Gradient, Estimator>(
+                  P, W, light, s, sampleGradient, corners, cellAddress, *off, base, local, f, position, rgba))
             continue;
           if (compositePremultiplied(P, r, n, rgba)) {
             terminated = true;

@@ -90,6 +90,10 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   const bool labels = composite && labelMap() && !labelClasses.empty();
   if (labels)
     for (const auto& c : labelClasses) allTransparent = allTransparent && c->table().fullyTransparent();
+  // Several functions classify the volume (independent components, label functions): traversal reads
+  // their brick and leaf classes combined (combineClasses); the cell cache and the entry points are one
+  // function's and stay off.
+  const bool severalFunctions = independent || labels;
   if (independent) {  // nothing to draw when no component that counts can draw anything
     allTransparent = true;
     for (std::size_t i = 0; i <= componentClasses.size(); ++i) {
@@ -140,9 +144,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   P.unshadedGradient2 = std::max(float(g0 * g0), std::numeric_limits<float>::min());
   P.terminationThreshold = options.earlyTermination ? float(ap.terminationThreshold) : 2.0f;
   const bool additive = ap.blend == BlendMode::Additive;
-  // Independent components skip whole bricks only (the cell cache and the octree leaves are one
-  // component's).
-  P.cellCache = options.cellCache && (composite || additive) && !independent && !labels;
+  P.cellCache = options.cellCache && (composite || additive) && !severalFunctions;
   P.gradientCache = options.gradientCache;
   P.brickSkipping = options.brickSkipping && ap.blend != BlendMode::Average && ap.blend != BlendMode::OpacityWeightedAverage;
   P.blend = ap.blend;
@@ -183,11 +185,11 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
     P.colourTable = colourTable.get();
     P.colourBins = componentBricks[0]->bins();
   }
-  P.brickClass = independent || labels ? combinedBrickClass.data() : brickClass.data();
+  P.brickClass = severalFunctions ? combinedBrickClass.data() : brickClass.data();
   P.brickMin = bricked->brickMin().data();
   P.brickMax = bricked->brickMax().data();
   P.octree = &bricked->octree();
-  P.leafClass = independent || labels ? combinedLeafClass.data() : classes->leafClasses().data();
+  P.leafClass = severalFunctions ? combinedLeafClass.data() : classes->leafClasses().data();
   P.leafShift = 0;
   while ((1 << P.leafShift) < bricked->octree().leafCells()) ++P.leafShift;
   P.leafSide = classes->leafSide();
@@ -222,11 +224,12 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
       (composite && (P.shading || P.gradientOpacity || P.anyGradientOpacity)) || (isosurface && P.shading);
   const bool linear = ap.interpolation == Interpolation::Linear;
   // Cropping by regions runs the scalar kernel (its per-sample test has no packet form), as does
-  // shading by other lights than one directional light of a grey colour.
-  // So do other components (no packet form).
-  const MarchFn packet = isa == Isa::Scalar || P.cropRegions || components.active() || (gradient && P.shading && !greyLight)
-                             ? nullptr
-                             : packetKernel(isa, bricked->type(), linear, ap.blend, gradient, layout);
+  // shading by other lights than one directional light of a grey colour. So do masks and label maps;
+  // colour and independent components have a packet form.
+  const MarchFn packet =
+      isa == Isa::Scalar || P.cropRegions || components.mask || (gradient && P.shading && !greyLight)
+          ? nullptr
+          : packetKernel(isa, bricked->type(), linear, ap.blend, gradient, layout);
   const MarchFn march = packet ? packet : selectKernel(bricked->type(), linear, ap.blend, gradient);
   stats.isa = packet ? isaName(isa) : isaName(Isa::Scalar);
   for (auto& w : workers) {
@@ -235,6 +238,13 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
       const GradientGrid::Format format = GradientGrid::formatFor(bricked->type() != volume::VoxelType::Float32,
                                                                   bricked->minValue(), bricked->maxValue());
       if (w.grid.side() != layout.brickSize() + 1 || w.grid.format() != format) w.grid.resize(layout.brickSize(), format);
+      for (std::size_t c = 0; c < componentParams.size(); ++c) {
+        const volume::BrickedVolume& cb = *componentBricks[c];
+        const GradientGrid::Format f =
+            GradientGrid::formatFor(cb.type() != volume::VoxelType::Float32, cb.minValue(), cb.maxValue());
+        GradientGrid& g = w.componentGrids[c];
+        if (g.side() != layout.brickSize() + 1 || g.format() != f) g.resize(layout.brickSize(), f);
+      }
     } else if (gradient && P.gradientCache) {
       w.gradients.resize(layout.brickSize());
       for (std::size_t c = 0; c < componentParams.size(); ++c) w.componentGradients[c].resize(layout.brickSize());
@@ -274,7 +284,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
     }
   }
   const bool entryPoints =
-      options.entryPoints && composite && anyBox && !allTransparent && !allCulled && !independent && !labels;
+      options.entryPoints && composite && anyBox && !allTransparent && !allCulled && !severalFunctions;
   if (entryPoints) {
     entry.compute(*bricked, geo, *table, brickClass, boxLo, boxHi, gen, k, rw, rh, *pool);
     stats.counters.entryNodesProjected = entry.nodesProjected();

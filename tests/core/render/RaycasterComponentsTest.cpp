@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/render/Components.h"
+#include "core/render/Isa.h"
 #include "core/render/Raycaster.h"
 #include "core/util/Error.h"
 #include "core/volume/Fixtures.h"
@@ -94,10 +95,15 @@ TEST(DependentComponents, EngineMatchesTheReferenceAndEveryPathIsIdentical) {
                                  (mode == ComponentMode::DirectRgb ? "RGB" : "mapped") + ", " + m.name;
         const Image fast = renderWith(c, colour, testing::checkOptions(true));
         testing::expectIdentical(fast, renderWith(c, colour, testing::checkOptions(false)), what + ": accelerations off");
-        render::EngineOptions one = testing::checkOptions(true);
-        one.threads = 1;
-        one.isa = render::Isa::Avx512;  // asked for; colour components run the scalar kernel on any ISA
-        testing::expectIdentical(fast, renderWith(c, colour, one), what + ": one thread, AVX-512 asked for");
+        // Every kernel path the machine runs, one thread (composite, MIP and MinIP with linear
+        // interpolation have packet forms).
+        for (render::Isa isa : render::supportedIsas()) {
+          render::EngineOptions one = testing::checkOptions(true);
+          one.threads = 1;
+          one.isa = isa;
+          testing::expectIdentical(fast, renderWith(c, colour, one),
+                                   what + ": one thread, " + render::isaName(isa));
+        }
         const Image ref = reference::renderReference(*c.volume, colour, c.tf, c.appearance, c.view);
         EXPECT_LT(reference::rmse(fast, ref), 2e-3) << what;
         if (std::getenv("TESSERA_PRINT_ERRORS")) std::printf("%s: rmse %.3g\n", what.c_str(), reference::rmse(fast, ref));
@@ -147,7 +153,7 @@ TEST(DependentComponents, AnotherVolumeDropsThemAndBadOnesAreRefused) {
   r.setVolume(c.volume, components(ComponentMode::DirectRgb, volume::VoxelType::UInt8));
   const Image coloured = r.render(c.appearance, c.view);
   EXPECT_GT(reference::rmse(coloured, plain), 0.01);
-  EXPECT_EQ(r.lastStats().isa, "scalar");
+  EXPECT_EQ(r.lastStats().isa, render::isaName(render::supportedIsas().back()));  // the packet form ran
   // A component of another type, other dims, or the wrong count: refused, the previous volume kept whole.
   Components wrongType = components(ComponentMode::MappedColour, volume::VoxelType::Int16);
   Components wrongCount = components(ComponentMode::DirectRgb, volume::VoxelType::UInt8);
@@ -341,12 +347,15 @@ std::vector<transfer::TransferFunction> independentTFs(volume::VoxelType type) {
 }
 
 Image renderIndependent(const testing::EngineCase& c, const Components& components,
-                        const std::vector<transfer::TransferFunction>& tfs, const std::vector<double>& weights,
-                        const render::EngineOptions& options) {
+                        const std::vector<transfer::TransferFunction>& tfs,
+                        const std::vector<double>& weights, const render::EngineOptions& options,
+                        std::string* ran = nullptr) {
   render::Raycaster r(options);
   r.setVolume(c.volume, components);
   r.setTransferFunctions(tfs, weights);
-  return r.render(c.appearance, c.view);
+  Image out = r.render(c.appearance, c.view);
+  if (ran) *ran = r.lastStats().isa;
+  return out;
 }
 
 TEST(IndependentComponents, EngineMatchesTheReferenceAndEveryPathIsIdentical) {
@@ -362,10 +371,16 @@ TEST(IndependentComponents, EngineMatchesTheReferenceAndEveryPathIsIdentical) {
       const Image fast = renderIndependent(c, components, tfs, weights, testing::checkOptions(true));
       testing::expectIdentical(fast, renderIndependent(c, components, tfs, weights, testing::checkOptions(false)),
                                what + ": accelerations off");
-      render::EngineOptions one = testing::checkOptions(true);
-      one.threads = 1;
-      one.isa = render::Isa::Avx512;
-      testing::expectIdentical(fast, renderIndependent(c, components, tfs, weights, one), what + ": one thread");
+      // Every kernel path the machine runs (independent components have a packet form), one thread.
+      for (render::Isa isa : render::supportedIsas()) {
+        render::EngineOptions one = testing::checkOptions(true);
+        one.threads = 1;
+        one.isa = isa;
+        std::string ran;
+        testing::expectIdentical(fast, renderIndependent(c, components, tfs, weights, one, &ran),
+                                 what + ": one thread, " + render::isaName(isa));
+        if (m.interpolation == render::Interpolation::Linear) EXPECT_EQ(ran, render::isaName(isa)) << what;
+      }
       const Image ref = reference::renderReference(*c.volume, components, {tfs, weights}, c.appearance, c.view);
       EXPECT_LT(reference::rmse(fast, ref), 2e-3) << what;
       EXPECT_LT(reference::maxAbs(fast, ref), 0.05) << what;
