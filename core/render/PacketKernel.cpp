@@ -228,6 +228,21 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
   const VF binTop = hn::Set(df, float(P.bins.count - 1));
   const VI binTopI = hn::Set(di, P.bins.count - 1);
 
+  // Cropping by regions (cropKeeps): the lanes whose sample lies in a region the crop keeps; the
+  // others take no sample and no cell test (the scalar kernel's `continue`).
+  const VU cropFlags = hn::Set(du, P.cropFlags);
+  auto cropKept = [&](VF x, VF y, VF z) {
+    auto part = [&](VF p, float lo, float hi) {  // 0 below min, 1 in [min, max], 2 above max
+      return hn::IfThenElse(
+          hn::RebindMask(di, hn::Lt(p, hn::Set(df, lo))), hn::Zero(di),
+          hn::IfThenElse(hn::RebindMask(di, hn::Le(p, hn::Set(df, hi))), oneI, hn::Set(di, 2)));
+    };
+    const VI region = hn::Add(part(x, P.cropMin.x, P.cropMax.x),
+                              hn::Add(hn::Mul(part(y, P.cropMin.y, P.cropMax.y), hn::Set(di, 3)),
+                                      hn::Mul(part(z, P.cropMin.z, P.cropMax.z), hn::Set(di, 9))));
+    const VU bit = hn::And(cropFlags >> hn::BitCast(du, region), hn::Set(du, 1u));
+    return hn::RebindMask(df, hn::Ne(bit, hn::Zero(du)));
+  };
   // One axis of the lanes' lattice positions at sample index k (kernel::samplePosition: origin + k step,
   // clamped to the volume); the cell is its truncation clamped to the last cell (kernel::cellBase).
   auto position = [&](VF k, const float* origin, const float* step, VF top) {
@@ -251,7 +266,7 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
 
     // Lanes that take sample n (sampled or known invisible) step on; jumped lanes moved already.
     MF stepping = active;
-    MF sampling = active;
+    MF sampling = P.cropRegions ? hn::And(active, cropKept(px, py, pz)) : active;
     MF testCell = hn::FirstN(df, 0);  // lanes entering a cell whose invisibility is not yet known
     if constexpr (composite) {
       if (cellOrNodeTests) {
@@ -292,7 +307,7 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
                 if (!stays) retireBits |= 1u << l;
               });
               stepping = hn::AndNot(jump, stepping);
-              sampling = stepping;
+              sampling = hn::AndNot(jump, sampling);
             }
           }
           if (cellTests) {

@@ -29,6 +29,7 @@ using DI = hn::RebindToSigned<DF>;
 using DU = hn::RebindToUnsigned<DF>;
 using VF = hn::Vec<DF>;
 using VI = hn::Vec<DI>;
+using VU = hn::Vec<DU>;
 using MF = hn::Mask<DF>;
 
 constexpr int kMaxLanes = 16;

@@ -223,13 +223,12 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   const bool gradient =
       (composite && (P.shading || P.gradientOpacity || P.anyGradientOpacity)) || (isosurface && P.shading);
   const bool linear = ap.interpolation == Interpolation::Linear;
-  // Cropping by regions runs the scalar kernel (its per-sample test has no packet form), as does
-  // shading by other lights than one directional light of a grey colour. So do masks and label maps;
-  // colour and independent components have a packet form.
-  const MarchFn packet =
-      isa == Isa::Scalar || P.cropRegions || components.mask || (gradient && P.shading && !greyLight)
-          ? nullptr
-          : packetKernel(isa, bricked->type(), linear, ap.blend, gradient, layout);
+  // Shading by other lights than one directional light of a grey colour runs the scalar kernel, as do
+  // masks and label maps (no packet form); cropping by regions, colour and independent components
+  // have packet forms.
+  const MarchFn packet = isa == Isa::Scalar || components.mask || (gradient && P.shading && !greyLight)
+                             ? nullptr
+                             : packetKernel(isa, bricked->type(), linear, ap.blend, gradient, layout);
   const MarchFn march = packet ? packet : selectKernel(bricked->type(), linear, ap.blend, gradient);
   stats.isa = packet ? isaName(isa) : isaName(Isa::Scalar);
   for (auto& w : workers) {

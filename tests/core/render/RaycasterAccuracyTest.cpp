@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <functional>
 
+#include "core/render/Isa.h"
 #include "core/render/Raycaster.h"
 #include "tests/reference/ImageMetrics.h"
 #include "tests/reference/ReferenceRenderer.h"
@@ -192,7 +193,10 @@ TEST(Accuracy, CroppingRegionsMatchTheReference) {
       char what[64];
       std::snprintf(what, sizeof what, "regions 0x%07x %s", regions, std::string(kBlendModeNames[int(blend)]).c_str());
       std::printf("[ accuracy ] %-32s %s\n", what, reference::toString(e).c_str());
-      EXPECT_EQ(rc.lastStats().isa, "scalar") << what << ": cropping by regions runs the scalar kernel";
+      // Composite and MIP have packet forms with the region test; isosurface is scalar everywhere.
+      EXPECT_EQ(rc.lastStats().isa,
+                blend == BlendMode::Isosurface ? "scalar" : isaName(supportedIsas().back()))
+          << what << ": the kernel that ran";
       EXPECT_LT(e.rmse, 3e-5) << what;
       EXPECT_LT(e.maxAbs, 3e-3) << what;
       View sub = view;
