@@ -89,6 +89,7 @@ struct KernelParams {
   glm::vec3 ambient{0.0f};               // ka * the ambient light
   const KernelLight* lights = nullptr;   // View::lighting's lights
   int lightCount = 0;
+  bool oneGreyLight = false;  // one directional light, its colours and the ambient light grey
   bool twoSided = true;
   glm::mat3 indexToWorld{1.0f};  // positional lights: a sample's world position, indexToWorld * p + worldOrigin
   glm::vec3 worldOrigin{0.0f};

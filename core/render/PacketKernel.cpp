@@ -21,6 +21,7 @@
 #include "core/render/GradientFill-inl.h"
 #include "core/render/PacketKernel.h"
 #include "core/render/PacketLanes-inl.h"
+#include "core/render/PacketShading-inl.h"
 #include "core/render/RayKernel.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -41,6 +42,53 @@ struct alignas(64) LaneState {
   std::int32_t count[kMaxLanes];
 };
 
+// Colour from components (kernel::componentColour) at the lanes' cells of brick b: the colour
+// components reconstructed from their bricks (the same addresses), then the colour table at component 0
+// (MappedColour, read as the classification reads its table) or the three channels (DirectRgb).
+template <typename T>
+void colourFromComponents(const KernelParams& P, std::size_t b, const CellCorners& corners, VF fx, VF fy,
+                          VF fz, VF& cr, VF& cg, VF& cb) {
+  const DF df;
+  const DI di;
+  const VF zero = hn::Zero(df), one = hn::Set(df, 1.0f);
+  const bool direct = P.componentMode == ComponentMode::DirectRgb;
+  VF channel[3];
+  for (int k = 0; k < (direct ? 3 : 1); ++k) {
+    const std::uint8_t* data =
+        static_cast<const std::uint8_t*>(P.colourData[k]) + b * P.brickVoxels * sizeof(T);
+    VF w[8];
+    gatherCorners<T>(data, corners, w);
+    channel[k] = trilinear(w, fx, fy, fz);
+  }
+  if (direct) {  // rgbChannel
+    VF* out[3] = {&cr, &cg, &cb};
+    for (int k = 0; k < 3; ++k)
+      *out[k] = hn::Min(
+          hn::Max(hn::Mul(hn::Sub(channel[k], hn::Set(df, P.rgbOffset[k])), hn::Set(df, P.rgbScale[k])),
+                  zero),
+          one);
+    return;
+  }
+  const volume::ValueBins& bins = P.colourBins;
+  const VF x = hn::Min(
+      hn::Max(hn::Mul(hn::Sub(channel[0], hn::Set(df, float(bins.minValue))), hn::Set(df, float(bins.scale))),
+              zero),
+      hn::Set(df, float(bins.count - 1)));
+  const VI ti = hn::ConvertTo(di, x);
+  const VI ti1 = hn::Min(hn::Add(ti, hn::Set(di, 1)), hn::Set(di, bins.count - 1));
+  const VF tf = hn::Sub(x, hn::ConvertTo(df, ti));
+  const float* entries = reinterpret_cast<const float*>(P.colourTable->entries());
+  const VI e0 = hn::ShiftLeft<4>(ti), e1 = hn::ShiftLeft<4>(ti1);
+  VI r0, g0, r1, g1, b0, a0, b1, a1;
+  gatherPair(entries, e0, r0, g0);
+  gatherPair(entries, e1, r1, g1);
+  gatherPair(entries, hn::Add(e0, hn::Set(di, 8)), b0, a0);
+  gatherPair(entries, hn::Add(e1, hn::Set(di, 8)), b1, a1);
+  cr = lerp(hn::BitCast(df, r0), hn::BitCast(df, r1), tf);
+  cg = lerp(hn::BitCast(df, g0), hn::BitCast(df, g1), tf);
+  cb = lerp(hn::BitCast(df, b0), hn::BitCast(df, b1), tf);
+}
+
 template <typename T, bool Gradient, BlendMode Mode>
 void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit, int w) {
   const std::size_t b = visit.brick;
@@ -57,6 +105,8 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
   const bool nodeSkipping = composite && P.brickSkipping && P.brickClass[b] == kBrickMixed;
   const bool cellTests = composite && P.cellCache && P.brickClass[b] != kBrickVisible;
   const bool cellOrNodeTests = nodeSkipping || cellTests;
+  const bool colourComponents =
+      P.componentMode == ComponentMode::MappedColour || P.componentMode == ComponentMode::DirectRgb;
   const std::uint8_t* leafClass = P.leafClass + b * std::size_t(P.leafSide * P.leafSide * P.leafSide);
   int leafSideShift = 0;
   while ((1 << leafSideShift) < P.leafSide) ++leafSideShift;
@@ -335,16 +385,16 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
       const VI a2 = hn::Add(a0, dy), a4 = hn::Add(a0, dz), a6 = hn::Add(a4, dy);
       const hn::Mask<DI> lastX = hn::Eq(lxi, mask);
       const bool anyLastX = !hn::AllFalse(di, lastX);
-      VF v0, v1, v2, v3, v4, v5, v6, v7;
-      gatherRow<T>(brick, a0, dx, lastX, anyLastX, v0, v1);
-      gatherRow<T>(brick, a2, dx, lastX, anyLastX, v2, v3);
-      gatherRow<T>(brick, a4, dx, lastX, anyLastX, v4, v5);
-      gatherRow<T>(brick, a6, dx, lastX, anyLastX, v6, v7);
+      const CellCorners corners{a0, a2, a4, a6, dx, lastX, anyLastX};
+      VF v[8];
+      gatherCorners<T>(brick, corners, v);
       if constexpr (composite) {
         // A cell entered for the first time: the exact test (kernel::cellTransparent).
         if (!hn::AllFalse(df, testCell)) {
-          const VF lo = hn::Min(hn::Min(hn::Min(v0, v1), hn::Min(v2, v3)), hn::Min(hn::Min(v4, v5), hn::Min(v6, v7)));
-          const VF hi = hn::Max(hn::Max(hn::Max(v0, v1), hn::Max(v2, v3)), hn::Max(hn::Max(v4, v5), hn::Max(v6, v7)));
+          const VF lo = hn::Min(hn::Min(hn::Min(v[0], v[1]), hn::Min(v[2], v[3])),
+                                hn::Min(hn::Min(v[4], v[5]), hn::Min(v[6], v[7])));
+          const VF hi = hn::Max(hn::Max(hn::Max(v[0], v[1]), hn::Max(v[2], v[3])),
+                                hn::Max(hn::Max(v[4], v[5]), hn::Max(v[6], v[7])));
           // ValueBins::lowBin / highBin
           const VF plo = hn::Min(hn::Max(hn::Mul(hn::Sub(lo, binMin), binScale), zero), binTop);
           const VF phi = hn::Min(hn::Max(hn::Mul(hn::Sub(hi, binMin), binScale), zero), binTop);
@@ -381,13 +431,7 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
       const VF fx = hn::Sub(px, hn::ConvertTo(df, baseX));
       const VF fy = hn::Sub(py, hn::ConvertTo(df, baseY));
       const VF fz = hn::Sub(pz, hn::ConvertTo(df, baseZ));
-      // Trilinear reconstruction from the 8 corners (kernel::reconstruct's order).
-      auto trilinear = [&](VF w0, VF w1, VF w2, VF w3, VF w4, VF w5, VF w6, VF w7) {
-        const VF c00 = lerp(w0, w1, fx), c10 = lerp(w2, w3, fx), c01 = lerp(w4, w5, fx),
-                 c11 = lerp(w6, w7, fx);
-        return lerp(lerp(c00, c10, fy), lerp(c01, c11, fy), fz);
-      };
-      const VF s = trilinear(v0, v1, v2, v3, v4, v5, v6, v7);
+      const VF s = trilinear(v, fx, fy, fz);
       W.counters.samples += hn::CountTrue(df, sampling);
 
       if constexpr (Mode == BlendMode::Maximum || Mode == BlendMode::Minimum) {
@@ -403,52 +447,6 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
         });
         hn::Store(hn::IfThenElse(hn::RebindMask(di, sampling), oneI, hn::Load(di, S.count)), di, S.count);
       } else {
-        // Colour from components (kernel::componentColour): the colour components reconstructed at the
-        // lanes' cells (the same addresses in their bricks), then the colour table at component 0
-        // (MappedColour, read as the classification reads its table) or the three channels (DirectRgb).
-        const bool colourComponents =
-            P.componentMode == ComponentMode::MappedColour || P.componentMode == ComponentMode::DirectRgb;
-        auto componentColour = [&](VF& cr, VF& cg, VF& cb) {
-          const bool direct = P.componentMode == ComponentMode::DirectRgb;
-          VF channel[3];
-          for (int k = 0; k < (direct ? 3 : 1); ++k) {
-            const std::uint8_t* data =
-                static_cast<const std::uint8_t*>(P.colourData[k]) + b * P.brickVoxels * sizeof(T);
-            VF w[8];
-            gatherRow<T>(data, a0, dx, lastX, anyLastX, w[0], w[1]);
-            gatherRow<T>(data, a2, dx, lastX, anyLastX, w[2], w[3]);
-            gatherRow<T>(data, a4, dx, lastX, anyLastX, w[4], w[5]);
-            gatherRow<T>(data, a6, dx, lastX, anyLastX, w[6], w[7]);
-            channel[k] = trilinear(w[0], w[1], w[2], w[3], w[4], w[5], w[6], w[7]);
-          }
-          if (direct) {  // rgbChannel
-            VF* out[3] = {&cr, &cg, &cb};
-            for (int k = 0; k < 3; ++k)
-              *out[k] = hn::Min(hn::Max(hn::Mul(hn::Sub(channel[k], hn::Set(df, P.rgbOffset[k])),
-                                                hn::Set(df, P.rgbScale[k])),
-                                        zero),
-                                one);
-            return;
-          }
-          const volume::ValueBins& bins = P.colourBins;
-          const VF x = hn::Min(hn::Max(hn::Mul(hn::Sub(channel[0], hn::Set(df, float(bins.minValue))),
-                                               hn::Set(df, float(bins.scale))),
-                                       zero),
-                               hn::Set(df, float(bins.count - 1)));
-          const VI ti = hn::ConvertTo(di, x);
-          const VI ti1 = hn::Min(hn::Add(ti, oneI), hn::Set(di, bins.count - 1));
-          const VF tf = hn::Sub(x, hn::ConvertTo(df, ti));
-          const float* entries = reinterpret_cast<const float*>(P.colourTable->entries());
-          const VI e0 = hn::ShiftLeft<4>(ti), e1 = hn::ShiftLeft<4>(ti1);
-          VI r0, g0, r1, g1, b0, a0w, b1, a1w;
-          gatherPair(entries, e0, r0, g0);
-          gatherPair(entries, e1, r1, g1);
-          gatherPair(entries, hn::Add(e0, hn::Set(di, 8)), b0, a0w);
-          gatherPair(entries, hn::Add(e1, hn::Set(di, 8)), b1, a1w);
-          cr = lerp(hn::BitCast(df, r0), hn::BitCast(df, r1), tf);
-          cg = lerp(hn::BitCast(df, g0), hn::BitCast(df, g1), tf);
-          cb = lerp(hn::BitCast(df, b0), hn::BitCast(df, b1), tf);
-        };
         // One function's classification (the table is premultiplied by nothing and step-corrected;
         // kernel order), gradient opacity and shading at the lanes' values s. C is the frame's view P or
         // an independent component's view, G its gradient grid. Gives a and the colour (zero where no
@@ -484,7 +482,7 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
             cr = lerp(hn::BitCast(df, r0), hn::BitCast(df, r1), tf);
             cg = lerp(hn::BitCast(df, g0w), hn::BitCast(df, g1w), tf);
             cb = lerp(hn::BitCast(df, b0), hn::BitCast(df, b1), tf);
-            if (colourComponents) componentColour(cr, cg, cb);
+            if (colourComponents) colourFromComponents<T>(P, b, corners, fx, fy, fz, cr, cg, cb);
             if constexpr (Gradient) {
               W.counters.samplesShaded += hn::CountTrue(df, contributing);
               // The sub-blocks of the lanes' cells not yet filled this visit are filled now.
@@ -593,41 +591,13 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
               if (P.shading) {
                 const MF lit = hn::And(contributing, hn::Ge(g2, hn::Set(df, C.unshadedGradient2)));
                 if (!hn::AllFalse(df, lit)) {
-                  // One directional light of one grey colour (packetKernel): kernel::shadeStage's
-                  // operations in its order.
-                  const KernelLight& light = P.lights[0];
-                  auto dot = [&](const glm::vec3& u) {
-                    return hn::Add(
-                        hn::Add(hn::Mul(gw[0], hn::Set(df, u.x)), hn::Mul(gw[1], hn::Set(df, u.y))),
-                        hn::Mul(gw[2], hn::Set(df, u.z)));
-                  };
-                  auto laneDot = [&](const float* x, const float* y, const float* z) {
-                    return hn::Add(hn::Add(hn::Mul(gw[0], hn::Load(df, x)), hn::Mul(gw[1], hn::Load(df, y))),
-                                   hn::Mul(gw[2], hn::Load(df, z)));
-                  };
-                  const VF length = hn::Sqrt(g2);
-                  const VF minusOne = hn::Set(df, -1.0f);
-                  const VF sign = P.twoSided
-                                      ? hn::IfThenElse(hn::Gt(laneDot(S.vx, S.vy, S.vz), zero), one, minusOne)
-                                      : minusOne;
-                  const VF nl = hn::Div(hn::Mul(sign, dot(light.direction)), length);
-                  const VF nh = hn::Div(hn::Mul(sign, laneDot(S.hx, S.hy, S.hz)), length);
-                  const VF fd = hn::Min(hn::Max(nl, zero), one);
-                  const VF fs = hn::IfThenElse(
-                      hn::Gt(nl, zero),
-                      tableLookup(P.specularPow, 1025,
-                                  hn::Mul(hn::Min(hn::Max(nh, zero), one), hn::Set(df, 1024.0f))),
-                      zero);
-                  const VF diffuse =
-                      hn::Add(hn::Set(df, P.ambient.x), hn::Mul(hn::Set(df, light.diffuse.x), fd));
-                  const VF spec = hn::Mul(hn::Set(df, light.specular.x), fs);
-                  auto shade = [&](VF c) {
-                    return hn::IfThenElse(lit,
-                                          hn::Min(hn::Max(hn::Add(hn::Mul(c, diffuse), spec), zero), one), c);
-                  };
-                  cr = shade(cr);
-                  cg = shade(cg);
-                  cb = shade(cb);
+                  VF rgb[3] = {cr, cg, cb};
+                  shadeLanes(P, {gw[0], gw[1], gw[2]}, g2, lit,
+                             {hn::Load(df, S.vx), hn::Load(df, S.vy), hn::Load(df, S.vz)},
+                             {hn::Load(df, S.hx), hn::Load(df, S.hy), hn::Load(df, S.hz)}, {px, py, pz}, rgb);
+                  cr = rgb[0];
+                  cg = rgb[1];
+                  cb = rgb[2];
                 }
               }
             }
@@ -654,11 +624,8 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
               const std::uint8_t* data =
                   static_cast<const std::uint8_t*>(C.data) + b * P.brickVoxels * sizeof(T);
               VF w[8];
-              gatherRow<T>(data, a0, dx, lastX, anyLastX, w[0], w[1]);
-              gatherRow<T>(data, a2, dx, lastX, anyLastX, w[2], w[3]);
-              gatherRow<T>(data, a4, dx, lastX, anyLastX, w[4], w[5]);
-              gatherRow<T>(data, a6, dx, lastX, anyLastX, w[6], w[7]);
-              si = trilinear(w[0], w[1], w[2], w[3], w[4], w[5], w[6], w[7]);
+              gatherCorners<T>(data, corners, w);
+              si = trilinear(w, fx, fy, fz);
             }
             VF ai, ri, gi, bi;
             const MF lanes =

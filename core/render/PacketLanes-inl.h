@@ -111,6 +111,28 @@ inline void gatherRow(const std::uint8_t* brick, VI bytes, VI dx, hn::Mask<DI> l
   }
 }
 
+// A cell's 8 corners as the lanes address them: byte offsets from the brick of the first corner (a0),
+// its y (a2), z (a4) and y-and-z (a6) neighbours; the x neighbour through gatherRow (dx for lanes on
+// the brick's last x layer).
+struct CellCorners {
+  VI a0, a2, a4, a6, dx;
+  hn::Mask<DI> lastX;
+  bool anyLastX;
+};
+template <typename T>
+inline void gatherCorners(const std::uint8_t* brick, const CellCorners& c, VF v[8]) {
+  gatherRow<T>(brick, c.a0, c.dx, c.lastX, c.anyLastX, v[0], v[1]);
+  gatherRow<T>(brick, c.a2, c.dx, c.lastX, c.anyLastX, v[2], v[3]);
+  gatherRow<T>(brick, c.a4, c.dx, c.lastX, c.anyLastX, v[4], v[5]);
+  gatherRow<T>(brick, c.a6, c.dx, c.lastX, c.anyLastX, v[6], v[7]);
+}
+// Trilinear reconstruction from the 8 corners at fractions (fx, fy, fz) (kernel::reconstruct's order).
+inline VF trilinear(const VF v[8], VF fx, VF fy, VF fz) {
+  const VF c00 = lerp(v[0], v[1], fx), c10 = lerp(v[2], v[3], fx), c01 = lerp(v[4], v[5], fx),
+           c11 = lerp(v[6], v[7], fx);
+  return lerp(lerp(c00, c10, fy), lerp(c01, c11, fy), fz);
+}
+
 // Table read with linear interpolation between entries (kernel::tableLookup); `stride` floats per entry.
 inline VF tableLerp(const float* table, VI i, VI i1, VF f, int stride, int component) {
   const DF df;

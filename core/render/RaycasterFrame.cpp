@@ -137,7 +137,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   P.gradientToWorld = glm::mat3(glm::transpose(Minv));
   P.indexToWorld = glm::mat3(M);
   P.worldOrigin = glm::vec3(geo.origin);
-  const bool greyLight = setLights(P, ap.shading, view);
+  setLights(P, ap.shading, view);
   const double minSpacing = std::min({geo.spacing.x, geo.spacing.y, geo.spacing.z});
   const double g0 = unshadedGradient(bricked->maxValue() - bricked->minValue(), minSpacing);
   // Never 0 in float (a constant volume's range gives ~1e-72): a zero gradient must stay unlit.
@@ -223,10 +223,9 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   const bool gradient =
       (composite && (P.shading || P.gradientOpacity || P.anyGradientOpacity)) || (isosurface && P.shading);
   const bool linear = ap.interpolation == Interpolation::Linear;
-  // Shading by other lights than one directional light of a grey colour runs the scalar kernel, as do
-  // masks and label maps (no packet form); cropping by regions, colour and independent components
-  // have packet forms.
-  const MarchFn packet = isa == Isa::Scalar || components.mask || (gradient && P.shading && !greyLight)
+  // Masks and label maps run the scalar kernel (no packet form); every light, cropping by regions,
+  // colour and independent components have packet forms.
+  const MarchFn packet = isa == Isa::Scalar || components.mask
                              ? nullptr
                              : packetKernel(isa, bricked->type(), linear, ap.blend, gradient, layout);
   const MarchFn march = packet ? packet : selectKernel(bricked->type(), linear, ap.blend, gradient);

@@ -61,9 +61,8 @@ struct Raycaster::Impl {
   FrameStats stats;
   double brickingMs = 0.0, classificationMs = 0.0;
 
-  // The frame's lights in world space, colours scaled by the material (KernelParams); returns whether
-  // they are one directional light of one grey colour (the packet kernels' case).
-  bool setLights(KernelParams& P, const Shading& shading, const View& view) {
+  // The frame's lights in world space, colours scaled by the material (KernelParams).
+  void setLights(KernelParams& P, const Shading& shading, const View& view) {
     const Lighting& lighting = view.lighting;
     P.ambient = glm::vec3(shading.ambient * lighting.ambient);
     P.twoSided = lighting.twoSided;
@@ -92,8 +91,8 @@ struct Raycaster::Impl {
     P.lights = lights.data();
     P.lightCount = int(lights.size());
     auto grey = [](const glm::vec3& c) { return c.x == c.y && c.y == c.z; };
-    return lights.size() == 1 && !lights[0].positional && grey(lights[0].diffuse) && grey(lights[0].specular) &&
-           grey(P.ambient);
+    P.oneGreyLight = lights.size() == 1 && !lights[0].positional && grey(lights[0].diffuse) &&
+                     grey(lights[0].specular) && grey(P.ambient);
   }
 
   void ensurePool() {

@@ -181,9 +181,10 @@ TEST(PacketKernel, TerminationThresholdsAndCameraInside) {
   }
 }
 
-// Lights (RenderContract.h: the light model): one directional light of a grey colour - off the view
-// axis, dimmed, lighting one side only - runs the packet kernels and gives the scalar image bit for bit;
-// coloured, several or positional lights run the scalar kernel on every path.
+// Lights (RenderContract.h: the light model): every kind runs the packet kernels and gives the scalar
+// image bit for bit - a grey directional light off the view axis, dimmed, lighting one side only;
+// coloured, several (a light kit's warm key, cool fill, back light and headlight), positional with
+// attenuation, spots with their cones, a tinted ambient light, and the ambient term alone.
 TEST(PacketKernel, LightsOnEveryPath) {
   const Case c = cases()[0];
   const auto vol = c.volume();
@@ -196,20 +197,40 @@ TEST(PacketKernel, LightsOnEveryPath) {
   Light point;
   point.kind = LightKind::Positional;
   point.position = vol->geometry().centre() + glm::dvec3(0.0, 200.0, 0.0);
+  Light near = point;  // close to the volume, attenuated with distance
+  near.position = vol->geometry().centre() + glm::dvec3(10.0, -40.0, 20.0);
+  near.attenuation = {0.5, 0.01, 0.0005};
+  near.diffuse = {1.0, 0.8, 0.6};
+  Light spot = point;  // a narrow cone on part of the volume
+  spot.position = vol->geometry().centre() + glm::dvec3(0.0, -120.0, 0.0);
+  spot.direction = {0.0, 1.0, 0.05};
+  spot.coneAngle = 12.0;
+  spot.exponent = 3.0;
+  Light key = side, fill = side, back = side;
+  key.diffuse = key.specular = {1.0, 0.93, 0.8};
+  fill.direction = {-0.6, -0.2, -0.3};
+  fill.diffuse = {0.25, 0.3, 0.4};
+  fill.specular = glm::dvec3(0.0);
+  back.direction = {0.1, 1.0, -0.5};
+  back.diffuse = back.specular = {0.3, 0.3, 0.35};
   struct LightCase {
     std::string name;
     Lighting lighting;
-    bool packet;
   };
   Lighting oneSided;
   oneSided.twoSided = false;
-  std::vector<LightCase> lightCases = {{"side", {{side}, glm::dvec3(0.5), true}, true},
-                                       {"headlight_one_sided", oneSided, true},
-                                       {"blue_specular", {{blue}, glm::dvec3(1.0), true}, false},
-                                       {"two_lights", {{side, Light()}, glm::dvec3(1.0), true}, false},
-                                       {"point", {{point}, glm::dvec3(1.0), true}, false},
-                                       {"tinted_ambient", {{side}, glm::dvec3(1.0, 0.5, 0.5), true}, false}};
-  for (bool parallel : {false, true})
+  std::vector<LightCase> lightCases = {{"side", {{side}, glm::dvec3(0.5), true}},
+                                       {"headlight_one_sided", oneSided},
+                                       {"blue_specular", {{blue}, glm::dvec3(1.0), true}},
+                                       {"two_lights", {{side, Light()}, glm::dvec3(1.0), true}},
+                                       {"point", {{point}, glm::dvec3(1.0), true}},
+                                       {"near_attenuated", {{near}, glm::dvec3(0.3), true}},
+                                       {"spot_and_headlight", {{spot, Light()}, glm::dvec3(0.2), false}},
+                                       {"light_kit", {{key, fill, back, Light()}, glm::dvec3(1.0), true}},
+                                       {"ambient_only", {{}, glm::dvec3(0.8, 0.9, 1.0), true}},
+                                       {"tinted_ambient", {{side}, glm::dvec3(1.0, 0.5, 0.5), true}}};
+  for (bool parallel : {false, true}) {
+    std::vector<Image> images;
     for (const LightCase& lc : lightCases) {
       View view = orbitView(vol->geometry(), 35.0, 25.0, parallel, 64);
       view.lighting = lc.lighting;
@@ -219,9 +240,13 @@ TEST(PacketKernel, LightsOnEveryPath) {
         const std::string what = lc.name + (parallel ? " parallel " : " perspective ") + isaName(isa);
         std::string ran;
         expectIdentical(ref, renderOn(isa, c, vol, a, view, &ran), what);
-        EXPECT_EQ(ran, lc.packet ? isaName(isa) : "scalar") << what;
+        EXPECT_EQ(ran, isaName(isa)) << what;
       }
+      for (std::size_t k = 0; k < images.size(); ++k)  // every case lights the volume its own way
+        EXPECT_GT(reference::rmse(ref, images[k]), 1e-3) << lc.name << " vs " << lightCases[k].name;
+      images.push_back(ref);
     }
+  }
 }
 
 // The packet path uses the cell invisibility cache as the scalar one does: cells are marked in the
