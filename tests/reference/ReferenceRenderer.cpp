@@ -228,7 +228,8 @@ void shade(const Frame& f, double rgb[3], const dvec3& g, double gLength, const 
 template <typename T>
 std::array<double, 3> colourAt(const Frame& f, const Sampler<T>& sampler, const dvec3& p, double s) {
   switch (f.componentMode) {
-    case render::ComponentMode::Single: break;
+    case render::ComponentMode::Single:
+    case render::ComponentMode::Independent: break;  // each component's colour is its own function's
     case render::ComponentMode::MappedColour: return f.tf->evalColor(sampler.channel(0, p));
     case render::ComponentMode::DirectRgb: {
       std::array<double, 3> rgb;
