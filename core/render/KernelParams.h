@@ -118,7 +118,7 @@ struct KernelParams {
   int independentCount = 0;
   float weights[4] = {1.0f, 1.0f, 1.0f, 1.0f};
   bool anyGradientOpacity = false;  // some independent component uses gradient opacity
-  const std::uint8_t* maskData = nullptr;  // a binary Components::mask as 0 / 1 bytes bricked like `data` (scalar kernel)
+  const std::uint8_t* maskData = nullptr;  // a binary Components::mask as 0 / 1 bytes bricked like `data`
   // A label map (composite; scalar kernel): labels bricked like `data`, each label's table (null: none)
   // over the volume's bins, and the blend factor.
   const std::uint16_t* labelData = nullptr;

@@ -431,6 +431,31 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
       const VF fx = hn::Sub(px, hn::ConvertTo(df, baseX));
       const VF fy = hn::Sub(py, hn::ConvertTo(df, baseY));
       const VF fz = hn::Sub(pz, hn::ConvertTo(df, baseZ));
+      // A binary mask: no sample where the voxel nearest to it (kernel::nearestCorner) is outside.
+      if (P.maskData && !hn::AllFalse(df, sampling)) {
+        const VF half = hn::Set(df, 0.5f);
+        // The nearest corner's byte offset in a brick of T (the gathers' neighbour steps), in voxels.
+        const VI x = hn::IfThenElse(hn::RebindMask(di, hn::Ge(fx, half)),
+                                    hn::IfThenElse(lastX, dx, stepIn[0]), hn::Zero(di));
+        const VI y = hn::IfThenElseZero(hn::RebindMask(di, hn::Ge(fy, half)), dy);
+        const VI z = hn::IfThenElseZero(hn::RebindMask(di, hn::Ge(fz, half)), dz);
+        const VI bytes = hn::Add(hn::Add(hn::Add(a0, x), y), z);
+        alignas(64) std::int32_t offset[kMaxLanes];
+        hn::Store(sz == 1   ? bytes
+                  : sz == 2 ? hn::ShiftRight<1>(bytes)
+                            : hn::ShiftRight<2>(bytes),
+                  di, offset);
+        const std::uint8_t* maskBrick = P.maskData + b * P.brickVoxels;
+        std::uint32_t outside = 0;
+        forEachLane(laneBits(df, sampling), [&](int l) {
+          if (!maskBrick[offset[l]]) outside |= 1u << l;
+        });
+        if (outside) {
+          alignas(64) std::int32_t keep[kMaxLanes];
+          for (int l = 0; l < L; ++l) keep[l] = (outside >> l) & 1u ? 0 : -1;
+          sampling = hn::And(sampling, hn::RebindMask(df, hn::Ne(hn::Load(di, keep), hn::Zero(di))));
+        }
+      }
       const VF s = trilinear(v, fx, fy, fz);
       W.counters.samples += hn::CountTrue(df, sampling);
 

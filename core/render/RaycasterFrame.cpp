@@ -223,9 +223,9 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   const bool gradient =
       (composite && (P.shading || P.gradientOpacity || P.anyGradientOpacity)) || (isosurface && P.shading);
   const bool linear = ap.interpolation == Interpolation::Linear;
-  // Masks and label maps run the scalar kernel (no packet form); every light, cropping by regions,
-  // colour and independent components have packet forms.
-  const MarchFn packet = isa == Isa::Scalar || components.mask
+  // Label maps run the scalar kernel (no packet form); every light, cropping by regions, colour and
+  // independent components and binary masks have packet forms.
+  const MarchFn packet = isa == Isa::Scalar || P.labelData
                              ? nullptr
                              : packetKernel(isa, bricked->type(), linear, ap.blend, gradient, layout);
   const MarchFn march = packet ? packet : selectKernel(bricked->type(), linear, ap.blend, gradient);

@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/render/Components.h"
@@ -212,7 +213,11 @@ std::shared_ptr<volume::Volume> maskOf(volume::VoxelType type, F inside) {
 }
 
 TEST(Mask, EngineMatchesTheReferenceInEveryBlendMode) {
-  for (volume::VoxelType maskType : {volume::VoxelType::UInt8, volume::VoxelType::Float32}) {
+  // Masks of two types over volumes of 1-, 2- and 4-byte voxels (the packet kernels address the mask
+  // through the volume's neighbour steps).
+  using VT = volume::VoxelType;
+  for (const auto& [maskType, type] : {std::pair{VT::UInt8, VT::UInt8}, std::pair{VT::Float32, VT::Int16},
+                                       std::pair{VT::UInt8, VT::Float32}}) {
     // Inside: x < 14 and not on a slanted band; float masks mark some outside voxels NaN or negative.
     const auto mask = maskOf(maskType, [&](int i, int j, int k) {
       if (i >= 14 || (j + k) % 9 == 0) return maskType == volume::VoxelType::Float32 && i % 2 ? std::nan("") : 0.0;
@@ -221,13 +226,21 @@ TEST(Mask, EngineMatchesTheReferenceInEveryBlendMode) {
     Components components;
     components.mask = mask;
     for (int b = 0; b <= int(BlendMode::Isosurface); ++b) {
-      testing::EngineCase c = shell(volume::VoxelType::UInt8);
+      testing::EngineCase c = shell(type);
+      const double top = volume::fixtureValueScale(type);
       c.appearance.blend = BlendMode(b);
-      if (c.appearance.blend == BlendMode::Isosurface) c.appearance.isoValues = {0.3 * 255, 0.6 * 255};
-      if (c.appearance.blend == BlendMode::Minimum) c.tf.opacity = {{0.0, 0.8}, {255.0, 0.2}};
-      const std::string what = std::string(volume::voxelTypeName(maskType)) + " mask, blend " + std::to_string(b);
+      if (c.appearance.blend == BlendMode::Isosurface) c.appearance.isoValues = {0.3 * top, 0.6 * top};
+      if (c.appearance.blend == BlendMode::Minimum) c.tf.opacity = {{0.0, 0.8}, {top, 0.2}};
+      const std::string what = std::string(volume::voxelTypeName(maskType)) + " mask on " +
+                               std::string(volume::voxelTypeName(type)) + ", blend " + std::to_string(b);
       const Image fast = renderWith(c, components, testing::checkOptions(true));
       testing::expectIdentical(fast, renderWith(c, components, testing::checkOptions(false)), what + ": accelerations off");
+      for (render::Isa isa : render::supportedIsas()) {  // every kernel path, one thread
+        render::EngineOptions one = testing::checkOptions(true);
+        one.threads = 1;
+        one.isa = isa;
+        testing::expectIdentical(fast, renderWith(c, components, one), what + ", " + render::isaName(isa));
+      }
       const Image ref = reference::renderReference(*c.volume, components, c.tf, c.appearance, c.view);
       EXPECT_LT(reference::rmse(fast, ref), 2e-3) << what;
       EXPECT_LT(reference::maxAbs(fast, ref), 0.05) << what;
