@@ -56,15 +56,20 @@ TESSERA_ALWAYS_INLINE void shadeLanes(const KernelParams& P, const Lanes3& gw, V
   const VF zero = hn::Zero(df), one = hn::Set(df, 1.0f), minusOne = hn::Set(df, -1.0f);
   const VF length = hn::Sqrt(g2);
   const VF sign = P.twoSided ? hn::IfThenElse(hn::Gt(dot3(gw, view), zero), one, minusOne) : minusOne;
-  if (P.oneGreyLight) {  // the common case (the headlight): one channel's terms serve all three
-    const KernelLight& light = P.lights[0];
-    const VF nl = hn::Div(hn::Mul(sign, dot3(gw, broadcast(light.direction))), length);
-    const VF nh = hn::Div(hn::Mul(sign, dot3(gw, half)), length);
-    const VF fd = hn::Min(hn::Max(nl, zero), one);
-    const VF fs = hn::IfThenElse(
+  // lightFactors with the engine's pow table: a light's diffuse and specular factors for L = l, H = h.
+  auto factors = [&](const Lanes3& l, const Lanes3& h, VF& fd, VF& fs) {
+    const VF nl = hn::Div(hn::Mul(sign, dot3(gw, l)), length);
+    const VF nh = hn::Div(hn::Mul(sign, dot3(gw, h)), length);
+    fd = hn::Min(hn::Max(nl, zero), one);
+    fs = hn::IfThenElse(
         hn::Gt(nl, zero),
         tableLookup(P.specularPow, 1025, hn::Mul(hn::Min(hn::Max(nh, zero), one), hn::Set(df, 1024.0f))),
         zero);
+  };
+  if (P.oneGreyLight) {  // the common case (the headlight): one channel's terms serve all three
+    const KernelLight& light = P.lights[0];
+    VF fd, fs;
+    factors(broadcast(light.direction), half, fd, fs);
     const VF diffuse = hn::Add(hn::Set(df, P.ambient.x), hn::Mul(hn::Set(df, light.diffuse.x), fd));
     const VF specular = hn::Add(zero, hn::Mul(hn::Set(df, light.specular.x), fs));
     for (int k = 0; k < 3; ++k)
@@ -74,15 +79,10 @@ TESSERA_ALWAYS_INLINE void shadeLanes(const KernelParams& P, const Lanes3& gw, V
   }
   VF diffuse[3] = {hn::Set(df, P.ambient.x), hn::Set(df, P.ambient.y), hn::Set(df, P.ambient.z)};
   VF specular[3] = {zero, zero, zero};
-  // lightFactors with the engine's pow table; a = each light's attenuation (1: directional).
+  // One light's terms added; a = its attenuation (none: directional).
   auto add = [&](const KernelLight& light, const Lanes3& l, const Lanes3& h, const VF* a) {
-    const VF nl = hn::Div(hn::Mul(sign, dot3(gw, l)), length);
-    const VF nh = hn::Div(hn::Mul(sign, dot3(gw, h)), length);
-    const VF fd = hn::Min(hn::Max(nl, zero), one);
-    const VF fs = hn::IfThenElse(
-        hn::Gt(nl, zero),
-        tableLookup(P.specularPow, 1025, hn::Mul(hn::Min(hn::Max(nh, zero), one), hn::Set(df, 1024.0f))),
-        zero);
+    VF fd, fs;
+    factors(l, h, fd, fs);
     for (int k = 0; k < 3; ++k) {
       VF d = hn::Set(df, light.diffuse[k]), s = hn::Set(df, light.specular[k]);
       if (a) {
