@@ -99,6 +99,8 @@ struct KernelParams {
 
   float terminationThreshold = 2.0f;  // > 1: never
   bool cellCache = false, gradientCache = false, brickSkipping = false;
+  bool nearest =
+      false;  // nearest-neighbour reconstruction (the packet kernels; the scalar one is a template)
   BlendMode blend = BlendMode::Composite;
   float rangeLow = 0.0f, rangeHigh = 0.0f;  // the volume's value range (normalisedScalar)
   float averageLow = -std::numeric_limits<float>::infinity(), averageHigh = std::numeric_limits<float>::infinity();

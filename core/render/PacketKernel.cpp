@@ -58,7 +58,7 @@ void colourFromComponents(const KernelParams& P, std::size_t b, const CellCorner
         static_cast<const std::uint8_t*>(P.colourData[k]) + b * P.brickVoxels * sizeof(T);
     VF w[8];
     gatherCorners<T>(data, corners, w);
-    channel[k] = trilinear(w, fx, fy, fz);
+    channel[k] = reconstructLanes(w, fx, fy, fz, !P.nearest);
   }
   if (direct) {  // rgbChannel
     VF* out[3] = {&cr, &cg, &cb};
@@ -456,7 +456,13 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
           sampling = hn::And(sampling, hn::RebindMask(df, hn::Ne(hn::Load(di, keep), hn::Zero(di))));
         }
       }
-      const VF s = trilinear(v, fx, fy, fz);
+      const VF s = reconstructLanes(v, fx, fy, fz, !P.nearest);
+      // The gradient's corner weights: trilinear, or one-hot at the nearest corner (the nearest
+      // corner's gradient exactly: the other terms add zeros).
+      const VF mid = hn::Set(df, 0.5f);
+      const VF wx = P.nearest ? hn::IfThenElseZero(hn::Ge(fx, mid), one) : fx;
+      const VF wy = P.nearest ? hn::IfThenElseZero(hn::Ge(fy, mid), one) : fy;
+      const VF wz = P.nearest ? hn::IfThenElseZero(hn::Ge(fz, mid), one) : fz;
       W.counters.samples += hn::CountTrue(df, sampling);
 
       if constexpr (Mode == BlendMode::Maximum || Mode == BlendMode::Minimum) {
@@ -538,11 +544,11 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
                   hn::Add(lxi, hn::Add(hn::Mul(lyi, hn::Set(di, gside)), hn::Mul(lzi, hn::Set(di, gplane))));
               const std::int32_t corner[8] = {0,      1,          gside,          gside + 1,
                                               gplane, gplane + 1, gplane + gside, gplane + gside + 1};
-              const VF x0 = hn::Sub(one, fx), y0 = hn::Sub(one, fy), z0 = hn::Sub(one, fz);
-              const VF wgt[8] = {hn::Mul(hn::Mul(x0, y0), z0), hn::Mul(hn::Mul(fx, y0), z0),
-                                 hn::Mul(hn::Mul(x0, fy), z0), hn::Mul(hn::Mul(fx, fy), z0),
-                                 hn::Mul(hn::Mul(x0, y0), fz), hn::Mul(hn::Mul(fx, y0), fz),
-                                 hn::Mul(hn::Mul(x0, fy), fz), hn::Mul(hn::Mul(fx, fy), fz)};
+              const VF x0 = hn::Sub(one, wx), y0 = hn::Sub(one, wy), z0 = hn::Sub(one, wz);
+              const VF wgt[8] = {hn::Mul(hn::Mul(x0, y0), z0), hn::Mul(hn::Mul(wx, y0), z0),
+                                 hn::Mul(hn::Mul(x0, wy), z0), hn::Mul(hn::Mul(wx, wy), z0),
+                                 hn::Mul(hn::Mul(x0, y0), wz), hn::Mul(hn::Mul(wx, y0), wz),
+                                 hn::Mul(hn::Mul(x0, wy), wz), hn::Mul(hn::Mul(wx, wy), wz)};
               VF gi[3] = {zero, zero, zero};
               // Corners c and c + 1 are x neighbours, adjacent in each component: one 64-bit gather each.
               const VI g0b = hn::ShiftLeft<2>(g0);
@@ -650,7 +656,7 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
                   static_cast<const std::uint8_t*>(C.data) + b * P.brickVoxels * sizeof(T);
               VF w[8];
               gatherCorners<T>(data, corners, w);
-              si = trilinear(w, fx, fy, fz);
+              si = reconstructLanes(w, fx, fy, fz, !P.nearest);
             }
             VF ai, ri, gi, bi;
             const MF lanes =
@@ -757,12 +763,13 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 namespace tessera::render {
 
-MarchFn packetKernel(Isa isa, volume::VoxelType type, bool linear, BlendMode mode, bool gradient,
+MarchFn packetKernel(Isa isa, volume::VoxelType type, BlendMode mode, bool gradient,
                      const volume::BrickLayout& layout) {
-  // Composite, MIP and MinIP have packet kernels; the averages, additive and isosurface modes (rarer,
-  // and cheap or skipped per sample) run the scalar kernel on every ISA, so they are bit-identical
+  // Composite, MIP and MinIP have packet kernels (linear and nearest interpolation); the averages,
+  // additive and isosurface modes (rarer, and cheap or skipped per sample) run the scalar kernel on
+  // every ISA, so they are bit-identical
   // across ISAs by construction.
-  if (!linear || (mode != BlendMode::Composite && mode != BlendMode::Maximum && mode != BlendMode::Minimum))
+  if (mode != BlendMode::Composite && mode != BlendMode::Maximum && mode != BlendMode::Minimum)
     return nullptr;
   // Corner addresses are 32-bit byte offsets from the brick: the step to the next brick plane must fit.
   const std::int64_t plane = std::int64_t(layout.brickVoxels()) * layout.bricks().x * layout.bricks().y;

@@ -33,7 +33,7 @@ using MarchFn = void (*)(const KernelParams&, WorkerState&, const BrickVisit&, i
 
 // The packet kernel for this frame on `isa` (Avx2 or Avx512, supported by the CPU), or nullptr where
 // the packet kernels do not cover the case (the caller uses the scalar kernel).
-MarchFn packetKernel(Isa isa, volume::VoxelType type, bool linear, BlendMode mode, bool gradient,
+MarchFn packetKernel(Isa isa, volume::VoxelType type, BlendMode mode, bool gradient,
                      const volume::BrickLayout& layout);
 
 }  // namespace tessera::render

@@ -126,11 +126,25 @@ inline void gatherCorners(const std::uint8_t* brick, const CellCorners& c, VF v[
   gatherRow<T>(brick, c.a4, c.dx, c.lastX, c.anyLastX, v[4], v[5]);
   gatherRow<T>(brick, c.a6, c.dx, c.lastX, c.anyLastX, v[6], v[7]);
 }
+// Nearest-neighbour reconstruction: the corner kernel::nearestCorner picks (halves round up), chosen
+// lane by lane among the 8.
+inline VF nearestOf(const VF v[8], VF fx, VF fy, VF fz) {
+  const DF df;
+  const VF half = hn::Set(df, 0.5f);
+  const MF mx = hn::Ge(fx, half), my = hn::Ge(fy, half), mz = hn::Ge(fz, half);
+  const VF y0 = hn::IfThenElse(my, hn::IfThenElse(mx, v[3], v[2]), hn::IfThenElse(mx, v[1], v[0]));
+  const VF y1 = hn::IfThenElse(my, hn::IfThenElse(mx, v[7], v[6]), hn::IfThenElse(mx, v[5], v[4]));
+  return hn::IfThenElse(mz, y1, y0);
+}
 // Trilinear reconstruction from the 8 corners at fractions (fx, fy, fz) (kernel::reconstruct's order).
 inline VF trilinear(const VF v[8], VF fx, VF fy, VF fz) {
   const VF c00 = lerp(v[0], v[1], fx), c10 = lerp(v[2], v[3], fx), c01 = lerp(v[4], v[5], fx),
            c11 = lerp(v[6], v[7], fx);
   return lerp(lerp(c00, c10, fy), lerp(c01, c11, fy), fz);
+}
+// kernel::reconstruct: trilinear, or the nearest corner.
+inline VF reconstructLanes(const VF v[8], VF fx, VF fy, VF fz, bool linear) {
+  return linear ? trilinear(v, fx, fy, fz) : nearestOf(v, fx, fy, fz);
 }
 
 // Table read with linear interpolation between entries (kernel::tableLookup); `stride` floats per entry.

@@ -148,6 +148,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   P.gradientCache = options.gradientCache;
   P.brickSkipping = options.brickSkipping && ap.blend != BlendMode::Average && ap.blend != BlendMode::OpacityWeightedAverage;
   P.blend = ap.blend;
+  P.nearest = ap.interpolation == Interpolation::Nearest;
   P.rangeLow = bricked->minValue();
   P.rangeHigh = bricked->maxValue();
   P.averageLow = toFloatRange(ap.averageRange[0]);
@@ -227,7 +228,7 @@ Image Raycaster::Impl::render(const Appearance& ap, const View& view, const Abor
   // independent components and binary masks have packet forms.
   const MarchFn packet = isa == Isa::Scalar || P.labelData
                              ? nullptr
-                             : packetKernel(isa, bricked->type(), linear, ap.blend, gradient, layout);
+                             : packetKernel(isa, bricked->type(), ap.blend, gradient, layout);
   const MarchFn march = packet ? packet : selectKernel(bricked->type(), linear, ap.blend, gradient);
   stats.isa = packet ? isaName(isa) : isaName(Isa::Scalar);
   for (auto& w : workers) {

@@ -81,12 +81,13 @@ std::vector<Case> cases() {
 }
 
 Image render(const Case& c, const View& view, EngineOptions o, BlendMode blend = BlendMode::Composite,
-             std::string* ran = nullptr) {
+             std::string* ran = nullptr, Interpolation interpolation = Interpolation::Linear) {
   Raycaster rc(o);
   rc.setVolume(c.volume());
   rc.setTransferFunction(c.tf());
   Appearance a = appearance(c.shaded, c.dt);
   a.blend = blend;
+  a.interpolation = interpolation;
   a.jitter = c.jitter;
   Image img = rc.render(a, view);
   if (ran) *ran = rc.lastStats().isa;
@@ -115,23 +116,25 @@ TEST_P(PacketKernel, EveryPathGivesTheScalarImage) {
   const auto [index, parallel] = GetParam();
   const Case c = cases()[index];
   const View view = orbitView(c.volume()->geometry(), 35.0, 25.0, parallel, 88);
-  for (BlendMode m : {BlendMode::Composite, BlendMode::Maximum, BlendMode::Minimum}) {
-    EngineOptions scalar;
-    scalar.threads = 2;
-    scalar.isa = Isa::Scalar;
-    std::string ran;
-    const Image ref = render(c, view, scalar, m, &ran);
-    EXPECT_EQ(ran, "scalar");
-    for (Isa isa : vectorIsas()) {
-      EngineOptions o = scalar;
-      o.isa = isa;
-      const std::string what = c.name + " " + isaName(isa) + " blend " + std::to_string(int(m));
-      expectIdentical(ref, render(c, view, o, m, &ran), what);
-      EXPECT_EQ(ran, isaName(isa));
-      o.entryPoints = o.cellCache = o.brickSkipping = o.gradientCache = false;
-      expectIdentical(ref, render(c, view, o, m), what + " without accelerations");
+  for (Interpolation in : {Interpolation::Linear, Interpolation::Nearest})
+    for (BlendMode m : {BlendMode::Composite, BlendMode::Maximum, BlendMode::Minimum}) {
+      EngineOptions scalar;
+      scalar.threads = 2;
+      scalar.isa = Isa::Scalar;
+      std::string ran;
+      const Image ref = render(c, view, scalar, m, &ran, in);
+      EXPECT_EQ(ran, "scalar");
+      for (Isa isa : vectorIsas()) {
+        EngineOptions o = scalar;
+        o.isa = isa;
+        const std::string what = c.name + " " + isaName(isa) + " blend " + std::to_string(int(m)) +
+                                 (in == Interpolation::Nearest ? " nearest" : " linear");
+        expectIdentical(ref, render(c, view, o, m, &ran, in), what);
+        EXPECT_EQ(ran, isaName(isa));
+        o.entryPoints = o.cellCache = o.brickSkipping = o.gradientCache = false;
+        expectIdentical(ref, render(c, view, o, m, nullptr, in), what + " without accelerations");
+      }
     }
-  }
 }
 
 TEST_P(PacketKernel, ThreadCountsAndBrickSizesOnEveryPath) {
@@ -288,7 +291,7 @@ TEST(PacketKernel, IsaSelection) {
       o.isa = i;
       EXPECT_THROW(o.validate(), util::Error);
     }
-  // Nearest interpolation and average blending run the scalar kernel, and say so.
+  // Nearest interpolation runs the packet kernels; average blending runs the scalar kernel, and says so.
   const Case c = cases()[5];
   EngineOptions o;
   o.threads = 1;
@@ -297,6 +300,9 @@ TEST(PacketKernel, IsaSelection) {
   rc.setTransferFunction(c.tf());
   Appearance a = appearance(false, 0.5);
   a.interpolation = Interpolation::Nearest;
+  rc.render(a, orbitView(c.volume()->geometry(), 0, 0, true, 16));
+  EXPECT_EQ(rc.lastStats().isa, isaName(resolveIsa(Isa::Auto)));
+  a.blend = BlendMode::Average;
   rc.render(a, orbitView(c.volume()->geometry(), 0, 0, true, 16));
   EXPECT_EQ(rc.lastStats().isa, "scalar");
 }
