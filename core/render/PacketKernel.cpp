@@ -40,6 +40,7 @@ struct alignas(64) LaneState {
   float vx[kMaxLanes], vy[kMaxLanes], vz[kMaxLanes], hx[kMaxLanes], hy[kMaxLanes], hz[kMaxLanes];
   float r[kMaxLanes], g[kMaxLanes], b[kMaxLanes], a[kMaxLanes], depth[kMaxLanes], extreme[kMaxLanes];
   std::int32_t count[kMaxLanes];
+  alignas(64) double sum[kMaxLanes];
 };
 
 // Colour from components (kernel::componentColour) at the lanes' cells of brick b: the colour
@@ -98,12 +99,14 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
   const DU du;
   const int L = int(hn::Lanes(df));
   constexpr bool composite = Mode == BlendMode::Composite;
+  // Composite and additive skip what is transparent: a zero-opacity sample adds nothing to either.
+  constexpr bool skipsTransparent = composite || Mode == BlendMode::Additive;
   constexpr float kInf = std::numeric_limits<float>::infinity();
   const volume::BrickLayout& layout = *P.layout;
   const int B = P.brickSize, shift = P.shift;
   const glm::ivec3 brickCoord = layout.brickCoord(b), brickOrigin = brickCoord << shift;
-  const bool nodeSkipping = composite && P.brickSkipping && P.brickClass[b] == kBrickMixed;
-  const bool cellTests = composite && P.cellCache && P.brickClass[b] != kBrickVisible;
+  const bool nodeSkipping = skipsTransparent && P.brickSkipping && P.brickClass[b] == kBrickMixed;
+  const bool cellTests = skipsTransparent && P.cellCache && P.brickClass[b] != kBrickVisible;
   const bool cellOrNodeTests = nodeSkipping || cellTests;
   const bool colourComponents =
       P.componentMode == ComponentMode::MappedColour || P.componentMode == ComponentMode::DirectRgb;
@@ -145,6 +148,7 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
     S.depth[l] = kInf;
     S.extreme[l] = 0.0f;
     S.count[l] = 0;
+    S.sum[l] = 0.0;
     S.lastCell[l] = -1;
   };
   // Takes the next ray of the brick's queues into lane l (or parks it when they are empty).
@@ -189,6 +193,7 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
         } else {
           S.extreme[l] = r.acc.extreme;
           S.count[l] = r.acc.count;
+          S.sum[l] = r.acc.sum;
         }
         S.depth[l] = r.depth;
         S.lastCell[l] = -1;
@@ -212,6 +217,7 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
     } else {
       r.acc.extreme = S.extreme[l];
       r.acc.count = S.count[l];
+      r.acc.sum = S.sum[l];
     }
     r.depth = S.depth[l];
     if (!terminated && r.n <= r.nLast) route(P, W, std::uint32_t(S.id[l]), brickOf(P, cellBase(P, samplePosition(P, r, r.n))), w);
@@ -318,7 +324,7 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
     MF stepping = active;
     MF sampling = P.cropRegions ? hn::And(active, cropKept(px, py, pz)) : active;
     MF testCell = hn::FirstN(df, 0);  // lanes entering a cell whose invisibility is not yet known
-    if constexpr (composite) {
+    if constexpr (skipsTransparent) {
       if (cellOrNodeTests) {
         const VI lastCell = hn::Load(di, S.lastCell);
         const MF changed = hn::And(active, hn::RebindMask(df, hn::Ne(cell, lastCell)));
@@ -388,7 +394,7 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
       const CellCorners corners{a0, a2, a4, a6, dx, lastX, anyLastX};
       VF v[8];
       gatherCorners<T>(brick, corners, v);
-      if constexpr (composite) {
+      if constexpr (skipsTransparent) {
         // A cell entered for the first time: the exact test (kernel::cellTransparent).
         if (!hn::AllFalse(df, testCell)) {
           const VF lo = hn::Min(hn::Min(hn::Min(v[0], v[1]), hn::Min(v[2], v[3])),
@@ -477,6 +483,28 @@ void marchPacket(const KernelParams& P, WorkerState& W, const BrickVisit& visit,
           r.extremeSample = S.n[l];  // where the finish pass reads colour components
         });
         hn::Store(hn::IfThenElse(hn::RebindMask(di, sampling), oneI, hn::Load(di, S.count)), di, S.count);
+      } else if constexpr (Mode == BlendMode::Additive) {
+        // kernel::additive: opacity (raw) times the normalised scalar, summed in double per ray.
+        const VF x = hn::Min(hn::Max(hn::Mul(hn::Sub(s, binMin), binScale), zero), binTop);
+        const VI ti = hn::ConvertTo(di, x);
+        const VI ti1 = hn::Min(hn::Add(ti, oneI), binTopI);
+        const VF alpha = tableLerp(P.table->rawAlpha(), ti, ti1, hn::Sub(x, hn::ConvertTo(df, ti)), 1, 0);
+        const float lo = P.rangeLow, hi = P.rangeHigh;
+        const VF norm = hi > lo ? hn::Div(hn::Sub(s, hn::Set(df, lo)), hn::Set(df, hi - lo)) : zero;
+        const VF w = hn::Mul(alpha, norm);
+        const MF adds = hn::And(sampling, hn::Gt(w, zero));
+        // Each half of the lanes promoted to double and added (+0.0 where a lane adds nothing: exact).
+        const VF term = hn::IfThenElseZero(adds, hn::Mul(w, hn::Set(df, P.stepOverUnit)));
+        const hn::Half<DF> dh;
+        const hn::Repartition<double, DF> dd;
+        const int half = L / 2;
+        hn::Store(hn::Add(hn::Load(dd, S.sum), hn::PromoteTo(dd, hn::LowerHalf(dh, term))), dd, S.sum);
+        hn::Store(hn::Add(hn::Load(dd, S.sum + half), hn::PromoteTo(dd, hn::UpperHalf(dh, term))), dd,
+                  S.sum + half);
+        forEachLane(laneBits(df, hn::And(adds, hn::Eq(hn::Load(df, S.depth), hn::Set(df, kInf)))),
+                    [&](int l) {
+                      S.depth[l] = float((P.rays[S.id[l]].lattice + double(S.n[l])) * P.sampleDistance);
+                    });
       } else {
         // One function's classification (the table is premultiplied by nothing and step-corrected;
         // kernel order), gradient opacity and shading at the lanes' values s. C is the frame's view P or
@@ -733,9 +761,10 @@ MarchFn selectForType(BlendMode mode, bool gradient) {
       return gradient ? &marchPacket<T, true, BlendMode::Composite> : &marchPacket<T, false, BlendMode::Composite>;
     case BlendMode::Maximum: return &marchPacket<T, false, BlendMode::Maximum>;
     case BlendMode::Minimum: return &marchPacket<T, false, BlendMode::Minimum>;
+    case BlendMode::Additive:
+      return &marchPacket<T, false, BlendMode::Additive>;
     // The scalar kernel runs these (packetKernel below).
     case BlendMode::Average:
-    case BlendMode::Additive:
     case BlendMode::OpacityWeightedAverage:
     case BlendMode::Isosurface: return nullptr;
   }
@@ -765,11 +794,12 @@ namespace tessera::render {
 
 MarchFn packetKernel(Isa isa, volume::VoxelType type, BlendMode mode, bool gradient,
                      const volume::BrickLayout& layout) {
-  // Composite, MIP and MinIP have packet kernels (linear and nearest interpolation); the averages,
-  // additive and isosurface modes (rarer, and cheap or skipped per sample) run the scalar kernel on
-  // every ISA, so they are bit-identical
+  // Composite, MIP, MinIP and additive have packet kernels (linear and nearest interpolation); the
+  // averages and isosurface (rarer, and cheap or skipped per sample) run the scalar kernel on every
+  // ISA, so they are bit-identical
   // across ISAs by construction.
-  if (mode != BlendMode::Composite && mode != BlendMode::Maximum && mode != BlendMode::Minimum)
+  if (mode != BlendMode::Composite && mode != BlendMode::Maximum && mode != BlendMode::Minimum &&
+      mode != BlendMode::Additive)
     return nullptr;
   // Corner addresses are 32-bit byte offsets from the brick: the step to the next brick plane must fit.
   const std::int64_t plane = std::int64_t(layout.brickVoxels()) * layout.bricks().x * layout.bricks().y;

@@ -117,7 +117,7 @@ TEST_P(PacketKernel, EveryPathGivesTheScalarImage) {
   const Case c = cases()[index];
   const View view = orbitView(c.volume()->geometry(), 35.0, 25.0, parallel, 88);
   for (Interpolation in : {Interpolation::Linear, Interpolation::Nearest})
-    for (BlendMode m : {BlendMode::Composite, BlendMode::Maximum, BlendMode::Minimum}) {
+    for (BlendMode m : {BlendMode::Composite, BlendMode::Maximum, BlendMode::Minimum, BlendMode::Additive}) {
       EngineOptions scalar;
       scalar.threads = 2;
       scalar.isa = Isa::Scalar;
