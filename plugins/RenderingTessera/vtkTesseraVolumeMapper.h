@@ -24,9 +24,10 @@
  *   its own colour, scalar opacity and gradient opacity functions and its own gradient, combined per
  *   sample by GetComponentWeight as the fixed-point mapper combines them (RenderContract.h); composite
  *   blend only (others are refused with one error); shading and unit distance are component 0's.
- *   Whole bricks are skipped where every weighted component is transparent.
- * - Several components run the engine's scalar kernel; each component is copied into a volume of its
- *   own (one-component arrays are used in place).
+ *   Bricks and octree nodes are skipped where every weighted component is transparent.
+ * - Several components and binary masks run the engine's packet kernels (label maps its scalar
+ *   kernel); each component is copied into a volume of its own (one-component arrays are used in
+ *   place).
  * - vtkVolumeProperty: colour (RGB or grey) and scalar opacity functions (exactly when their nodes are
  *   linear in RGB, resampled finely otherwise), gradient opacity (over the world-space gradient
  *   magnitude, data units per world unit), shade, ambient / diffuse / specular / specular power,
