@@ -9,10 +9,11 @@ import vtkmodules.vtkRenderingOpenGL2, vtkmodules.vtkRenderingVolumeOpenGL2  # n
 from vtkmodules.vtkCommonCore import VTK_UNSIGNED_CHAR
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction
 from vtkmodules.vtkRenderingCore import vtkColorTransferFunction, vtkRenderWindow, vtkRenderer, vtkVolume, vtkVolumeProperty
-from vtkmodules.vtkRenderingVolume import vtkFixedPointVolumeRayCastMapper
 from vtkmodules.util.numpy_support import numpy_to_vtk
 import numpy as np
-import tessera_vtk
+import os
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mappers  # noqa: E402
 threads = int(sys.argv[1]) if len(sys.argv) > 1 else 2
 n = 160
 z, y, x = np.mgrid[0:n, 0:n, 0:n].astype(np.float32) / (n - 1)
@@ -47,10 +48,9 @@ def time_mapper(make, im, independent):
     for i in range(8):
         ren.GetActiveCamera().Azimuth(3); t = time.perf_counter(); win.Render(); ts.append(1000 * (time.perf_counter() - t))
     return statistics.median(ts)
-def fp():
-    m = vtkFixedPointVolumeRayCastMapper(); m.SetSampleDistance(1.0); m.SetAutoAdjustSampleDistances(0); m.SetImageSampleDistance(1.0); m.SetNumberOfThreads(threads); return m
-def ts():
-    S = tessera_vtk.vtkTesseraVolumeMapperSelector; m = S.CreateMapper(S.Tessera); m.SetSampleDistance(1.0); m.SetAutoAdjustImageSubsampling(False); m.SetNumberOfThreads(threads); return m
+def fp(): return mappers.fixed_point(threads)
+def ts(): return mappers.tessera(threads)
+
 for name, (im, ind) in scenes.items():
     a, b = time_mapper(fp, im, ind), time_mapper(ts, im, ind)
     print(f"{name:22s} threads {threads}: FP {a:7.1f} ms  Tessera {b:7.1f} ms  FP/Tessera {a/b:5.2f}x")

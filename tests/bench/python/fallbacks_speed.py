@@ -11,10 +11,11 @@ from vtkmodules.vtkCommonCore import VTK_UNSIGNED_CHAR
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction
 from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkLightKit, vtkRenderWindow, vtkRenderer,
                                          vtkVolume, vtkVolumeProperty)
-from vtkmodules.vtkRenderingVolume import vtkFixedPointVolumeRayCastMapper
 from vtkmodules.util.numpy_support import numpy_to_vtk
 import numpy as np
-import tessera_vtk
+import os
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mappers  # noqa: E402
 threads = int(sys.argv[1]) if len(sys.argv) > 1 else 2
 n = 160
 z, y, x = np.mgrid[0:n, 0:n, 0:n].astype(np.float32) / (n - 1)
@@ -61,13 +62,8 @@ def time_mapper(make, shade, nearest, setup, kit):
         ren.GetActiveCamera().Azimuth(3); t = time.perf_counter(); win.Render(); ts.append(1000 * (time.perf_counter() - t))
     return statistics.median(ts)
 
-def fp():
-    m = vtkFixedPointVolumeRayCastMapper(); m.SetSampleDistance(1.0); m.SetAutoAdjustSampleDistances(0)
-    m.SetImageSampleDistance(1.0); m.SetNumberOfThreads(threads); return m
-
-def ts():
-    S = tessera_vtk.vtkTesseraVolumeMapperSelector; m = S.CreateMapper(S.Tessera); m.SetSampleDistance(1.0)
-    m.SetAutoAdjustImageSubsampling(False); m.SetNumberOfThreads(threads); return m
+def fp(): return mappers.fixed_point(threads)
+def ts(): return mappers.tessera(threads)
 
 for name, shade, nearest, setup, kit in cases:
     a, b = time_mapper(fp, shade, nearest, setup, kit), time_mapper(ts, shade, nearest, setup, kit)
